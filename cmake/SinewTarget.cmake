@@ -1,0 +1,27 @@
+# Warnings for sinew's own targets; dependencies are SYSTEM includes so theirs stay quiet.
+function(sinew_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+  if(SINEW_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# sinew_library(NAME support SOURCES a.cpp b.cpp DEPS fmt::fmt PRIVATE_DEPS ...)
+function(sinew_library)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(sinew_${ARG_NAME} STATIC ${ARG_SOURCES})
+  add_library(sinew::${ARG_NAME} ALIAS sinew_${ARG_NAME})
+  target_include_directories(sinew_${ARG_NAME} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sinew_${ARG_NAME} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  sinew_warnings(sinew_${ARG_NAME})
+endfunction()
+
+# sinew_test(NAME support_tests SOURCES ... DEPS ...): one Catch2 binary, one CTest per TEST_CASE.
+function(sinew_test)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} sinew_catch_main)
+  sinew_warnings(${ARG_NAME})
+  target_compile_definitions(${ARG_NAME} PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()

@@ -1,0 +1,1 @@
+# frontend: names, values with units, loops, submodels, mirrors, imports, lowering to IR.

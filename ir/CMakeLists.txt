@@ -1,0 +1,4 @@
+# ir: the network IR, its verifier, printer, JSON form and lint passes. Depends on support only.
+sinew_library(NAME ir
+  SOURCES model.cpp
+  DEPS sinew::support)

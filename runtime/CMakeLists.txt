@@ -1,0 +1,1 @@
+# runtime: packed solver model, laws, wrapping, relax and newton solvers.

@@ -1,0 +1,79 @@
+// The runtime's entry point: solve one load case of a verified IR to equilibrium.
+// Units: mm, N, rad. Results are keyed by IR ids; the runtime never sees spans.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ir/model.hpp"
+
+namespace sinew::runtime {
+
+enum class SolverKind { newton, relax };
+
+struct SolverOptions {
+  SolverKind solver = SolverKind::newton;
+  double threshold = 0.25;        ///< N: relax stops when every node's residual is below this
+  double tolerance = 1e-9;        ///< N: newton stops when the largest residual is below this
+  double under_relaxation = 0.5;  ///< relax: fraction of the computed displacement applied
+  int max_iterations = 0;         ///< 0: the solver's default cap
+};
+
+enum class Status { converged, max_iterations, diverged, mechanism, non_finite };
+
+struct SolveReport {
+  Status status = Status::converged;
+  SolverKind solver = SolverKind::newton;
+  int iterations = 0;
+  double residual = 0;      ///< N: largest residual force on any free coordinate at the end
+  ir::NodeId worst_node;    ///< node with the largest residual (or the mechanism's node)
+  ir::Vec3 free_direction{};  ///< mechanism: the direction the node can move freely in
+  std::string detail;       ///< one line for a note ("stopped after 200000 iterations", ...)
+  bool converged() const { return status == Status::converged; }
+};
+
+struct ElementResult {
+  double tension = 0;      ///< N, positive in tension, negative in compression, 0 slack
+  double length = 0;       ///< mm, current path length (wrapped)
+  double rest_length = 0;  ///< mm, L0 in this case (after length actuators)
+  bool slack = false;
+};
+
+struct NodeResult {
+  ir::Vec3 position{};                 ///< mm
+  std::optional<ir::Vec3> reaction;    ///< N, force from the ground (grounded/insertion only)
+};
+
+/// One wrapped segment (element `element`, segment `segment`) over `surface`.
+struct WrapResult {
+  ir::ElementId element;
+  uint32_t segment = 0;
+  ir::SurfaceId surface;
+  bool in_contact = false;
+  double wrap_angle = 0;       ///< rad
+  ir::Vec3 tangent_in{}, tangent_out{};  ///< mm, where the path meets / leaves the surface
+};
+
+struct SurfaceResult {
+  ir::Vec3 reaction{};  ///< N, total force the surface applies to the strands
+};
+
+/// Results of one case; `elements`, `nodes`, `surfaces` are indexed like the IR's arrays.
+struct CaseResult {
+  std::string name;  ///< the case's name, or "default"
+  SolveReport report;
+  std::vector<ElementResult> elements;
+  std::vector<NodeResult> nodes;
+  std::vector<SurfaceResult> surfaces;
+  std::vector<WrapResult> wraps;
+};
+
+/// Solves case `which` (nullopt: the model's default, no case settings) of `model`.
+/// Precondition: `model` passed ir::verify.
+CaseResult solve_case(const ir::Model& model, std::optional<ir::CaseId> which,
+                      const SolverOptions& options = {});
+
+std::string_view to_string(SolverKind k);
+std::string_view to_string(Status s);
+
+}  // namespace sinew::runtime

@@ -1,0 +1,132 @@
+#include "support/diagnostics.hpp"
+
+#include <algorithm>
+
+namespace sinew::support {
+
+std::string_view severity_name(Severity s) {
+  switch (s) {
+    case Severity::note: return "note";
+    case Severity::help: return "help";
+    case Severity::warning: return "warning";
+    case Severity::error: return "error";
+  }
+  return "error";
+}
+
+const std::vector<CodeInfo>& all_codes() {
+  static const std::vector<CodeInfo> codes = {
+#define SINEW_CODE(id, code, name, sev, summary) {Code::id, code, name, Severity::sev, summary},
+#include "support/codes.def"
+#undef SINEW_CODE
+  };
+  return codes;
+}
+
+const CodeInfo& code_info(Code c) { return all_codes().at(static_cast<size_t>(c)); }
+
+std::optional<Code> find_code(std::string_view code_or_name) {
+  for (const auto& info : all_codes())
+    if (info.code == code_or_name || info.name == code_or_name) return info.id;
+  return std::nullopt;
+}
+
+const Label* Diagnostic::primary() const {
+  for (const auto& l : labels)
+    if (l.primary) return &l;
+  return nullptr;
+}
+
+DiagnosticBuilder& DiagnosticBuilder::label(Span span, std::string text) {
+  d_.labels.push_back({span, std::move(text), false});
+  return *this;
+}
+DiagnosticBuilder& DiagnosticBuilder::note(std::string message, std::optional<Span> span) {
+  d_.children.push_back({Severity::note, std::move(message), span});
+  return *this;
+}
+DiagnosticBuilder& DiagnosticBuilder::help(std::string message, std::optional<Span> span) {
+  d_.children.push_back({Severity::help, std::move(message), span});
+  return *this;
+}
+void DiagnosticBuilder::commit() {
+  if (!engine_) return;
+  auto* e = engine_;
+  engine_ = nullptr;
+  e->add(std::move(d_));
+}
+
+DiagnosticBuilder DiagnosticEngine::emit(Code code, Span primary, std::string message, std::string label) {
+  Diagnostic d{code, code_info(code).default_severity, std::move(message), {}, {}, false};
+  if (primary.valid()) d.labels.push_back({primary, std::move(label), true});
+  return DiagnosticBuilder(this, std::move(d));
+}
+
+DiagnosticBuilder DiagnosticEngine::emit_global(Code code, std::string message) {
+  return emit(code, Span{}, std::move(message));
+}
+
+void DiagnosticEngine::add(Diagnostic d) {
+  for (const auto& [c, sev] : policy_.overrides) {
+    if (c != d.code) continue;
+    if (!sev) return;  // disabled
+    d.severity = *sev;
+  }
+  if (d.severity == Severity::warning && policy_.warnings_as_errors) d.severity = Severity::error;
+  if (d.severity == Severity::error && error_limit_reached()) return;
+  // Instantiation frames come last, innermost first.
+  for (auto it = context_.rbegin(); it != context_.rend(); ++it) d.children.push_back(*it);
+  if (!d.suppressed) {
+    if (d.severity == Severity::error) ++errors_;
+    if (d.severity == Severity::warning) ++warnings_;
+  }
+  diags_.push_back(std::move(d));
+}
+
+std::vector<Diagnostic> DiagnosticEngine::sorted() const {
+  std::vector<Diagnostic> out = diags_;
+  std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    const Label* pa = a.primary();
+    const Label* pb = b.primary();
+    if (!pa || !pb) return pa == nullptr && pb != nullptr;  // global diagnostics first
+    if (pa->span.file.value != pb->span.file.value) return pa->span.file.value < pb->span.file.value;
+    return pa->span.begin < pb->span.begin;
+  });
+  return out;
+}
+
+void DiagnosticEngine::clear() {
+  diags_.clear();
+  errors_ = warnings_ = 0;
+}
+
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::optional<std::string> closest_name(std::string_view name, const std::vector<std::string>& candidates) {
+  // Accept a candidate within a third of the name's length (at least 1 edit, at most 3).
+  size_t limit = std::clamp<size_t>(name.size() / 3, 1, 3);
+  std::optional<std::string> best;
+  size_t best_d = limit + 1;
+  for (const auto& c : candidates) {
+    size_t d = edit_distance(name, c);
+    if (d < best_d && d > 0) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace sinew::support

@@ -1,0 +1,70 @@
+#include <catch2/catch.hpp>
+
+#include "support/diagnostics.hpp"
+
+using namespace sinew::support;
+
+TEST_CASE("every code is unique, well formed and found by code and name") {
+  std::vector<std::string> seen;
+  for (const auto& c : all_codes()) {
+    CHECK(c.code.size() == 5);
+    CHECK(std::find(seen.begin(), seen.end(), c.code) == seen.end());
+    seen.emplace_back(c.code);
+    CHECK(find_code(c.code) == c.id);
+    CHECK(find_code(c.name) == c.id);
+    CHECK_FALSE(c.summary.empty());
+  }
+  CHECK_FALSE(find_code("E9999"));
+}
+
+TEST_CASE("diagnostics sort by file and offset and count by severity") {
+  SourceManager sm;
+  FileId f = sm.add("m.sinew", "0123456789");
+  DiagnosticEngine e(sm);
+  e.emit(Code::unknown_joint, {f, 5, 6}, "second");
+  e.emit(Code::duplicate_name, {f, 1, 2}, "first");
+  auto s = e.sorted();
+  REQUIRE(s.size() == 2);
+  CHECK(s[0].message == "first");
+  CHECK(e.error_count() == 2);
+}
+
+TEST_CASE("severity policy disables, promotes and -Werror turns warnings into errors") {
+  SourceManager sm;
+  FileId f = sm.add("m.sinew", "x");
+  DiagnosticEngine e(sm);
+  SeverityPolicy p;
+  p.overrides.push_back({Code::unknown_joint, std::nullopt});
+  p.overrides.push_back({Code::duplicate_name, Severity::warning});
+  p.warnings_as_errors = false;
+  e.set_policy(p);
+  e.emit(Code::unknown_joint, {f, 0, 1}, "dropped");
+  e.emit(Code::duplicate_name, {f, 0, 1}, "now a warning");
+  CHECK(e.diagnostics().size() == 1);
+  CHECK(e.warning_count() == 1);
+  CHECK(e.error_count() == 0);
+  p.warnings_as_errors = true;
+  e.set_policy(p);
+  e.emit(Code::duplicate_name, {f, 0, 1}, "error again");
+  CHECK(e.error_count() == 1);
+}
+
+TEST_CASE("context frames become trailing notes") {
+  SourceManager sm;
+  FileId f = sm.add("m.sinew", "abc");
+  DiagnosticEngine e(sm);
+  {
+    ContextScope scope(e, {Severity::note, "in loop `i = 3`", Span{f, 0, 1}});
+    e.emit(Code::unknown_joint, {f, 1, 2}, "x").help("did you mean `J12`?");
+  }
+  e.emit(Code::unknown_joint, {f, 1, 2}, "y");
+  REQUIRE(e.diagnostics()[0].children.size() == 2);
+  CHECK(e.diagnostics()[0].children[1].message == "in loop `i = 3`");
+  CHECK(e.diagnostics()[1].children.empty());
+}
+
+TEST_CASE("closest_name suggests near misses only") {
+  CHECK(closest_name("J13", {"J12", "K99", "Joint"}) == std::optional<std::string>("J12"));
+  CHECK_FALSE(closest_name("zzz", {"J12", "A"}));
+  CHECK(edit_distance("kitten", "sitting") == 3);
+}

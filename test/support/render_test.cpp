@@ -1,0 +1,61 @@
+#include <catch2/catch.hpp>
+
+#include "support/render.hpp"
+
+using namespace sinew::support;
+
+namespace {
+struct Fixture {
+  SourceManager sm;
+  FileId f = sm.add("m.sinew", "J1 = JOINT 0 0 0 1\nJ9 = TENDON J12 J13 17.11 1e9 0.5\n");
+  DiagnosticEngine e{sm};
+  Fixture() {
+    e.emit(Code::unknown_joint, {f, 35, 38}, "unknown joint `J13`", "not defined")
+        .help("did you mean `J12`?");
+  }
+};
+}  // namespace
+
+TEST_CASE("text rendering shows location, source line, caret and help") {
+  Fixture fx;
+  std::string text = render_text(fx.e.diagnostics()[0], fx.sm);
+  CHECK(text ==
+        "error[E0201]: unknown joint `J13`\n"
+        " --> m.sinew:2:17\n"
+        "  |\n"
+        "2 | J9 = TENDON J12 J13 17.11 1e9 0.5\n"
+        "  |                 ^^^ not defined\n"
+        "  |\n"
+        "  = help: did you mean `J12`?\n");
+}
+
+TEST_CASE("a 100 kB line is windowed around the caret") {
+  SourceManager sm;
+  std::string line(100000, 'x');
+  FileId f = sm.add("long.sinew", line);
+  DiagnosticEngine e(sm);
+  e.emit(Code::syntax_error, {f, 50000, 50001}, "boom");
+  std::string text = render_text(e.diagnostics()[0], sm);
+  CHECK(text.size() < 1000);
+  CHECK(text.find("...") != std::string::npos);
+}
+
+TEST_CASE("JSON rendering follows the CLI.md schema") {
+  Fixture fx;
+  std::string json = render_json(fx.e.diagnostics(), fx.sm);
+  CHECK(json.find("\"sinew_diagnostics_version\": 1") != std::string::npos);
+  CHECK(json.find("\"code\": \"E0201\"") != std::string::npos);
+  CHECK(json.find("\"line_start\": 2") != std::string::npos);
+  CHECK(json.find("\"column_start\": 17") != std::string::npos);
+  CHECK(json.find("\"column_end\": 20") != std::string::npos);
+  CHECK(json.find("\"message\": \"did you mean `J12`?\"") != std::string::npos);
+}
+
+TEST_CASE("SARIF rendering has one run, rules from the registry and code-point columns") {
+  Fixture fx;
+  std::string sarif = render_sarif(fx.e.diagnostics(), fx.sm, "0.1.0");
+  CHECK(sarif.find("\"version\": \"2.1.0\"") != std::string::npos);
+  CHECK(sarif.find("\"columnKind\": \"unicodeCodePoints\"") != std::string::npos);
+  CHECK(sarif.find("\"ruleId\": \"E0201\"") != std::string::npos);
+  CHECK(sarif.find("\"startColumn\": 17") != std::string::npos);
+}
