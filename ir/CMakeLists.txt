@@ -2,3 +2,8 @@
 sinew_library(NAME ir
   SOURCES model.cpp
   DEPS sinew::support)
+
+# Lint passes: a separate target over the same IR (still only ir + support).
+sinew_library(NAME lint
+  SOURCES lint/lint.cpp
+  DEPS sinew::ir sinew::support)
