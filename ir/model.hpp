@@ -133,13 +133,15 @@ struct MuscleSetting {
 };
 
 enum class ProblemMode : uint8_t {
-  forces,   ///< paper mode (ii): skeleton held, report forces
-  posture,  ///< paper mode (i): skeleton free on its joints, report the new posture
+  posture,  ///< paper mode (i), and the default: solve as written, every non-grounded node
+            ///< moves as its kind allows (the skeleton too); report the new posture
+  forces,   ///< paper mode (ii): additionally hold every node a bone touches (reactions
+            ///< reported), report tensions and forces at insertions and joints
 };
 
 struct LoadCase {
   std::string name;
-  ProblemMode mode = ProblemMode::forces;
+  ProblemMode mode = ProblemMode::posture;
   std::vector<MuscleSetting> muscles;
   std::vector<PointLoad> loads;
   ProvId prov;
