@@ -153,6 +153,7 @@ struct Param {
   double value = 0;   ///< internal units
   std::string unit;   ///< the unit it is printed in ("mm", "N", "" ...)
   ProvId prov;
+  bool used = true;   ///< false: never referenced by the model (lint W1012); set by the frontend
 };
 
 /// A named variant and its choices, with the one chosen for this compile.
@@ -161,6 +162,25 @@ struct Variant {
   std::vector<std::string> choices;
   std::string chosen;
   ProvId prov;
+  bool used = true;  ///< false: no statement depends on its choice (lint W1012); set by the frontend
+};
+
+/// A submodel definition, kept only so that lint can report one that is never instantiated.
+struct Submodel {
+  std::string name;
+  ProvId prov;         ///< the definition
+  bool used = true;    ///< false: never instantiated (lint W1012); set by the frontend
+};
+
+/// A mirror applied by the frontend: the plane and the pairs it produced (original, image),
+/// so that lint can check the pair is still symmetric after later edits (W1013).
+struct Mirror {
+  std::string name;     ///< e.g. the instance name `ulnar`
+  Vec3 plane_point{};   ///< a point of the mirror plane, mm
+  Vec3 plane_normal{};  ///< unit normal of the plane
+  std::vector<std::array<NodeId, 2>> nodes;        ///< (original, mirrored image)
+  std::vector<std::array<ElementId, 2>> elements;  ///< (original, mirrored image)
+  ProvId prov;          ///< the mirror statement
 };
 
 struct Model {
@@ -173,6 +193,8 @@ struct Model {
   std::vector<Param> params;
   std::vector<Variant> variants;
   std::vector<Provenance> provenance;
+  std::vector<Submodel> submodels;  ///< definitions seen (for the unused-submodel lint)
+  std::vector<Mirror> mirrors;      ///< mirrors applied (for the mirror-symmetry lint)
 
   const Node& node(NodeId id) const { return nodes.at(id.index()); }
   const Element& element(ElementId id) const { return elements.at(id.index()); }
