@@ -71,6 +71,12 @@ class DiagnosticBuilder {
   DiagnosticBuilder& label(Span span, std::string text);
   DiagnosticBuilder& note(std::string message, std::optional<Span> span = std::nullopt);
   DiagnosticBuilder& help(std::string message, std::optional<Span> span = std::nullopt);
+  /// Marks the diagnostic suppressed (e.g. by a `% sinew: allow(CODE)` comment): it is kept
+  /// for SARIF and JSON but not printed as text nor counted.
+  DiagnosticBuilder& suppress(bool on = true) {
+    d_.suppressed = on;
+    return *this;
+  }
   void commit();
   void cancel() { engine_ = nullptr; }
 
