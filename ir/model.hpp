@@ -153,7 +153,7 @@ struct Param {
   double value = 0;   ///< internal units
   std::string unit;   ///< the unit it is printed in ("mm", "N", "" ...)
   ProvId prov;
-  bool used = true;   ///< false: never referenced by the model (lint W1012); set by the frontend
+  bool used = true;   ///< false: never referenced by the model (lint W1010); set by the frontend
 };
 
 /// A named variant and its choices, with the one chosen for this compile.
@@ -169,7 +169,7 @@ struct Variant {
 struct Submodel {
   std::string name;
   ProvId prov;         ///< the definition
-  bool used = true;    ///< false: never instantiated (lint W1012); set by the frontend
+  bool used = true;    ///< false: never instantiated (lint W1011); set by the frontend
 };
 
 /// A mirror applied by the frontend: the plane and the pairs it produced (original, image),
