@@ -1,6 +1,6 @@
 # ir: the network IR, its verifier, printer, JSON form and lint passes. Depends on support only.
 sinew_library(NAME ir
-  SOURCES model.cpp
+  SOURCES model.cpp verify.cpp print.cpp json.cpp
   DEPS sinew::support)
 
 # Lint passes: a separate target over the same IR (still only ir + support).
