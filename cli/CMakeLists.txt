@@ -1,1 +1,16 @@
 # cli: the sinew driver.
+# sinew_cli holds the parts that need no frontend or runtime code (result rendering, -W parsing,
+# atomic output, solver diagnostics), so they are unit-tested on hand-built IR and results.
+sinew_library(NAME cli
+  SOURCES session.cpp warning_flags.cpp results.cpp output.cpp solve_report.cpp
+  DEPS sinew::ir sinew::support)
+target_compile_definitions(sinew_cli PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
+
+# The executable needs every layer; it is built once the frontend and runtime targets exist.
+if(TARGET sinew_frontend AND TARGET sinew_runtime)
+  add_executable(sinew main.cpp options.cpp pipeline.cpp run.cpp check.cpp ir_command.cpp explain.cpp)
+  target_link_libraries(sinew PRIVATE sinew::cli sinew::frontend sinew::runtime sinew::lint
+                                      sinew::ir sinew::support CLI11::CLI11)
+  target_compile_definitions(sinew PRIVATE SINEW_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+  sinew_warnings(sinew)
+endif()

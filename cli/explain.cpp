@@ -1,0 +1,91 @@
+// `sinew explain CODE` and `sinew help [COMMAND]`.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+
+#ifndef SINEW_DOCS_DIR
+#define SINEW_DOCS_DIR "docs"
+#endif
+
+namespace sinew::cli {
+namespace {
+
+// The long page docs/diagnostics/<CODE>.md, or empty when the code has none yet.
+std::string explain_page(std::string_view code) {
+  std::ifstream in(fmt::format("{}/diagnostics/{}.md", SINEW_DOCS_DIR, code));
+  if (!in) return {};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int unknown_code(const ExplainArgs& args) {
+  Session session;
+  support::Span span = session.add_command_line("explain " + args.code);
+  span.begin = 8;
+  std::vector<std::string> names;
+  for (const auto& info : support::all_codes()) {
+    names.emplace_back(info.code);
+    names.emplace_back(info.name);
+  }
+  auto d =
+      session.diags().emit(support::Code::bad_option_value, span,
+                           fmt::format("unknown diagnostic code `{}`", args.code), "no such code");
+  if (auto guess = support::closest_name(args.code, names))
+    d.help(fmt::format("did you mean `{}`?", *guess));
+  d.commit();
+  CommonOptions options;
+  options.color = args.color;
+  session.render(options);
+  return kUsage;
+}
+
+}  // namespace
+
+CLI::App* add_explain(CLI::App& app, ExplainArgs& args) {
+  CLI::App* sub = app.add_subcommand("explain", "describe a diagnostic code (e.g. E0201) or name");
+  sub->add_option("CODE", args.code, "a code like E0001 or a name like file-not-found")->required();
+  sub->add_option("--color", args.color, "auto, always or never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
+  return sub;
+}
+
+int run_explain(const ExplainArgs& args) {
+  auto code = support::find_code(args.code);
+  if (!code) return unknown_code(args);
+  const support::CodeInfo& info = support::code_info(*code);
+  std::string out = fmt::format("{} ({}): {}\n{}\n", info.code, info.name,
+                                support::severity_name(info.default_severity), info.summary);
+  std::string page = explain_page(info.code);
+  if (!page.empty()) out += "\n" + page;
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  return kOk;
+}
+
+CLI::App* add_help(CLI::App& app, HelpArgs& args) {
+  CLI::App* sub = app.add_subcommand("help", "show the commands, or one command's options");
+  sub->add_option("COMMAND", args.command, "run, check, ir, explain");
+  return sub;
+}
+
+int run_help(const CLI::App& app, const HelpArgs& args) {
+  if (args.command.empty()) {
+    std::fputs(app.help().c_str(), stdout);
+    return kOk;
+  }
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == args.command) {
+      std::fputs(sub->help().c_str(), stdout);
+      return kOk;
+    }
+  }
+  std::fprintf(stderr, "error: no command `%s`; the commands are run, check, ir, explain, help\n",
+               args.command.c_str());
+  return kUsage;
+}
+
+}  // namespace sinew::cli

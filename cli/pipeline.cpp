@@ -1,0 +1,71 @@
+#include "cli/pipeline.hpp"
+
+#include <fmt/format.h>
+
+#include "ir/verify.hpp"
+
+namespace sinew::cli {
+namespace {
+
+std::optional<frontend::Override> parse_override(const std::string& option, const std::string& text,
+                                                 Session& session) {
+  std::string shown = fmt::format("{} {}", option, text);
+  support::Span span = session.add_command_line(shown);
+  span.begin = static_cast<uint32_t>(option.size() + 1);
+  size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    session.diags()
+        .emit(support::Code::bad_option_value, span,
+              fmt::format("`{}` expects NAME=VALUE, got `{}`", option, text),
+              eq == 0 ? "no name before `=`" : "no `=`")
+        .help(fmt::format("write e.g. `{} {}`", option,
+                          option == "--set" ? "length=40mm" : "topology=rhombus"));
+    return std::nullopt;
+  }
+  return frontend::Override{text.substr(0, eq), text.substr(eq + 1), span};
+}
+
+}  // namespace
+
+std::optional<frontend::CompileOptions> compile_options(const CommonOptions& options,
+                                                        Session& session) {
+  frontend::CompileOptions out;
+  bool ok = true;
+  for (const auto& s : options.sets) {
+    if (auto o = parse_override("--set", s, session))
+      out.sets.push_back(*o);
+    else
+      ok = false;
+  }
+  for (const auto& v : options.variants) {
+    if (auto o = parse_override("--variant", v, session))
+      out.variants.push_back(*o);
+    else
+      ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+std::optional<ir::Model> compile_and_verify(const std::string& path,
+                                            const frontend::CompileOptions& options,
+                                            Session& session) {
+  // Errors of earlier files (check FILE...) must not stop this one.
+  size_t errors_before = session.diags().error_count();
+  std::optional<ir::Model> model =
+      frontend::compile_file(path, session.sources(), session.diags(), options);
+  if (!model || session.diags().error_count() > errors_before) return std::nullopt;
+  if (!ir::verify(*model, session.diags())) return std::nullopt;
+  return model;
+}
+
+runtime::SolverOptions solver_options(const CommonOptions& options, const std::string& solver) {
+  runtime::SolverOptions out;
+  out.solver = solver == "relax" ? runtime::SolverKind::relax : runtime::SolverKind::newton;
+  out.threshold = options.threshold;
+  out.under_relaxation = options.under_relaxation;
+  out.max_iterations = options.max_iterations;
+  return out;
+}
+
+}  // namespace sinew::cli

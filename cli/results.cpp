@@ -1,0 +1,244 @@
+#include "cli/results.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "support/json_writer.hpp"
+
+namespace sinew::cli {
+namespace {
+
+// Fixed 3 decimals for tables; "-" for a missing or non-finite number, never "-0.000".
+std::string fixed(double v) {
+  if (!std::isfinite(v)) return "-";
+  if (std::abs(v) < 0.0005) v = 0;
+  return fmt::format("{:.3f}", v);
+}
+
+// A column-aligned block: left-aligned text columns, right-aligned numeric ones.
+class Table {
+ public:
+  Table(std::vector<std::string> header, std::vector<bool> numeric) : numeric_(std::move(numeric)) {
+    rows_.push_back(std::move(header));
+  }
+  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+
+  std::string str() const {
+    std::vector<size_t> width(numeric_.size(), 0);
+    for (const auto& r : rows_)
+      for (size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size());
+    std::string out;
+    for (const auto& r : rows_) {
+      std::string line;
+      for (size_t c = 0; c < r.size(); ++c) {
+        if (c) line += "  ";
+        line += numeric_[c] ? fmt::format("{:>{}}", r[c], width[c])
+                            : fmt::format("{:<{}}", r[c], width[c]);
+      }
+      while (!line.empty() && line.back() == ' ') line.pop_back();
+      out += line + '\n';
+    }
+    return out;
+  }
+
+ private:
+  std::vector<bool> numeric_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+// CSV: numbers in shortest round-trip form (empty if non-finite), text quoted when needed.
+std::string csv_num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
+std::string csv_text(std::string_view s) {
+  if (s.find_first_of(",\"\n") == std::string_view::npos) return std::string(s);
+  std::string out = "\"";
+  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+std::string node_name(const ir::Model& m, ir::NodeId id) {
+  return id.valid() && id.index() < m.nodes.size() ? m.node(id).name : std::string("?");
+}
+
+std::string case_heading(const ir::Model& m, const runtime::CaseResult& c) {
+  const auto& r = c.report;
+  if (r.converged())
+    return fmt::format("case `{}` ({}): converged in {} iterations, residual {:.3g} N\n", c.name,
+                       solver_name(r.solver), r.iterations, r.residual);
+  return fmt::format(
+      "case `{}` ({}): NOT solved ({}) after {} iterations, residual {:.3g} N at node `{}`; no "
+      "results\n",
+      c.name, solver_name(r.solver), status_name(r.status), r.iterations, r.residual,
+      node_name(m, r.worst_node));
+}
+
+std::string element_table(const ir::Model& m, const runtime::CaseResult& c) {
+  Table t({"element", "kind", "tension (N)", "length (mm)", "rest length (mm)", "slack"},
+          {false, false, true, true, true, false});
+  for (ir::ElementId id : reported_elements(m)) {
+    const auto& e = m.element(id);
+    const auto& r = c.elements.at(id.index());
+    t.add({e.name, std::string(ir::to_string(e.kind)), fixed(r.tension), fixed(r.length),
+           fixed(r.rest_length), r.slack ? "slack" : ""});
+  }
+  return t.str();
+}
+
+std::string node_table(const ir::Model& m, const runtime::CaseResult& c) {
+  Table t({"node", "kind", "x (mm)", "y (mm)", "z (mm)", "Rx (N)", "Ry (N)", "Rz (N)"},
+          {false, false, true, true, true, true, true, true});
+  for (size_t i = 0; i < m.nodes.size() && i < c.nodes.size(); ++i) {
+    const auto& n = c.nodes[i];
+    std::vector<std::string> row = {m.nodes[i].name, std::string(ir::to_string(m.nodes[i].kind)),
+                                    fixed(n.position[0]), fixed(n.position[1]),
+                                    fixed(n.position[2])};
+    for (int k = 0; k < 3; ++k)
+      row.push_back(n.reaction ? fixed((*n.reaction)[static_cast<size_t>(k)]) : "");
+    t.add(std::move(row));
+  }
+  return t.str();
+}
+
+void json_vec(support::JsonWriter& w, std::string_view key, const ir::Vec3& v) {
+  w.key(key).begin_array().value(v[0]).value(v[1]).value(v[2]).end_array();
+}
+
+void json_elements(support::JsonWriter& w, const ir::Model& m, const runtime::CaseResult& c) {
+  w.key("elements").begin_array();
+  for (ir::ElementId id : reported_elements(m)) {
+    const auto& r = c.elements.at(id.index());
+    w.begin_object()
+        .field("name", m.element(id).name)
+        .field("kind", ir::to_string(m.element(id).kind))
+        .field("tension_N", r.tension)
+        .field("length_mm", r.length)
+        .field("rest_length_mm", r.rest_length)
+        .field("slack", r.slack)
+        .end_object();
+  }
+  w.end_array();
+}
+
+void json_nodes(support::JsonWriter& w, const ir::Model& m, const runtime::CaseResult& c) {
+  w.key("nodes").begin_array();
+  for (size_t i = 0; i < m.nodes.size() && i < c.nodes.size(); ++i) {
+    const auto& n = c.nodes[i];
+    w.begin_object().field("name", m.nodes[i].name).field("kind", ir::to_string(m.nodes[i].kind));
+    json_vec(w, "position_mm", n.position);
+    if (n.reaction)
+      json_vec(w, "reaction_N", *n.reaction);
+    else
+      w.key("reaction_N").null();
+    w.end_object();
+  }
+  w.end_array();
+}
+
+void json_contact(support::JsonWriter& w, const ir::Model& m, const runtime::CaseResult& c) {
+  w.key("wraps").begin_array();
+  for (const auto& wr : c.wraps) {
+    w.begin_object()
+        .field("element", m.element(wr.element).name)
+        .field("segment", wr.segment)
+        .field("surface", m.surface(wr.surface).name)
+        .field("in_contact", wr.in_contact)
+        .field("wrap_angle_rad", wr.wrap_angle);
+    json_vec(w, "tangent_in_mm", wr.tangent_in);
+    json_vec(w, "tangent_out_mm", wr.tangent_out);
+    w.end_object();
+  }
+  w.end_array().key("surfaces").begin_array();
+  for (size_t i = 0; i < m.surfaces.size() && i < c.surfaces.size(); ++i) {
+    w.begin_object().field("name", m.surfaces[i].name);
+    json_vec(w, "reaction_N", c.surfaces[i].reaction);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+void json_case(support::JsonWriter& w, const ir::Model& m, const runtime::CaseResult& c) {
+  const auto& r = c.report;
+  w.begin_object()
+      .field("name", c.name)
+      .field("solver", solver_name(r.solver))
+      .field("converged", r.converged())
+      .field("status", status_name(r.status))
+      .field("iterations", r.iterations)
+      .field("residual_N", r.residual);
+  if (r.converged()) {
+    json_elements(w, m, c);
+    json_nodes(w, m, c);
+    json_contact(w, m, c);
+  } else {
+    w.field("worst_node", node_name(m, r.worst_node));
+    w.key("elements").begin_array().end_array().key("nodes").begin_array().end_array();
+  }
+  w.end_object();
+}
+
+}  // namespace
+
+std::string_view solver_name(runtime::SolverKind k) {
+  return k == runtime::SolverKind::relax ? "relax" : "newton";
+}
+
+std::string_view status_name(runtime::Status s) {
+  switch (s) {
+    case runtime::Status::converged:
+      return "converged";
+    case runtime::Status::max_iterations:
+      return "max_iterations";
+    case runtime::Status::diverged:
+      return "diverged";
+    case runtime::Status::mechanism:
+      return "mechanism";
+    case runtime::Status::non_finite:
+      return "non_finite";
+  }
+  return "unknown";
+}
+
+std::vector<ir::ElementId> reported_elements(const ir::Model& model) {
+  if (!model.reports.empty()) return model.reports;
+  std::vector<ir::ElementId> all;
+  for (size_t i = 0; i < model.elements.size(); ++i) all.emplace_back(static_cast<int32_t>(i));
+  return all;
+}
+
+std::string render_table(const ir::Model& model, const std::vector<runtime::CaseResult>& cases) {
+  std::string out;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    if (i) out += '\n';
+    out += case_heading(model, cases[i]);
+    if (!cases[i].report.converged()) continue;
+    out += '\n' + element_table(model, cases[i]) + '\n' + node_table(model, cases[i]);
+  }
+  return out;
+}
+
+std::string render_csv(const ir::Model& model, const std::vector<runtime::CaseResult>& cases) {
+  std::string out = "case,solver,element,kind,tension_N,length_mm,rest_length_mm,slack\n";
+  for (const auto& c : cases) {
+    if (!c.report.converged()) continue;
+    for (ir::ElementId id : reported_elements(model)) {
+      const auto& e = model.element(id);
+      const auto& r = c.elements.at(id.index());
+      out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_text(c.name),
+                         solver_name(c.report.solver), csv_text(e.name), ir::to_string(e.kind),
+                         csv_num(r.tension), csv_num(r.length), csv_num(r.rest_length), r.slack);
+    }
+  }
+  return out;
+}
+
+std::string render_json(const ir::Model& model, const std::vector<runtime::CaseResult>& cases) {
+  support::JsonWriter w;
+  w.begin_object().field("sinew_result_version", kResultJsonVersion).field("model", model.source);
+  w.key("cases").begin_array();
+  for (const auto& c : cases) json_case(w, model, c);
+  w.end_array().end_object();
+  return w.take() + '\n';
+}
+
+}  // namespace sinew::cli

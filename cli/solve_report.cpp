@@ -1,0 +1,67 @@
+#include "cli/solve_report.hpp"
+
+#include <fmt/format.h>
+
+#include "cli/results.hpp"
+
+namespace sinew::cli {
+namespace {
+
+support::Span node_span(const ir::Model& m, ir::NodeId id) {
+  if (!id.valid() || id.index() >= m.nodes.size()) return {};
+  ir::ProvId p = m.node(id).prov;
+  if (!p.valid() || p.index() >= m.provenance.size()) return {};
+  return m.prov(p).span;
+}
+
+std::string node_label(const ir::Model& m, ir::NodeId id) {
+  if (!id.valid() || id.index() >= m.nodes.size()) return "an unknown node";
+  return fmt::format("node `{}`", m.node(id).name);
+}
+
+// The instantiation frames of the node (loop index, instance path) as trailing notes.
+void add_frames(support::DiagnosticBuilder& d, const ir::Model& m, ir::NodeId id) {
+  if (!id.valid() || id.index() >= m.nodes.size()) return;
+  ir::ProvId p = m.node(id).prov;
+  if (!p.valid() || p.index() >= m.provenance.size()) return;
+  for (const auto& f : m.prov(p).frames) d.note(f.what, f.span);
+}
+
+}  // namespace
+
+void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
+                     const runtime::SolverOptions& options, support::DiagnosticEngine& diags) {
+  const runtime::SolveReport& r = result.report;
+  if (r.converged()) return;
+  support::Span span = node_span(model, r.worst_node);
+  std::string who = node_label(model, r.worst_node);
+  std::string solver(solver_name(r.solver));
+  if (r.status == runtime::Status::mechanism) {
+    const auto& v = r.free_direction;
+    auto d = diags.emit(support::Code::mechanism, span,
+                        fmt::format("{} is a mechanism in case `{}`", who, result.name),
+                        "can move freely here");
+    d.note(fmt::format("it can move along ({:.3g}, {:.3g}, {:.3g}) with no force resisting", v[0],
+                       v[1], v[2]));
+    if (!r.detail.empty()) d.note(r.detail);
+    d.help("ground the node, or connect it to elements that hold it in that direction");
+    add_frames(d, model, r.worst_node);
+    return;
+  }
+  bool nan = r.status == runtime::Status::non_finite;
+  auto d = diags.emit(nan ? support::Code::non_finite : support::Code::not_converged, span,
+                      nan ? fmt::format("case `{}` produced a non-finite value", result.name)
+                          : fmt::format("case `{}` did not reach equilibrium", result.name),
+                      fmt::format("largest residual at {}", who));
+  d.note(fmt::format("{} stopped ({}) after {} iterations", solver, status_name(r.status),
+                     r.iterations));
+  d.note(
+      fmt::format("largest residual {:.6g} N at {} (threshold {} N)", r.residual, who,
+                  r.solver == runtime::SolverKind::relax ? options.threshold : options.tolerance));
+  if (!r.detail.empty()) d.note(r.detail);
+  if (r.solver == runtime::SolverKind::relax && !nan)
+    d.help("try `--max-iterations`, a smaller `--under-relaxation` or `--solver newton`");
+  add_frames(d, model, r.worst_node);
+}
+
+}  // namespace sinew::cli
