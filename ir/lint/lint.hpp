@@ -1,5 +1,6 @@
-// Lint passes over a verified IR: user-facing warnings with stable W-codes (support/codes/lint.def).
-// Per-rule severity is applied by the DiagnosticEngine's SeverityPolicy (-W, -Wno-, -Werror=).
+// Lint passes over a verified IR: user-facing warnings with stable W-codes
+// (support/codes/lint.def). Per-rule severity is applied by the DiagnosticEngine's SeverityPolicy
+// (-W, -Wno-, -Werror=).
 #pragma once
 #include "ir/model.hpp"
 #include "support/diagnostics.hpp"

@@ -1,0 +1,147 @@
+#include "ir/lint/dofs.hpp"
+
+#include <cmath>
+#include <optional>
+
+namespace sinew::lint {
+namespace {
+
+using ir::Vec3;
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+std::optional<Vec3> unit(const Vec3& v) {
+  double n = std::sqrt(dot3(v, v));
+  if (n <= 1e-12) return std::nullopt;
+  return Vec3{v[0] / n, v[1] / n, v[2] / n};
+}
+
+// Orthonormalises 3-vectors, dropping any that are (nearly) in the span of earlier ones.
+std::vector<Vec3> orthonormal(const std::vector<Vec3>& vs) {
+  std::vector<Vector> basis;
+  std::vector<Vector> in;
+  for (const Vec3& v : vs) in.push_back({v[0], v[1], v[2]});
+  extend_basis(basis, in, 1e-9);
+  std::vector<Vec3> out;
+  for (const auto& b : basis) out.push_back({b[0], b[1], b[2]});
+  return out;
+}
+
+// Unit normal of the plane holding every node, if there is one.
+std::optional<Vec3> common_plane(const ir::Model& m) {
+  if (m.nodes.size() < 3) return std::nullopt;
+  const Vec3& p0 = m.nodes[0].position;
+  std::optional<Vec3> normal;
+  double scale = 1e-300;
+  for (const auto& n : m.nodes) scale = std::max(scale, distance(n.position, p0));
+  for (size_t i = 1; i < m.nodes.size() && !normal; ++i)
+    for (size_t j = i + 1; j < m.nodes.size() && !normal; ++j) {
+      Vec3 c = cross(sub(m.nodes[i].position, p0), sub(m.nodes[j].position, p0));
+      if (std::sqrt(dot3(c, c)) > 1e-6 * scale * scale) normal = unit(c);
+      if (j > i + 64) break;  // enough tries for a non-degenerate triple
+    }
+  if (!normal) return std::nullopt;
+  for (const auto& n : m.nodes)
+    if (std::abs(dot3(sub(n.position, p0), *normal)) > 1e-9 * scale) return std::nullopt;
+  return normal;
+}
+
+// Directions from the node to the other end of each segment that meets it.
+std::vector<Vec3> link_directions(const Context& cx, size_t i) {
+  const ir::Model& m = cx.model();
+  std::vector<Vec3> out;
+  for (ir::ElementId e : cx.elements_at(ir::NodeId(static_cast<int32_t>(i)))) {
+    const auto& path = m.element(e).path;
+    for (size_t k = 0; k < path.size(); ++k) {
+      if (path[k].index() != i) continue;
+      for (size_t nb : {k - 1, k + 1})
+        if (nb < path.size())
+          if (auto u = unit(sub(m.node(path[nb]).position, m.nodes[i].position))) out.push_back(*u);
+    }
+  }
+  return out;
+}
+
+std::vector<Vec3> own_directions(const Context& cx, size_t i) {
+  const ir::Node& n = cx.model().nodes[i];
+  std::vector<Vec3> free = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  if (cx.held(ir::NodeId(static_cast<int32_t>(i))) || n.kind == ir::NodeKind::insertion) return {};
+  auto axis = unit(n.axis);
+  auto links = link_directions(cx, i);
+  if (n.kind == ir::NodeKind::slider) {
+    if (!axis && !links.empty()) axis = links[0];
+    return axis ? std::vector<Vec3>{*axis} : free;
+  }
+  if (n.kind == ir::NodeKind::hinge) {
+    for (size_t a = 0; !axis && a < links.size(); ++a)
+      for (size_t b = a + 1; !axis && b < links.size(); ++b) axis = unit(cross(links[a], links[b]));
+    if (!axis) return free;
+    std::vector<Vec3> dirs = orthonormal({*axis, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+    return {dirs[1], dirs[2]};
+  }
+  return free;
+}
+
+}  // namespace
+
+Dofs build_dofs(const Context& cx) {
+  const ir::Model& m = cx.model();
+  Dofs d;
+  auto plane = common_plane(m);
+  d.planar = plane.has_value();
+  d.basis.resize(m.nodes.size());
+  d.first_col.resize(m.nodes.size());
+  for (size_t i = 0; i < m.nodes.size(); ++i) {
+    std::vector<Vec3> dirs = own_directions(cx, i);
+    if (plane) {  // keep only in-plane motion: out of plane, only tension holds a planar net
+      for (Vec3& v : dirs)
+        v = sub(v, {dot3(v, *plane) * (*plane)[0], dot3(v, *plane) * (*plane)[1],
+                    dot3(v, *plane) * (*plane)[2]});
+      dirs = orthonormal(dirs);
+    }
+    d.basis[i] = dirs;
+    d.first_col[i] = d.cols;
+    d.cols += dirs.size();
+  }
+  // Adds `weight * g . (motion of node i)` to `row`, following insertions to their bone.
+  auto add = [&](auto&& self, std::map<size_t, double>& row, size_t i, const Vec3& g, double weight,
+                 int depth) -> void {
+    const ir::Node& n = m.nodes[i];
+    if (n.kind == ir::NodeKind::insertion && n.bone && n.bone->index() < m.elements.size() &&
+        depth < 8) {
+      const auto& bone = m.element(*n.bone).path;
+      if (bone.size() < 2) return;
+      self(self, row, bone.front().index(), g, weight * (1 - n.t), depth + 1);
+      self(self, row, bone.back().index(), g, weight * n.t, depth + 1);
+      return;
+    }
+    for (size_t k = 0; k < d.basis[i].size(); ++k)
+      row[d.first_col[i] + k] += weight * dot3(g, d.basis[i][k]);
+  };
+  for (size_t e = 0; e < m.elements.size(); ++e) {
+    const ir::Element& el = m.elements[e];
+    if (el.law.kind == ir::LawKind::force_source) continue;
+    std::map<size_t, double> row;
+    for (size_t k = 0; k < el.path.size(); ++k) {
+      Vec3 g{0, 0, 0};
+      const Vec3& x = m.node(el.path[k]).position;
+      for (size_t nb : {k - 1, k + 1}) {
+        if (nb >= el.path.size()) continue;
+        if (auto u = unit(sub(x, m.node(el.path[nb]).position)))
+          for (int c = 0; c < 3; ++c) g[static_cast<size_t>(c)] += (*u)[static_cast<size_t>(c)];
+      }
+      add(add, row, el.path[k].index(), g, 1.0, 0);
+    }
+    for (auto it = row.begin(); it != row.end();)
+      it = std::abs(it->second) < 1e-12 ? row.erase(it) : std::next(it);
+    if (row.empty()) continue;
+    d.rows.push_back(std::move(row));
+    d.row_element.push_back(e);
+  }
+  return d;
+}
+
+}  // namespace sinew::lint
