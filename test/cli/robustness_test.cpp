@@ -1,0 +1,169 @@
+// The sinew binary on hostile input: each case ends in a diagnostic with a code and the exit
+// code of CLI.md, or a correct result; never a crash (a signal) or a hang. Inputs are generated
+// at test time into a temporary directory.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int exit = -1;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  static fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("sinew_robustness_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+// Runs `sinew ARGS` through the shell; a death by signal shows up as an exit code >= 128.
+Outcome sinew(const std::string& args) {
+  fs::path out = scratch() / "stdout", err = scratch() / "stderr";
+  std::string cmd = std::string("'") + SINEW_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
+                    err.string() + "'";
+  int status = std::system(cmd.c_str());
+  Outcome o;
+  o.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  o.out = slurp(out);
+  o.err = slurp(err);
+  return o;
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("a missing file is E0001, exit 2", "[cli][robust]") {
+  Outcome o = sinew("check --color=never '" + (scratch() / "nope.sinew").string() + "'");
+  CHECK(o.exit == 2);
+  CHECK(has(o.err, "error[E0001]"));
+  o = sinew("run --color=never '" + (scratch() / "nope.sinew").string() + "'");
+  CHECK(o.exit == 2);
+  CHECK(o.out.empty());
+}
+
+TEST_CASE("a directory is E0002, exit 2", "[cli][robust]") {
+  Outcome o = sinew("check --color=never '" + scratch().string() + "'");
+  CHECK(o.exit == 2);
+  CHECK(has(o.err, "error[E0002]"));
+}
+
+TEST_CASE("an empty file compiles to an empty model", "[cli][robust]") {
+  write(scratch() / "empty.sinew", "");
+  Outcome o = sinew("check --color=never '" + (scratch() / "empty.sinew").string() + "'");
+  CHECK(o.exit == 0);
+  CHECK_FALSE(has(o.err, "error"));
+}
+
+TEST_CASE("binary bytes are a coded error, exit 1", "[cli][robust]") {
+  std::string bytes;
+  for (int i = 0; i < 4096; ++i) bytes += static_cast<char>((i * 7919 + 13) % 256);
+  write(scratch() / "binary.sinew", bytes);
+  Outcome o = sinew("check --color=never '" + (scratch() / "binary.sinew").string() + "'");
+  CHECK(o.exit == 1);
+  CHECK(has(o.err, "error[E01"));
+}
+
+TEST_CASE("a 100 MB line gives a short diagnostic", "[cli][robust]") {
+  {
+    std::ofstream out(scratch() / "long.sinew", std::ios::binary);
+    out << "J1 = JOINT 0 0 0 1 ";
+    std::string chunk(1 << 20, 'x');
+    for (int i = 0; i < 100; ++i) out << chunk;
+    out << "\n";
+  }
+  Outcome o = sinew("check --color=never '" + (scratch() / "long.sinew").string() + "'");
+  CHECK(o.exit == 1);
+  CHECK(has(o.err, "error["));
+  CHECK(o.err.size() < 20000);  // the line is windowed around the caret, not printed whole
+  fs::remove(scratch() / "long.sinew");
+}
+
+TEST_CASE("10^6 statements compile", "[cli][robust]") {
+  {
+    std::ofstream out(scratch() / "big.sinew");
+    const int joints = 500000;
+    for (int i = 0; i < joints; ++i) out << "J" << i << " = JOINT " << i << " 0 0 1 /GROUNDED\n";
+    for (int i = 0; i + 1 < joints; ++i) out << "T" << i << " = TENDON J" << i << " J" << i + 1 << " 1 1e9 0.5\n";
+    out << "T" << joints << " = TENDON J0 J2 2 1e9 0.5\n";
+  }
+  Outcome o = sinew("check -Wno-error --color=never '" + (scratch() / "big.sinew").string() + "' 2>/dev/null");
+  CHECK((o.exit == 0 || o.exit == 1));
+  o = sinew("ir --color=never '" + (scratch() / "big.sinew").string() + "'");
+  CHECK(o.exit == 0);
+  CHECK(has(o.out, "node #499999 `J499999` grounded"));
+  fs::remove(scratch() / "big.sinew");
+}
+
+TEST_CASE("1e999 and nan are coded errors, never NaN in output", "[cli][robust]") {
+  write(scratch() / "huge.sinew", "J1 = JOINT 1e999 0 0 1\n");
+  Outcome o = sinew("check --color=never '" + (scratch() / "huge.sinew").string() + "'");
+  CHECK(o.exit == 1);
+  CHECK(has(o.err, "error["));
+  write(scratch() / "nan.sinew", "J1 = JOINT nan 0 0 1\n");
+  o = sinew("run --format json --color=never '" + (scratch() / "nan.sinew").string() + "'");
+  CHECK(o.exit == 1);
+  CHECK(has(o.err, "error["));
+  CHECK_FALSE(has(o.out, "nan"));
+}
+
+TEST_CASE("usage errors exit 2; --version, help and explain exit 0", "[cli][robust]") {
+  CHECK(sinew("").exit == 2);
+  CHECK(sinew("frobnicate").exit == 2);
+  CHECK(sinew("run").exit == 2);
+  CHECK(sinew("run x.sinew --format yaml").exit == 2);
+  Outcome v = sinew("--version");
+  CHECK(v.exit == 0);
+  CHECK(has(v.out, "sinew "));
+  CHECK(sinew("help").exit == 0);
+  CHECK(has(sinew("help run").out, "--solver"));
+  Outcome e = sinew("explain E0001");
+  CHECK(e.exit == 0);
+  CHECK(has(e.out, "E0001 (file-not-found): error"));
+  Outcome bad = sinew("explain --color=never E0O01");
+  CHECK(bad.exit == 2);
+  CHECK(has(bad.err, "did you mean `E0001`?"));
+  Outcome w = sinew("check --color=never -Wno-unused-thing x.sinew");
+  CHECK(w.exit == 2);
+  CHECK(has(w.err, "error[E0007]"));
+}
+
+TEST_CASE("bad --set, --case and -o are usage errors", "[cli][robust]") {
+  write(scratch() / "v.sinew",
+        "A = JOINT -10 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1 /GROUNDED\nC = JOINT 0 -5 0 1\n"
+        "AC = TENDON A C 11 1e9 0.5\nBC = TENDON B C 11 1e9 0.5\n");
+  std::string file = "'" + (scratch() / "v.sinew").string() + "'";
+  Outcome o = sinew("run --color=never " + file + " --set nonsense");
+  CHECK(o.exit == 2);
+  CHECK(has(o.err, "error[E0005]"));
+  o = sinew("run --color=never " + file + " --case nosuch");
+  CHECK(o.exit == 2);
+  CHECK(has(o.err, "has no case `nosuch`"));
+  o = sinew("run --color=never " + file + " -o '" + (scratch() / "no" / "dir.txt").string() + "'");
+  CHECK(o.exit == 2);
+  CHECK(has(o.err, "error[E0006]"));
+}
