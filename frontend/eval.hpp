@@ -1,0 +1,83 @@
+// Constant evaluation of syntax expressions with units, in lexical scopes.
+#pragma once
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "frontend/value.hpp"
+#include "grammar/syntax.hpp"
+#include "support/diagnostics.hpp"
+
+namespace sinew::frontend {
+
+struct Binding {
+  Value value;
+  support::Span defined_at;
+  bool is_param = false;
+  size_t param_index = 0;  ///< into ir::Model::params when is_param
+  bool used = false;
+};
+
+/// Nested scopes of values (let, param, loop variables, submodel parameters).
+class Scopes {
+ public:
+  Scopes() { push(); }
+  void push() { frames_.emplace_back(); }
+  void pop() { frames_.pop_back(); }
+  /// Innermost binding of `name`, or nullptr.
+  Binding* find(const std::string& name);
+  /// Binds in the innermost scope; returns the binding that `name` already had (anywhere).
+  Binding* bind(const std::string& name, Binding b);
+  std::vector<std::string> visible_names() const;
+  /// Parameters and variables of the outer scopes are hidden inside a submodel body.
+  void set_barrier() { barriers_.push_back(frames_.size() - 1); }
+  void clear_barrier() { barriers_.pop_back(); }
+
+ private:
+  std::vector<std::unordered_map<std::string, Binding>> frames_;
+  std::vector<size_t> barriers_;
+  size_t lowest_visible() const;
+};
+
+class Evaluator {
+ public:
+  Evaluator(support::DiagnosticEngine& diags, Scopes& scopes) : diags_(diags), scopes_(scopes) {}
+
+  /// Names defined somewhere in the file (for "used before its definition").
+  void set_later_names(const std::unordered_map<std::string, support::Span>* later) {
+    later_ = later;
+  }
+  /// Evaluates `e`; reports and returns nullopt on any error.
+  std::optional<Value> eval(const syntax::Expr& e);
+  /// A scalar of dimension `want`; a dimensionless value is read in `bare_unit` (the legacy
+  /// unit of the slot, e.g. "mm" or "Pa"). Reports a mismatch at `e`.
+  std::optional<double> scalar(const syntax::Expr& e, Dim want, std::string_view bare_unit,
+                               std::string_view what);
+  std::optional<ir::Vec3> vector(const syntax::Expr& e, Dim want, std::string_view bare_unit,
+                                 std::string_view what);
+  std::optional<long long> integer(const syntax::Expr& e, std::string_view what);
+  std::optional<bool> boolean(const syntax::Expr& e, std::string_view what);
+  std::optional<Value> eval_law_public(const syntax::Expr& e, bool* known) { return eval_law(e, known); }
+  /// Parses a number literal (reports E0204 for 1e999 and the like).
+  std::optional<double> literal(const syntax::Expr& e);
+
+ private:
+  std::optional<Value> eval_name(const syntax::Expr& e);
+  std::optional<Value> eval_unary(const syntax::Expr& e);
+  std::optional<Value> eval_binary(const syntax::Expr& e);
+  std::optional<Value> eval_call(const syntax::Expr& e);
+  /// `toe_linear(0.02, 0.874)`, `hill(...)`, ...: nullopt with `*known` false for other names.
+  std::optional<Value> eval_law(const syntax::Expr& e, bool* known);
+  std::optional<Value> eval_tuple(const syntax::Expr& e);
+  std::optional<Value> apply_unit(const syntax::Expr& e, Value v);
+  std::optional<Value> finite(const syntax::Expr& e, Value v);
+  void mismatch(const syntax::Expr& e, const std::string& message, const Value& a, const Value& b);
+
+  support::DiagnosticEngine& diags_;
+  Scopes& scopes_;
+  const std::unordered_map<std::string, support::Span>* later_ = nullptr;
+};
+
+}  // namespace sinew::frontend

@@ -1,0 +1,114 @@
+// PRIVATE to frontend/: the elaborator that walks syntax statements (unrolling loops, taking
+// `if` branches, instantiating submodels) and lowers them to ir::Model. References to nodes,
+// elements and surfaces are resolved at the end, so a netlist may name a joint before the line
+// that defines it; values (let, param) must be defined before use.
+#pragma once
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "frontend/compile.hpp"
+#include "frontend/eval.hpp"
+#include "grammar/syntax.hpp"
+#include "ir/model.hpp"
+
+namespace sinew::frontend {
+
+/// A name as written (`J[3]`, `radial.A`), with the span of its reference.
+struct NameRef {
+  std::string key;
+  support::Span span;
+};
+
+/// A definition in one namespace (joints/nodes, links/elements, surfaces).
+struct Defined {
+  int32_t id = -1;
+  support::Span span;
+};
+
+/// A reference to resolve once every statement is lowered.
+struct Pending {
+  enum Slot { element_path, insertion_bone, wrap_surface, node_contact, surface_anchor,
+              case_muscle, case_load, report } slot;
+  NameRef ref;
+  int32_t owner = -1;  ///< element / node / surface / case index
+  int32_t index = -1;  ///< position inside the owner's list
+  std::shared_ptr<const std::vector<support::Child>> context;
+};
+
+class Lowerer {
+ public:
+  Lowerer(support::SourceManager& sm, support::DiagnosticEngine& diags, const CompileOptions& opt,
+          ir::Model& model);
+
+  void lower_file(const syntax::File& file);
+  /// Resolves pending references and checks what needs the whole model (self loops).
+  void finish();
+
+ private:
+  // statements.cpp
+  void stmts(const std::vector<syntax::Stmt>& body);
+  void stmt(const syntax::Stmt& s);
+  void let_or_param(const syntax::Stmt& s);
+  void for_loop(const syntax::Stmt& s);
+  void if_block(const syntax::Stmt& s);
+  void decl(const syntax::Stmt& s);
+  void override_param(const syntax::Stmt& s, Value& value, const std::string& unit);
+  // language.cpp: the statements beyond the legacy netlist
+  void variant(const syntax::Stmt& s);
+  void case_block(const syntax::Stmt& s);
+  void command(const syntax::Stmt& s);
+  void submodel_def(const syntax::Stmt& s);
+  void instance(const syntax::Stmt& s, const NameRef& name);
+  void mirror(const syntax::Stmt& s, const NameRef& name);
+  void surface(const syntax::Stmt& s, const NameRef& name, bool sphere);
+  // links.cpp: the parts of a link statement beyond `Ja Jb L K R`
+  bool via_refs(const syntax::Arg& a, std::vector<NameRef>& path);
+  void contact_refs(const syntax::Arg& a, int32_t node);
+  void wrap_refs(const syntax::Arg& a, ir::Element& e, int32_t element);
+  bool apply_law(const syntax::Arg& a, ir::Element& e);
+  const NameRef* port_binding(const std::string& name) const;
+  // nodes_elements.cpp
+  void joint(const syntax::Stmt& s, const NameRef& name);
+  void link(const syntax::Stmt& s, const NameRef& name, ir::ElementKind kind);
+  bool apply_node_flags(const syntax::Stmt& s, ir::Node& n);
+  // names.cpp
+  std::optional<NameRef> name_of(const syntax::Expr& e);
+  std::optional<NameRef> node_ref(const syntax::Expr& e, std::string_view what);
+  bool define(std::unordered_map<std::string, Defined>& ns, const NameRef& name, int32_t id,
+              std::string_view what);
+  ir::ProvId provenance(support::Span span);
+  void defer(Pending::Slot slot, NameRef ref, int32_t owner, int32_t index);
+  void resolve(const Pending& p);
+  bool check_args(const syntax::Stmt& s, size_t min_positional, size_t max_positional,
+                  std::initializer_list<std::string_view> keys, std::string_view form);
+  std::vector<const syntax::Arg*> positional(const syntax::Stmt& s) const;
+  const syntax::Arg* keyword(const syntax::Stmt& s, std::string_view key) const;
+  void push_context(support::Child frame);
+  void pop_context();
+  bool count_generated(support::Span where);
+
+  support::SourceManager& sm_;
+  support::DiagnosticEngine& diags_;
+  const CompileOptions& opt_;
+  ir::Model& model_;
+  Scopes scopes_;
+  Evaluator eval_;
+  std::unordered_map<std::string, support::Span> all_value_names_;  ///< for use-before-definition
+  std::unordered_map<std::string, Defined> nodes_, elements_, surfaces_;
+  std::vector<Pending> pending_;
+  std::unordered_map<std::string, const syntax::Stmt*> submodels_;
+  std::vector<bool> override_used_;
+  std::string prefix_;  ///< instance path of the submodel body being elaborated (`radial.`)
+  std::vector<std::unordered_map<std::string, NameRef>> port_frames_;
+  std::vector<support::Child> context_;  ///< outermost first
+  std::shared_ptr<const std::vector<support::Child>> context_snapshot_;
+  size_t generated_ = 0;   ///< statements executed, against opt_.expansion_limit
+  bool limit_hit_ = false;
+  int suggestions_left_ = 0;
+  std::vector<std::string> loop_names_;  ///< enclosing loops, innermost last (for the limit error)
+  std::vector<support::Span> loop_spans_;
+};
+
+}  // namespace sinew::frontend

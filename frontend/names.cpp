@@ -1,0 +1,147 @@
+// Names of nodes, elements and surfaces: building `J[3]` / `radial.A` keys, definitions with
+// duplicate checks, deferred references, argument-list checks, provenance and context frames.
+#include <algorithm>
+#include <cmath>
+
+#include "frontend/lower.hpp"
+
+namespace sinew::frontend {
+
+using support::Code;
+using syntax::Expr;
+using syntax::ExprKind;
+
+std::optional<NameRef> Lowerer::name_of(const Expr& e) {
+  switch (e.kind) {
+    case ExprKind::name:
+      return NameRef{prefix_ + e.text, e.span};
+    case ExprKind::index: {
+      auto base = name_of(*e.operands[0]);
+      auto i = eval_.integer(*e.operands[1], "an index");
+      if (!base || !i) return std::nullopt;
+      return NameRef{base->key + "[" + std::to_string(*i) + "]", e.span};
+    }
+    case ExprKind::member: {
+      auto base = name_of(*e.operands[0]);
+      if (!base) return std::nullopt;
+      return NameRef{base->key + "." + e.text, e.span};
+    }
+    default:
+      diags_.emit(Code::wrong_type, e.span, "expected a name", "not a name");
+      return std::nullopt;
+  }
+}
+
+std::optional<NameRef> Lowerer::node_ref(const Expr& e, std::string_view what) {
+  if (e.kind != ExprKind::name && e.kind != ExprKind::index && e.kind != ExprKind::member) {
+    diags_.emit(Code::wrong_type, e.span, std::string(what) + " must be a name", "not a name");
+    return std::nullopt;
+  }
+  // A port of the submodel being instantiated stands for the node it is bound to.
+  if (e.kind == ExprKind::name) {
+    if (const NameRef* bound = port_binding(e.text)) return NameRef{bound->key, e.span};
+  }
+  return name_of(e);
+}
+
+bool Lowerer::define(std::unordered_map<std::string, Defined>& ns, const NameRef& name,
+                     int32_t id, std::string_view what) {
+  auto [it, inserted] = ns.emplace(name.key, Defined{id, name.span});
+  if (inserted) return true;
+  diags_.emit(Code::duplicate_name, name.span,
+              std::string(what) + " `" + name.key + "` is defined twice", "defined again here")
+      .label(it->second.span, "first defined here");
+  return false;
+}
+
+ir::ProvId Lowerer::provenance(support::Span span) {
+  ir::Provenance p;
+  p.span = span;
+  for (auto it = context_.rbegin(); it != context_.rend(); ++it)
+    p.frames.push_back(ir::Frame{it->message, it->span.value_or(support::Span{})});
+  model_.provenance.push_back(std::move(p));
+  return ir::ProvId(static_cast<int32_t>(model_.provenance.size() - 1));
+}
+
+void Lowerer::push_context(support::Child frame) {
+  diags_.push_context(frame);
+  context_.push_back(std::move(frame));
+  context_snapshot_.reset();
+}
+
+void Lowerer::pop_context() {
+  diags_.pop_context();
+  context_.pop_back();
+  context_snapshot_.reset();
+}
+
+void Lowerer::defer(Pending::Slot slot, NameRef ref, int32_t owner, int32_t index) {
+  if (!context_snapshot_)
+    context_snapshot_ = std::make_shared<const std::vector<support::Child>>(context_);
+  pending_.push_back(Pending{slot, std::move(ref), owner, index, context_snapshot_});
+}
+
+std::vector<const syntax::Arg*> Lowerer::positional(const syntax::Stmt& s) const {
+  std::vector<const syntax::Arg*> out;
+  for (const auto& a : s.args)
+    if (!a.is_flag && a.key.empty()) out.push_back(&a);
+  return out;
+}
+
+const syntax::Arg* Lowerer::keyword(const syntax::Stmt& s, std::string_view key) const {
+  for (const auto& a : s.args)
+    if (!a.is_flag && a.key == key) return &a;
+  return nullptr;
+}
+
+bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t max_positional,
+                         std::initializer_list<std::string_view> keys, std::string_view form) {
+  bool ok = true;
+  auto pos = positional(s);
+  if (pos.size() < min_positional || pos.size() > max_positional) {
+    std::string expected = min_positional == max_positional
+                               ? std::to_string(min_positional)
+                               : std::to_string(min_positional) + " to " + std::to_string(max_positional);
+    support::Span where = s.head_span;
+    if (pos.size() > max_positional) where = pos[max_positional]->span;
+    if (pos.size() > max_positional) where.end = pos.back()->span.end;
+    diags_.emit(Code::wrong_argument_count, where,
+                "`" + s.head + "` takes " + expected + " arguments, " + std::to_string(pos.size()) +
+                    (pos.size() == 1 ? " was" : " were") + " given",
+                pos.size() > max_positional ? "extra arguments" : "too few arguments")
+        .note(std::string("the form is `") + std::string(form) + "`");
+    ok = false;
+  }
+  std::vector<std::string> allowed(keys.begin(), keys.end());
+  for (const auto& a : s.args) {
+    if (a.is_flag || a.key.empty()) continue;
+    if (std::find(allowed.begin(), allowed.end(), a.key) != allowed.end()) continue;
+    auto b = diags_.emit(Code::unknown_argument, a.key_span,
+                         "`" + s.head + "` has no argument `" + a.key + "`", "unknown argument");
+    if (auto close = support::closest_name(a.key, allowed)) b.help("did you mean `" + *close + "`?");
+    ok = false;
+  }
+  return ok;
+}
+
+void Lowerer::override_param(const syntax::Stmt& s, Value& value, const std::string& unit) {
+  for (size_t i = 0; i < opt_.sets.size(); ++i) {
+    const Override& o = opt_.sets[i];
+    if (o.name != s.name) continue;
+    if (override_used_.size() < opt_.sets.size()) override_used_.resize(opt_.sets.size(), false);
+    override_used_[i] = true;
+    support::FileId f = sm_.add("--set " + o.name, o.value);
+    auto e = grammar::parse_expression(f, sm_, diags_);
+    if (!e) return;
+    auto x = eval_.scalar(*e, value.dim, unit, "the value of `" + o.name + "`");
+    if (!x) {
+      diags_.emit(Code::bad_override, o.span, "bad value for param `" + o.name + "`",
+                  "from the command line")
+          .label(s.value->span, "declared as " + describe(value));
+      return;
+    }
+    value.x = *x;
+  }
+}
+
+}  // namespace sinew::frontend

@@ -1,0 +1,190 @@
+// JOINT / NODE and the link kinds (BONE, MUSCLE, TENDON, PULLEY, LIGAMENT).
+#include <cctype>
+#include <cmath>
+#include <numbers>
+
+#include "frontend/lower.hpp"
+
+namespace sinew::frontend {
+
+using support::Code;
+using syntax::Stmt;
+
+namespace {
+std::string upper(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool positive(support::DiagnosticEngine& d, const syntax::Expr& e, double v, const char* what) {
+  if (v > 0) return true;
+  d.emit(Code::non_positive, e.span, std::string(what) + " must be positive", "is " +
+                                                                                 (v == 0 ? std::string("zero") : std::string("negative")));
+  return false;
+}
+
+ir::Vec3 unit_vector(ir::Vec3 v) {
+  double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  return {v[0] / n, v[1] / n, v[2] / n};
+}
+}  // namespace
+
+bool Lowerer::apply_node_flags(const Stmt& s, ir::Node& n) {
+  bool ok = true;
+  for (const auto& a : s.args) {
+    if (!a.is_flag) continue;
+    std::string f = upper(a.key);
+    if (f == "GROUNDED" || f == "GROUND" || f == "FIXED") {
+      n.kind = ir::NodeKind::grounded;
+    } else if (f == "HINGE") {
+      n.kind = ir::NodeKind::hinge;
+    } else if (f == "SLIDER") {
+      n.kind = ir::NodeKind::slider;
+    } else {
+      auto b = diags_.emit(Code::unknown_flag, a.span, "unknown flag `/" + a.key + "`",
+                           "not a joint flag");
+      if (auto close = support::closest_name(f, {"GROUNDED", "HINGE", "SLIDER"}))
+        b.help("did you mean `/" + *close + "`?");
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+// NAME = JOINT X Y Z R [/FLAGS] | NAME = JOINT (x, y, z) R — lengths in mm when bare.
+void Lowerer::joint(const Stmt& s, const NameRef& name) {
+  bool ok = check_args(s, 0, 4, {"axis", "bone", "t", "contact", "radius", "at"},
+                       "NAME = JOINT X Y Z R [/FLAGS]");
+  auto pos = positional(s);
+  ir::Node n;
+  n.name = name.key;
+  const syntax::Arg* bone = keyword(s, "bone");
+  if (pos.size() == 4) {
+    for (size_t i = 0; i < 3; ++i) {
+      auto x = eval_.scalar(*pos[i]->value, dims::length, "mm", "a coordinate");
+      ok = ok && x.has_value();
+      if (x) n.position[i] = *x;
+    }
+    auto r = eval_.scalar(*pos[3]->value, dims::length, "mm", "a joint radius");
+    ok = ok && r && positive(diags_, *pos[3]->value, *r, "a joint radius");
+    if (r) n.radius = *r;
+  } else if (pos.size() == 2 || pos.size() == 1) {
+    auto p = eval_.vector(*pos[0]->value, dims::length, "mm", "a position");
+    ok = ok && p.has_value();
+    if (p) n.position = *p;
+    if (pos.size() == 2) {
+      auto r = eval_.scalar(*pos[1]->value, dims::length, "mm", "a joint radius");
+      ok = ok && r && positive(diags_, *pos[1]->value, *r, "a joint radius");
+      if (r) n.radius = *r;
+    }
+  } else if (!(pos.empty() && bone) && pos.size() <= 4) {
+    diags_.emit(Code::wrong_argument_count, s.head_span,
+                "`" + s.head + "` takes 4 arguments (X Y Z R), " + std::to_string(pos.size()) +
+                    (pos.size() == 1 ? " was" : " were") + " given",
+                "wrong number of arguments")
+        .note("the form is `NAME = JOINT X Y Z R [/FLAGS]` or `NAME = JOINT (x, y, z) R`");
+    ok = false;
+  }
+  if (const syntax::Arg* r = keyword(s, "radius")) {
+    auto x = eval_.scalar(*r->value, dims::length, "mm", "a joint radius");
+    ok = ok && x && positive(diags_, *r->value, *x, "a joint radius");
+    if (x) n.radius = *x;
+  }
+  ok = apply_node_flags(s, n) && ok;
+  if (const syntax::Arg* ax = keyword(s, "axis")) {
+    auto v = eval_.vector(*ax->value, dims::none, "", "an axis");
+    if (v && (*v)[0] == 0 && (*v)[1] == 0 && (*v)[2] == 0) {
+      diags_.emit(Code::non_positive, ax->value->span, "an axis must not be zero", "zero vector");
+      v.reset();
+    }
+    ok = ok && v.has_value();
+    if (v) n.axis = unit_vector(*v);
+    if (n.kind != ir::NodeKind::hinge && n.kind != ir::NodeKind::slider) {
+      diags_.emit(Code::unknown_argument, ax->key_span, "`axis` needs `/HINGE` or `/SLIDER`",
+                  "this joint is " + std::string(ir::to_string(n.kind)));
+      ok = false;
+    }
+  }
+  if ((n.kind == ir::NodeKind::hinge || n.kind == ir::NodeKind::slider) && !keyword(s, "axis")) {
+    diags_.emit(Code::missing_argument, s.span, "a hinge or slider needs `axis=(x, y, z)`",
+                "no axis");
+    ok = false;
+  }
+  int32_t id = static_cast<int32_t>(model_.nodes.size());
+  if (bone) {
+    n.kind = ir::NodeKind::insertion;
+    if (auto ref = node_ref(*bone->value, "`bone`")) {
+      defer(Pending::insertion_bone, *ref, id, -1);
+    } else {
+      ok = false;
+    }
+    const syntax::Arg* t = keyword(s, "t");
+    if (!t) {
+      diags_.emit(Code::missing_argument, s.span, "an insertion needs `t=` (0..1 along the bone)",
+                  "no t");
+      ok = false;
+    } else if (auto tv = eval_.scalar(*t->value, dims::none, "", "`t`")) {
+      if (*tv < 0 || *tv > 1) {
+        diags_.emit(Code::non_positive, t->value->span, "`t` must be between 0 and 1", "out of range");
+        ok = false;
+      }
+      n.t = *tv;
+    } else {
+      ok = false;
+    }
+  }
+  if (const syntax::Arg* c = keyword(s, "contact")) contact_refs(*c, id);
+  if (!define(nodes_, name, id, "joint") || !ok) return;
+  n.prov = provenance(s.span);
+  model_.nodes.push_back(std::move(n));
+}
+
+// NAME = KIND Ja Jb L K R [via=(..)] [law=..]: L rest length (mm), K modulus (Pa), R radius (mm).
+void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
+  bool ok = check_args(s, 5, 5, {"via", "law", "wrap", "over"}, "NAME = " + upper(s.head) + " Ja Jb L K R");
+  for (const auto& a : s.args) {
+    if (!a.is_flag) continue;
+    diags_.emit(Code::unknown_flag, a.span, "unknown flag `/" + a.key + "`",
+                "links take no flags");
+    ok = false;
+  }
+  if (!ok) return;
+  auto pos = positional(s);
+  auto a = node_ref(*pos[0]->value, "a joint");
+  auto b = node_ref(*pos[1]->value, "a joint");
+  auto L = eval_.scalar(*pos[2]->value, dims::length, "mm", "a rest length");
+  auto K = eval_.scalar(*pos[3]->value, dims::modulus, "Pa", "a modulus");
+  auto R = eval_.scalar(*pos[4]->value, dims::length, "mm", "a radius");
+  ok = a && b && L && K && R;
+  if (L) ok = positive(diags_, *pos[2]->value, *L, "a rest length") && ok;
+  if (K) ok = positive(diags_, *pos[3]->value, *K, "a modulus") && ok;
+  if (R) ok = positive(diags_, *pos[4]->value, *R, "a radius") && ok;
+  std::vector<NameRef> path{};
+  if (a) path.push_back(*a);
+  if (const syntax::Arg* via = keyword(s, "via")) ok = via_refs(*via, path) && ok;
+  if (b) path.push_back(*b);
+  ir::Element e;
+  e.name = name.key;
+  e.kind = kind;
+  if (ok) {
+    e.rest_length = *L;
+    e.modulus = *K;
+    e.radius = *R;
+    e.law.ea = *K * std::numbers::pi * *R * *R;
+    e.law.kind = kind == ir::ElementKind::bone     ? ir::LawKind::linear
+                 : kind == ir::ElementKind::muscle ? ir::LawKind::length_actuator
+                                                   : ir::LawKind::tension_linear;
+  }
+  if (const syntax::Arg* law = keyword(s, "law")) ok = apply_law(*law, e) && ok;
+  int32_t id = static_cast<int32_t>(model_.elements.size());
+  if (!define(elements_, name, id, "link") || !ok) return;
+  e.path.resize(path.size());
+  for (size_t i = 0; i < path.size(); ++i)
+    defer(Pending::element_path, path[i], id, static_cast<int32_t>(i));
+  if (const syntax::Arg* w = keyword(s, "wrap")) wrap_refs(*w, e, id);
+  e.prov = provenance(s.span);
+  model_.elements.push_back(std::move(e));
+}
+
+}  // namespace sinew::frontend

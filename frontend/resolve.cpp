@@ -1,0 +1,113 @@
+// The end of lowering: deferred references resolved by name (hash maps, so linear time),
+// then the checks that need the whole model.
+#include <algorithm>
+
+#include "frontend/lower.hpp"
+
+namespace sinew::frontend {
+
+using support::Code;
+
+namespace {
+/// At most this many "did you mean" searches (each scans every name).
+constexpr int kSuggestionBudget = 20;
+
+std::vector<std::string> names_of(const std::unordered_map<std::string, Defined>& ns) {
+  std::vector<std::string> out;
+  out.reserve(ns.size());
+  for (const auto& [name, d] : ns) out.push_back(name);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+void Lowerer::resolve(const Pending& p) {
+  bool want_element = p.slot == Pending::insertion_bone || p.slot == Pending::case_muscle ||
+                      p.slot == Pending::report;
+  bool want_surface = p.slot == Pending::wrap_surface || p.slot == Pending::node_contact;
+  const auto& ns = want_element ? elements_ : want_surface ? surfaces_ : nodes_;
+  auto it = ns.find(p.ref.key);
+  if (it == ns.end()) {
+    // Re-enter the frames the reference was made in, so the error says how it was reached.
+    for (const auto& f : *p.context) diags_.push_context(f);
+    const char* what = want_element ? "element" : want_surface ? "surface" : "joint";
+    Code code = want_element || want_surface ? Code::unknown_name : Code::unknown_joint;
+    auto b = diags_.emit(code, p.ref.span, std::string("unknown ") + what + " `" + p.ref.key + "`",
+                         "not defined");
+    if (suggestions_left_ > 0) {
+      --suggestions_left_;
+      if (auto close = support::closest_name(p.ref.key, names_of(ns)))
+        b.help("did you mean `" + *close + "`?");
+    }
+    b.commit();
+    for (size_t i = 0; i < p.context->size(); ++i) diags_.pop_context();
+    return;
+  }
+  int32_t id = it->second.id;
+  switch (p.slot) {
+    case Pending::element_path:
+      model_.elements[static_cast<size_t>(p.owner)].path[static_cast<size_t>(p.index)] = ir::NodeId(id);
+      break;
+    case Pending::insertion_bone:
+      model_.nodes[static_cast<size_t>(p.owner)].bone = ir::ElementId(id);
+      break;
+    case Pending::wrap_surface:
+      model_.elements[static_cast<size_t>(p.owner)].wraps[static_cast<size_t>(p.index)].surface = ir::SurfaceId(id);
+      break;
+    case Pending::node_contact:
+      model_.nodes[static_cast<size_t>(p.owner)].contacts.push_back(ir::SurfaceId(id));
+      break;
+    case Pending::surface_anchor: {
+      auto& s = model_.surfaces[static_cast<size_t>(p.owner)];
+      (p.index == 0 ? s.anchor_a : s.anchor_b) = ir::NodeId(id);
+      break;
+    }
+    case Pending::case_muscle:
+      model_.cases[static_cast<size_t>(p.owner)].muscles[static_cast<size_t>(p.index)].element = ir::ElementId(id);
+      break;
+    case Pending::case_load:
+      model_.cases[static_cast<size_t>(p.owner)].loads[static_cast<size_t>(p.index)].node = ir::NodeId(id);
+      break;
+    case Pending::report:
+      model_.reports[static_cast<size_t>(p.index)] = ir::ElementId(id);
+      break;
+  }
+}
+
+void Lowerer::finish() {
+  suggestions_left_ = kSuggestionBudget;
+  for (const Pending& p : pending_) resolve(p);
+  pending_.clear();
+  for (size_t i = 0; i < opt_.sets.size(); ++i) {
+    if (i < override_used_.size() && override_used_[i]) continue;
+    std::vector<std::string> params;
+    for (const auto& p : model_.params) params.push_back(p.name);
+    auto b = diags_.emit(Code::unknown_override, opt_.sets[i].span,
+                         "the model has no param `" + opt_.sets[i].name + "`", "not a param");
+    if (auto close = support::closest_name(opt_.sets[i].name, params))
+      b.help("did you mean `" + *close + "`?");
+  }
+  if (diags_.has_errors()) return;
+  for (const auto& e : model_.elements) {
+    for (size_t i = 0; i + 1 < e.path.size(); ++i) {
+      if (e.path[i] != e.path[i + 1]) continue;
+      const auto& prov = model_.prov(e.prov);
+      for (auto it = prov.frames.rbegin(); it != prov.frames.rend(); ++it)
+        diags_.push_context({support::Severity::note, it->what, it->span});
+      diags_.emit(Code::self_loop, prov.span,
+                  "`" + e.name + "` joins joint `" + model_.node(e.path[i]).name + "` to itself",
+                  "both ends are the same joint")
+          .help("an element needs two different joints");
+      for (size_t k = 0; k < prov.frames.size(); ++k) diags_.pop_context();
+    }
+  }
+  for (auto& n : model_.nodes) {
+    if (n.kind != ir::NodeKind::insertion || !n.bone) continue;
+    const auto& bone = model_.element(*n.bone);
+    const auto& a = model_.node(bone.path.front()).position;
+    const auto& b = model_.node(bone.path.back()).position;
+    for (int k = 0; k < 3; ++k) n.position[k] = (1 - n.t) * a[k] + n.t * b[k];
+  }
+}
+
+}  // namespace sinew::frontend

@@ -1,0 +1,202 @@
+// Statement elaboration: let / param, loops, conditions, and the dispatch of declarations.
+#include <algorithm>
+#include <cctype>
+
+#include "frontend/lower.hpp"
+
+namespace sinew::frontend {
+
+using support::Code;
+using syntax::Stmt;
+using syntax::StmtKind;
+
+namespace {
+std::string lower_case(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+void collect_value_names(const std::vector<Stmt>& body,
+                         std::unordered_map<std::string, support::Span>& out) {
+  for (const Stmt& s : body) {
+    if (s.kind == StmtKind::let || s.kind == StmtKind::param || s.kind == StmtKind::variant)
+      out.emplace(s.name, s.name_span);
+    if (s.kind != StmtKind::submodel) {
+      collect_value_names(s.body, out);
+      collect_value_names(s.else_body, out);
+    }
+  }
+}
+}  // namespace
+
+Lowerer::Lowerer(support::SourceManager& sm, support::DiagnosticEngine& diags,
+                 const CompileOptions& opt, ir::Model& model)
+    : sm_(sm), diags_(diags), opt_(opt), model_(model), eval_(diags, scopes_) {
+  context_snapshot_ = std::make_shared<const std::vector<support::Child>>();
+}
+
+void Lowerer::lower_file(const syntax::File& file) {
+  collect_value_names(file.stmts, all_value_names_);
+  eval_.set_later_names(&all_value_names_);
+  stmts(file.stmts);
+}
+
+void Lowerer::stmts(const std::vector<Stmt>& body) {
+  for (const Stmt& s : body) {
+    if (limit_hit_) return;
+    stmt(s);
+  }
+}
+
+bool Lowerer::count_generated(support::Span where) {
+  if (limit_hit_) return false;
+  if (++generated_ <= opt_.expansion_limit) return true;
+  limit_hit_ = true;
+  support::Span at = loop_spans_.empty() ? where : loop_spans_.front();
+  std::string loop = loop_names_.empty() ? "the model" : "loop `" + loop_names_.front() + "`";
+  diags_.emit(Code::expansion_limit, at,
+              loop + " generates more than " + std::to_string(opt_.expansion_limit) + " statements",
+              "expansion stopped here")
+      .note("the limit guards against runaway loops; it is CompileOptions::expansion_limit");
+  return false;
+}
+
+void Lowerer::stmt(const Stmt& s) {
+  if (!count_generated(s.span)) return;
+  switch (s.kind) {
+    case StmtKind::let:
+    case StmtKind::param:
+      let_or_param(s);
+      break;
+    case StmtKind::for_loop:
+      for_loop(s);
+      break;
+    case StmtKind::if_block:
+      if_block(s);
+      break;
+    case StmtKind::decl:
+      decl(s);
+      break;
+    case StmtKind::variant:
+      variant(s);
+      break;
+    case StmtKind::case_block:
+      case_block(s);
+      break;
+    case StmtKind::command:
+      command(s);
+      break;
+    case StmtKind::submodel:
+      submodel_def(s);
+      break;
+  }
+}
+
+void Lowerer::let_or_param(const Stmt& s) {
+  auto v = eval_.eval(*s.value);
+  if (!v) return;
+  Binding b;
+  b.value = *v;
+  b.defined_at = s.name_span;
+  if (s.kind == StmtKind::param) {
+    if (v->kind != Value::Kind::scalar) {
+      diags_.emit(Code::wrong_type, s.value->span, "a param must be a number with a unit",
+                  describe(*v));
+      return;
+    }
+    // The unit the param is written in; a bare `--set` value is read in it.
+    std::string unit = s.value->kind == syntax::ExprKind::number ? s.value->unit : "";
+    if (unit.empty()) unit = internal_unit(v->dim);
+    override_param(s, b.value, unit);
+    ir::Param p;
+    p.name = s.name;
+    p.value = b.value.x;
+    p.unit = unit;
+    p.prov = provenance(s.span);
+    p.used = false;
+    b.is_param = true;
+    b.param_index = model_.params.size();
+    model_.params.push_back(std::move(p));
+  }
+  if (Binding* old = scopes_.bind(s.name, b)) {
+    diags_.emit(Code::redefinition, s.name_span, "`" + s.name + "` is already defined",
+                "defined again here")
+        .label(old->defined_at, "first defined here")
+        .help("choose another name; names are not shadowed");
+  }
+}
+
+void Lowerer::for_loop(const Stmt& s) {
+  auto from = eval_.integer(*s.value, "a loop bound");
+  auto to = eval_.integer(*s.to, "a loop bound");
+  if (!from || !to) return;
+  long long count = *to >= *from ? *to - *from + 1 : 0;
+  // Reject an oversized loop before running it: iterations x statements per iteration.
+  double estimate = static_cast<double>(count) * static_cast<double>(std::max<size_t>(1, s.body.size()));
+  if (estimate + static_cast<double>(generated_) > static_cast<double>(opt_.expansion_limit)) {
+    loop_names_.push_back(s.name);
+    loop_spans_.push_back(s.span);
+    generated_ = opt_.expansion_limit;
+    count_generated(s.span);
+    loop_names_.pop_back();
+    loop_spans_.pop_back();
+    return;
+  }
+  loop_names_.push_back(s.name);
+  loop_spans_.push_back(s.span);
+  for (long long i = *from; i <= *to && !limit_hit_; ++i) {
+    scopes_.push();
+    Binding b;
+    b.value = Value::scalar(static_cast<double>(i));
+    b.defined_at = s.name_span;
+    b.used = true;
+    if (Binding* old = scopes_.bind(s.name, b)) {
+      diags_.emit(Code::redefinition, s.name_span, "loop variable `" + s.name + "` hides a name",
+                  "defined again here")
+          .label(old->defined_at, "first defined here");
+      scopes_.pop();
+      break;
+    }
+    push_context({support::Severity::note, "in loop `" + s.name + " = " + std::to_string(i) + "`",
+                  s.span});
+    stmts(s.body);
+    pop_context();
+    scopes_.pop();
+  }
+  loop_names_.pop_back();
+  loop_spans_.pop_back();
+}
+
+void Lowerer::if_block(const Stmt& s) {
+  auto cond = eval_.boolean(*s.value, "an `if` condition");
+  if (!cond) return;
+  scopes_.push();
+  stmts(*cond ? s.body : s.else_body);
+  scopes_.pop();
+}
+
+void Lowerer::decl(const Stmt& s) {
+  auto name = name_of(*s.target);
+  if (!name) return;
+  std::string kind = lower_case(s.head);
+  if (kind == "joint" || kind == "node") return joint(s, *name);
+  if (kind == "bone") return link(s, *name, ir::ElementKind::bone);
+  if (kind == "muscle") return link(s, *name, ir::ElementKind::muscle);
+  if (kind == "tendon") return link(s, *name, ir::ElementKind::tendon);
+  if (kind == "pulley") return link(s, *name, ir::ElementKind::pulley);
+  if (kind == "ligament") return link(s, *name, ir::ElementKind::ligament);
+  if (kind == "sphere" || kind == "cylinder") return surface(s, *name, kind == "sphere");
+  if (kind == "mirror") return mirror(s, *name);
+  if (submodels_.count(s.head)) return instance(s, *name);
+  std::vector<std::string> kinds = {"JOINT", "NODE", "BONE", "MUSCLE", "TENDON", "PULLEY",
+                                    "LIGAMENT", "SPHERE", "CYLINDER", "MIRROR"};
+  for (const auto& [sub, def] : submodels_) kinds.push_back(sub);
+  auto b = diags_.emit(Code::unknown_kind, s.head_span, "unknown kind `" + s.head + "`",
+                       "not a statement kind");
+  std::string upper = s.head;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (auto close = support::closest_name(upper, kinds)) b.help("did you mean `" + *close + "`?");
+}
+
+}  // namespace sinew::frontend

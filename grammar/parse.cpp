@@ -1,0 +1,237 @@
+// The parse driver: the one TU that instantiates PEGTL's parse<>. It feeds the file to the
+// grammar one unit at a time, assembles `{ }` blocks, and on a syntax error reports it and
+// resumes at the next line, so every syntax error of a file is reported in one run.
+#include <algorithm>
+#include <string>
+
+#include "grammar/encoding.hpp"
+#include "grammar/syntax.hpp"
+#include "grammar/tree.hpp"
+
+namespace sinew::grammar {
+namespace {
+
+using support::Code;
+using support::Span;
+namespace pegtl = tao::pegtl;
+
+std::string describe_found(std::string_view text, size_t at) {
+  if (at >= text.size()) return "end of file";
+  char c = text[at];
+  if (c == '\n' || c == '\r') return "end of line";
+  size_t end = at;
+  auto word_char = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; };
+  while (end < text.size() && word_char(text[end]) && end - at < 32) ++end;
+  if (end == at) end = at + 1;
+  return "`" + std::string(text.substr(at, end - at)) + "`";
+}
+
+std::string join_expected(const std::vector<std::string_view>& expected) {
+  std::string out;
+  for (size_t i = 0; i < expected.size(); ++i) {
+    if (i > 0) out += (i + 1 == expected.size()) ? " or " : ", ";
+    out += expected[i];
+  }
+  return out;
+}
+
+struct Block {
+  syntax::Stmt stmt;
+  bool in_else = false;
+};
+
+class Driver {
+ public:
+  Driver(support::FileId file, const support::SourceManager& sm, support::DiagnosticEngine& d,
+         syntax::File& out)
+      : file_(file), text_(sm.file(file).text()), path_(sm.file(file).path()), diags_(d), out_(out) {}
+
+  bool run();
+
+ private:
+  void parse_unit();
+  void report_failure(const FailureTracker& t);
+  void skip_line();
+  void add(syntax::Stmt s);
+  void open_block(syntax::Stmt s);
+  void close_block(const Node& n);
+  Span at(size_t begin, size_t end) const {
+    return Span{file_, static_cast<uint32_t>(begin), static_cast<uint32_t>(end)};
+  }
+
+  support::FileId file_;
+  std::string_view text_;
+  std::string path_;
+  support::DiagnosticEngine& diags_;
+  syntax::File& out_;
+  std::vector<Block> blocks_;
+  size_t pos_ = 0;
+  size_t checked_line_end_ = 0;  // lines before this offset passed the nesting pre-check
+  bool ok_ = true;
+};
+
+bool Driver::run() {
+  out_.file = file_;
+  LineChecker lines(text_);
+  while (pos_ < text_.size()) {
+    if (pos_ >= checked_line_end_) {
+      LineProblem problem = lines.check(pos_, &checked_line_end_);
+      if (problem.kind != LineProblem::none) {
+        report_line_problem(diags_, file_, problem);
+        ok_ = false;
+        pos_ = checked_line_end_;
+        continue;
+      }
+    }
+    parse_unit();
+  }
+  for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it) {
+    diags_.emit(Code::syntax_error, it->stmt.span, "this block is never closed", "opened here")
+        .help("add a `}` to close it");
+    ok_ = false;
+  }
+  while (!blocks_.empty()) {  // keep what was parsed so later stages can still report
+    syntax::Stmt s = std::move(blocks_.back().stmt);
+    blocks_.pop_back();
+    add(std::move(s));
+  }
+  return ok_;
+}
+
+void Driver::parse_unit() {
+  pegtl::memory_input<pegtl::tracking_mode::lazy> in(text_.data() + pos_,
+                                                     text_.data() + text_.size(), path_);
+  FailureTracker tracker;
+  current_tracker() = &tracker;
+  std::unique_ptr<Node> root;
+  try {
+    root = pt::parse<rules::unit_rule, Node, selector, pegtl::nothing, tracking_control>(in);
+  } catch (const std::exception&) {
+    root.reset();
+  }
+  current_tracker() = nullptr;
+  size_t end = static_cast<size_t>(in.current() - text_.data());
+  if (!root || end <= pos_) {
+    report_failure(tracker);
+    skip_line();
+    return;
+  }
+  pos_ = end;
+  TreeConverter conv(file_, text_.data());
+  for (const auto& child : root->children) {
+    if (child->is_type<rules::block_close>()) {
+      close_block(*child);
+      continue;
+    }
+    syntax::Stmt s = conv.stmt(*child);
+    bool is_block = child->is_type<rules::for_head>() || child->is_type<rules::if_head>() ||
+                    child->is_type<rules::case_head>() || child->is_type<rules::submodel_head>();
+    if (is_block) {
+      open_block(std::move(s));
+    } else {
+      add(std::move(s));
+    }
+  }
+}
+
+void Driver::report_failure(const FailureTracker& t) {
+  ok_ = false;
+  size_t where = t.furthest ? static_cast<size_t>(t.furthest - text_.data()) : pos_;
+  // Start the caret on the first non-blank character.
+  while (where < text_.size() && (text_[where] == ' ' || text_[where] == '\t')) ++where;
+  std::string found = describe_found(text_, where);
+  size_t len = (found.size() > 2 && found[0] == '`') ? found.size() - 2 : 1;
+  if (where >= text_.size() || text_[where] == '\n' || text_[where] == '\r') len = 0;
+  std::string message = "unexpected " + found;
+  auto b = diags_.emit(Code::syntax_error, at(where, where + len), message,
+                       t.expected.empty() ? std::string("not valid here")
+                                          : "expected " + join_expected(t.expected));
+  (void)b;
+}
+
+void Driver::skip_line() {
+  size_t nl = text_.find('\n', pos_);
+  pos_ = (nl == std::string_view::npos) ? text_.size() : nl + 1;
+}
+
+void Driver::add(syntax::Stmt s) {
+  if (blocks_.empty()) {
+    out_.stmts.push_back(std::move(s));
+    return;
+  }
+  Block& b = blocks_.back();
+  (b.in_else ? b.stmt.else_body : b.stmt.body).push_back(std::move(s));
+}
+
+void Driver::open_block(syntax::Stmt s) {
+  if (static_cast<int>(blocks_.size()) >= syntax::kMaxBlockDepth) {
+    diags_.emit(Code::syntax_error, s.span, "blocks are nested too deeply", "this block")
+        .note("at most " + std::to_string(syntax::kMaxBlockDepth) + " nested blocks are allowed");
+    ok_ = false;
+  }
+  blocks_.push_back(Block{std::move(s), false});
+}
+
+void Driver::close_block(const Node& n) {
+  TreeConverter conv(file_, text_.data());
+  Span close = conv.span(n);
+  bool has_else = !n.children.empty();
+  if (blocks_.empty()) {
+    diags_.emit(Code::syntax_error, Span{file_, close.begin, close.begin + 1},
+                "unexpected `}`", "no block is open here");
+    ok_ = false;
+    return;
+  }
+  Block& top = blocks_.back();
+  if (has_else) {
+    if (top.stmt.kind != syntax::StmtKind::if_block || top.in_else) {
+      diags_.emit(Code::syntax_error, conv.span(*n.children[0]), "`else` without `if`",
+                  "this block is not an `if`");
+      ok_ = false;
+    }
+    top.in_else = true;
+    top.stmt.has_else = true;
+    return;
+  }
+  top.stmt.close_span = Span{file_, close.begin, close.begin + 1};
+  syntax::Stmt s = std::move(top.stmt);
+  blocks_.pop_back();
+  add(std::move(s));
+}
+
+}  // namespace
+
+bool parse(support::FileId file, const support::SourceManager& sm,
+           support::DiagnosticEngine& diags, syntax::File& out) {
+  Driver d(file, sm, diags, out);
+  return d.run();
+}
+
+syntax::ExprPtr parse_expression(support::FileId file, const support::SourceManager& sm,
+                                 support::DiagnosticEngine& diags) {
+  std::string_view text = sm.file(file).text();
+  LineChecker lines(text);
+  size_t line_end = 0;
+  LineProblem problem = lines.check(0, &line_end);
+  if (problem.kind != LineProblem::none) {
+    report_line_problem(diags, file, problem);
+    return nullptr;
+  }
+  using whole = pegtl::seq<rules::pad, rules::expr, rules::pad, pegtl::eof>;
+  pegtl::memory_input<pegtl::tracking_mode::lazy> in(text.data(), text.data() + text.size(),
+                                                     sm.file(file).path());
+  std::unique_ptr<Node> root;
+  try {
+    root = pt::parse<whole, Node, selector>(in);
+  } catch (const std::exception&) {
+    root.reset();
+  }
+  if (!root || root->children.empty()) {
+    diags.emit(Code::syntax_error, Span{file, 0, static_cast<uint32_t>(text.size())},
+               "not a value", "expected a value such as `12 mm`");
+    return nullptr;
+  }
+  return TreeConverter(file, text.data()).expr(*root->children[0]);
+}
+
+}  // namespace sinew::grammar
