@@ -25,10 +25,10 @@ struct SolveReport {
   Status status = Status::converged;
   SolverKind solver = SolverKind::newton;
   int iterations = 0;
-  double residual = 0;      ///< N: largest residual force on any free coordinate at the end
-  ir::NodeId worst_node;    ///< node with the largest residual (or the mechanism's node)
+  double residual = 0;        ///< N: largest residual force on any free coordinate at the end
+  ir::NodeId worst_node;      ///< node with the largest residual (or the mechanism's node)
   ir::Vec3 free_direction{};  ///< mechanism: the direction the node can move freely in
-  std::string detail;       ///< one line for a note ("stopped after 200000 iterations", ...)
+  std::string detail;         ///< one line for a note ("stopped after 200000 iterations", ...)
   bool converged() const { return status == Status::converged; }
 };
 
@@ -40,8 +40,8 @@ struct ElementResult {
 };
 
 struct NodeResult {
-  ir::Vec3 position{};                 ///< mm
-  std::optional<ir::Vec3> reaction;    ///< N, force from the ground (grounded/insertion only)
+  ir::Vec3 position{};               ///< mm
+  std::optional<ir::Vec3> reaction;  ///< N, force from the ground (grounded/insertion only)
 };
 
 /// One wrapped segment (element `element`, segment `segment`) over `surface`.
@@ -50,7 +50,7 @@ struct WrapResult {
   uint32_t segment = 0;
   ir::SurfaceId surface;
   bool in_contact = false;
-  double wrap_angle = 0;       ///< rad
+  double wrap_angle = 0;                 ///< rad
   ir::Vec3 tangent_in{}, tangent_out{};  ///< mm, where the path meets / leaves the surface
 };
 

@@ -1,0 +1,323 @@
+// Damped Newton on the total potential energy (see docs/physics.md):
+//  model Hessian = sum over elements of max(dT/dl, 0) g g^T + max(T, 0) d2l/dx2 (the geometric
+//  part of a strut in compression and negative tangents are dropped, so it is PSD), mapped to
+//  generalized coordinates; Levenberg-Marquardt damping mu diag(H); backtracking line search
+//  on the energy; active contacts get a stiff normal penalty and are projected back after a
+//  step. The sparse pattern and the fill-reducing ordering are computed once.
+#include <fmt/format.h>
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/solvers.hpp"
+
+namespace sinew::runtime {
+namespace {
+
+using Eigen::Index;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+Index col(size_t i) { return static_cast<Index>(i); }
+
+}  // namespace
+
+struct NewtonSolver::Impl {
+  using Sparse = Eigen::SparseMatrix<double>;
+  /// Eigen's factorize() copies the matrix into a fresh temporary (a heap allocation per
+  /// call); the matrix is already ordered and upper, so factorize it in place.
+  class Ldlt : public Eigen::SimplicialLDLT<Sparse, Eigen::Upper, Eigen::NaturalOrdering<int>> {
+   public:
+    void factorize_in_place(const Sparse& a) { this->template factorize_preordered<true>(a); }
+  };
+
+  const Model& model;
+  SolverOptions options;
+  Workspace ws;
+  Sparse hessian;  ///< dof x dof, upper triangle, rows/cols permuted by `perm`
+  Ldlt ldlt;
+  std::vector<int> perm;       ///< dof -> row in `hessian` (fill-reducing ordering)
+  std::vector<double*> diag;   ///< dof (permuted): pointers to the diagonal values
+  Eigen::VectorXd diag0;       ///< permuted: undamped diagonal
+  Eigen::VectorXd rhs, step;   ///< permuted rhs / dof-ordered Newton step, mm
+  std::vector<Vector3d> grad;  ///< per path position: dl/dx of the current element
+  double mu = 0;               ///< LM damping factor (relative to diag(H))
+  int iterations = 0;
+  int cap = kNewtonDefaultCap;
+  bool done = false;
+  Status status = Status::converged;
+  Residual residual;
+  bool mechanism_checked = false;
+
+  Impl(const Model& m, const SolverOptions& o) : model(m), options(o) {
+    if (o.max_iterations > 0) cap = o.max_iterations;
+    init_workspace(model, ws);
+    size_t longest = 2;
+    for (size_t e = 0; e < model.elements(); ++e)
+      longest = std::max<size_t>(longest, model.path_begin[e + 1] - model.path_begin[e]);
+    grad.assign(longest, Vector3d::Zero());
+    build_pattern();
+    evaluate(model, ws);
+  }
+
+  // ---- pattern and ordering ---------------------------------------------------------------
+  template <class Fn>
+  void for_each_dof_of_node(size_t node, Fn&& fn) const {
+    for (size_t k = 0; k < 2; ++k) {
+      const size_t p = static_cast<size_t>(model.source[node][k]);
+      if (model.weight[node][k] == 0 || model.dof_offset[p] < 0) continue;
+      for (uint8_t j = 0; j < model.dof_count[p]; ++j) fn(model.dof_offset[p] + j);
+    }
+  }
+
+  void build_pattern() {
+    const int n = model.dof;
+    std::vector<Eigen::Triplet<double>> pairs;
+    for (int i = 0; i < n; ++i) pairs.emplace_back(i, i, 1.0);
+    for (size_t e = 0; e < model.elements(); ++e)
+      for (uint32_t a = model.path_begin[e]; a < model.path_begin[e + 1]; ++a)
+        for (uint32_t b = model.path_begin[e]; b < model.path_begin[e + 1]; ++b)
+          for_each_dof_of_node(static_cast<size_t>(model.path_nodes[a]), [&](int r) {
+            for_each_dof_of_node(static_cast<size_t>(model.path_nodes[b]),
+                                 [&](int c) { pairs.emplace_back(r, c, 1.0); });
+          });
+    Sparse full(n, n);
+    full.setFromTriplets(pairs.begin(), pairs.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+    Eigen::AMDOrdering<int> amd;
+    amd(full, pinv);
+    perm.assign(static_cast<size_t>(n), 0);
+    for (int i = 0; i < n; ++i) perm[static_cast<size_t>(pinv.indices()[i])] = i;
+    std::vector<Eigen::Triplet<double>> upper;
+    for (const auto& t : pairs) {
+      const int r = perm[static_cast<size_t>(t.row())], c = perm[static_cast<size_t>(t.col())];
+      if (r <= c) upper.emplace_back(r, c, 0.0);
+    }
+    hessian.resize(n, n);
+    hessian.setFromTriplets(upper.begin(), upper.end());
+    hessian.makeCompressed();
+    diag.assign(static_cast<size_t>(n), nullptr);
+    for (int i = 0; i < n; ++i) diag[static_cast<size_t>(i)] = &hessian.coeffRef(i, i);
+    diag0 = Eigen::VectorXd::Zero(n);
+    rhs = Eigen::VectorXd::Zero(n);
+    step = Eigen::VectorXd::Zero(n);
+    ldlt.analyzePattern(hessian);
+  }
+
+  // ---- assembly ---------------------------------------------------------------------------
+  void add(int r, int c, double v) {
+    const int pr = perm[static_cast<size_t>(r)], pc = perm[static_cast<size_t>(c)];
+    if (pr <= pc) hessian.coeffRef(pr, pc) += v;
+  }
+
+  /// Adds the 3x3 node block m (d2E/dx_i dx_j) through both nodes' sources and bases.
+  void add_node_block(size_t i, size_t j, const Matrix3d& m) {
+    for (size_t ki = 0; ki < 2; ++ki) {
+      const size_t pi = static_cast<size_t>(model.source[i][ki]);
+      const double wi = model.weight[i][ki];
+      if (wi == 0 || model.dof_offset[pi] < 0) continue;
+      for (size_t kj = 0; kj < 2; ++kj) {
+        const size_t pj = static_cast<size_t>(model.source[j][kj]);
+        const double wj = model.weight[j][kj];
+        if (wj == 0 || model.dof_offset[pj] < 0) continue;
+        const Matrix3d g = wi * wj * model.basis[pi].transpose() * m * model.basis[pj];
+        for (uint8_t a = 0; a < model.dof_count[pi]; ++a)
+          for (uint8_t b = 0; b < model.dof_count[pj]; ++b)
+            add(model.dof_offset[pi] + a, model.dof_offset[pj] + b, g(a, b));
+      }
+    }
+  }
+
+  static Matrix3d projector(const Vector3d& u) { return Matrix3d::Identity() - u * u.transpose(); }
+
+  void assemble_element(size_t e) {
+    const uint32_t begin = model.path_begin[e], end = model.path_begin[e + 1];
+    const size_t count = end - begin;
+    for (size_t k = 0; k < count; ++k) grad[k].setZero();
+    for (uint32_t p = begin; p + 1 < end; ++p) {
+      grad[p - begin] -= ws.seg[p].dir_a;
+      grad[p + 1 - begin] -= ws.seg[p].dir_b;
+    }
+    const double k_mat = std::max(ws.tangent[e], 0.0);
+    const auto node = [&](size_t k) { return static_cast<size_t>(model.path_nodes[begin + k]); };
+    if (k_mat > 0)
+      for (size_t a = 0; a < count; ++a)
+        for (size_t b = 0; b < count; ++b)
+          add_node_block(node(a), node(b), k_mat * grad[a] * grad[b].transpose());
+    const double t = ws.tension[e];
+    if (t <= 0) return;  // slack, or a strut in compression: geometric part dropped
+    for (uint32_t p = begin; p + 1 < end; ++p) {
+      const SegmentGeometry& g = ws.seg[p];
+      const size_t a = node(p - begin), b = node(p + 1 - begin);
+      if (g.wrapped) {  // the tangent points treated as fixed: a curvature block per end
+        if (g.straight_a > 0) add_node_block(a, a, t / g.straight_a * projector(g.dir_a));
+        if (g.straight_b > 0) add_node_block(b, b, t / g.straight_b * projector(g.dir_b));
+      } else if (g.length > 0) {
+        const Matrix3d k = t / g.length * projector(g.dir_a);
+        add_node_block(a, a, k);
+        add_node_block(b, b, k);
+        add_node_block(a, b, -k);
+        add_node_block(b, a, -k);
+      }
+    }
+  }
+
+  /// Active contacts: a stiff normal spring keeps the step on the surface's tangent plane.
+  void assemble_contacts(double penalty) {
+    for (size_t c = 0; c < model.contacts.size(); ++c) {
+      if (!ws.contact_active[c]) continue;
+      const size_t node = static_cast<size_t>(model.contacts[c].node);
+      const Vector3d& n = ws.contact_normal[c];
+      add_node_block(node, node, penalty * n * n.transpose());
+    }
+  }
+
+  void assemble() {
+    std::fill(hessian.valuePtr(), hessian.valuePtr() + hessian.nonZeros(), 0.0);
+    for (size_t e = 0; e < model.elements(); ++e) assemble_element(e);
+    double max_diag = 0;
+    for (double* d : diag) max_diag = std::max(max_diag, *d);
+    assemble_contacts(1e4 * (max_diag + 1));
+    for (size_t i = 0; i < diag.size(); ++i) diag0[col(i)] = *diag[i];
+  }
+
+  // ---- one iteration ----------------------------------------------------------------------
+  bool factorize_damped() {
+    const double max_diag = diag0.size() > 0 ? diag0.maxCoeff() : 0;
+    const double floor = max_diag > 0 ? 1e-6 * max_diag : 1.0;
+    for (int attempt = 0; attempt < 40; ++attempt) {
+      for (size_t i = 0; i < diag.size(); ++i)
+        *diag[i] = diag0[col(i)] + mu * std::max(diag0[col(i)], floor);
+      ldlt.factorize_in_place(hessian);
+      if (ldlt.info() == Eigen::Success) {
+        const auto& d = ldlt.vectorD();
+        if (d.size() == 0 || d.minCoeff() > 1e-12 * std::max(d.maxCoeff(), 1e-300)) return true;
+      }
+      mu = std::max(mu * 10, 1e-6);
+    }
+    return false;
+  }
+
+  void solve_step() {
+    for (size_t i = 0; i < perm.size(); ++i) rhs[perm[i]] = ws.gen_force[col(i)];
+    ldlt.matrixL().solveInPlace(rhs);
+    rhs = rhs.cwiseQuotient(ldlt.vectorD());
+    ldlt.matrixU().solveInPlace(rhs);
+    for (size_t i = 0; i < perm.size(); ++i) step[col(i)] = rhs[perm[i]];
+  }
+
+  /// Backtracking on the energy; returns the accepted step fraction (0 when none decreased it).
+  double line_search() {
+    const double e0 = ws.energy, slope = ws.gen_force.dot(step);
+    double work = 1;
+    for (size_t e = 0; e < model.elements(); ++e) work += std::abs(ws.tension[e]) * ws.length[e];
+    const double noise = 1e-12 * (std::abs(e0) + work);
+    double alpha = 1;
+    for (int k = 0; k < 40; ++k, alpha *= 0.5) {
+      ws.q_trial = ws.q + alpha * step;
+      project_contacts(model, ws.q_trial, ws.x_trial);
+      const double e = energy_at(model, ws.q_trial, ws);
+      if (e <= e0 - 1e-4 * alpha * slope || std::abs(e - e0) <= noise) return alpha;
+    }
+    return 0;
+  }
+
+  bool finite_state() const { return ws.q.allFinite() && ws.gen_force.allFinite(); }
+
+  bool iterate() {
+    if (done) return false;
+    residual = max_residual(model, ws);
+    if (!finite_state() || !std::isfinite(residual.value)) return finish(Status::non_finite);
+    if (residual.value < options.tolerance) return finish(Status::converged);
+    if (iterations >= cap) return finish(Status::max_iterations);
+    ++iterations;
+    assemble();
+    if (!factorize_damped()) return finish(Status::diverged);
+    solve_step();
+    const double alpha = line_search();
+    if (alpha == 0) {
+      mu = std::max(mu * 10, 1e-6);
+      return true;
+    }
+    ws.q = ws.q_trial;
+    evaluate(model, ws);
+    mu = alpha == 1 ? (mu < 1e-9 ? 0 : mu * 0.3) : std::max(mu * 4, 1e-6);
+    return true;
+  }
+
+  bool finish(Status s) {
+    status = s;
+    done = true;
+    return false;
+  }
+
+  /// At equilibrium, a (near) zero pivot of the undamped model Hessian is a free direction.
+  void check_mechanism(SolveReport& report) {
+    if (model.dof == 0) return;
+    assemble();
+    ldlt.factorize_in_place(hessian);
+    const auto& d = ldlt.vectorD();
+    Index k = 0;
+    const double d_min = d.minCoeff(&k), d_max = std::max(d.cwiseAbs().maxCoeff(), 1e-300);
+    if (ldlt.info() == Eigen::Success && d_min > 1e-10 * d_max) return;
+    // The null vector z solves L^T z = e_k (then H z = L D e_k ~ 0).
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(model.dof);
+    z[k] = 1;
+    ldlt.matrixU().solveInPlace(z);
+    double best = -1;
+    for (size_t i = 0; i < model.nodes(); ++i) {
+      if (model.dof_offset[i] < 0) continue;
+      Vector3d v = Vector3d::Zero();
+      for (uint8_t j = 0; j < model.dof_count[i]; ++j)
+        v += z[perm[static_cast<size_t>(model.dof_offset[i] + j)]] * model.basis[i].col(j);
+      if (v.norm() > best) {
+        best = v.norm();
+        report.worst_node = ir::NodeId(static_cast<int32_t>(i));
+        const Vector3d u = v.normalized();
+        report.free_direction = {u.x(), u.y(), u.z()};
+      }
+    }
+    report.status = Status::mechanism;
+    report.detail = fmt::format("the stiffness is singular at equilibrium (pivot {:.3g} of {:.3g})",
+                                d_min, d_max);
+  }
+
+  SolveReport run() {
+    while (iterate()) {
+    }
+    SolveReport report;
+    report.solver = SolverKind::newton;
+    report.status = status;
+    report.iterations = iterations;
+    report.residual = std::isfinite(residual.value) ? residual.value : 0;
+    if (residual.node >= 0) report.worst_node = ir::NodeId(residual.node);
+    switch (status) {
+      case Status::converged:
+        check_mechanism(report);
+        break;
+      case Status::max_iterations:
+        report.detail = fmt::format("stopped after {} iterations, residual {:.3g} N", iterations,
+                                    residual.value);
+        break;
+      case Status::diverged:
+        report.detail = "the damped stiffness could not be factorized";
+        break;
+      default:
+        report.detail = "a position or force became NaN or infinite";
+        break;
+    }
+    return report;
+  }
+};
+
+NewtonSolver::NewtonSolver(const Model& model, const SolverOptions& options)
+    : impl_(std::make_unique<Impl>(model, options)) {}
+NewtonSolver::~NewtonSolver() = default;
+Workspace& NewtonSolver::workspace() { return impl_->ws; }
+bool NewtonSolver::iterate() { return impl_->iterate(); }
+SolveReport NewtonSolver::run() { return impl_->run(); }
+
+}  // namespace sinew::runtime

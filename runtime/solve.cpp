@@ -1,0 +1,118 @@
+#include "runtime/solve.hpp"
+
+#include <cmath>
+
+#include "runtime/packed.hpp"
+#include "runtime/solvers.hpp"
+
+namespace sinew::runtime {
+namespace {
+
+using Eigen::Index;
+using Eigen::Vector3d;
+
+Index col(size_t i) { return static_cast<Index>(i); }
+
+ir::Vec3 to_vec(const Vector3d& v) {
+  const auto clean = [](double x) { return std::isfinite(x) ? x : 0.0; };
+  return {clean(v.x()), clean(v.y()), clean(v.z())};
+}
+double clean(double x) { return std::isfinite(x) ? x : 0.0; }
+
+void fill_nodes(const ir::Model& ir_model, const Model& model, const Workspace& ws,
+                CaseResult& out) {
+  out.nodes.resize(model.nodes());
+  for (size_t i = 0; i < model.nodes(); ++i) {
+    NodeResult& r = out.nodes[i];
+    r.position = to_vec(ws.x.col(col(i)));
+    if (!model.is_primary[i]) {  // insertion: the force the bone supplies to hold it there
+      r.reaction = to_vec(-ws.force.col(col(i)));
+      continue;
+    }
+    const Vector3d f = ws.primary_force.col(col(i));
+    const uint8_t dof = model.dof_count[i];
+    if (dof == 0) {
+      r.reaction = to_vec(-f);
+    } else if (dof < 3 && ir_model.nodes[i].kind != ir::NodeKind::free) {
+      // Hinge / slider: the joint takes the part of the load its kind does not let it follow.
+      const auto b = model.basis[i].leftCols(dof);
+      r.reaction = to_vec(-(f - b * (b.transpose() * f)));
+    }
+  }
+}
+
+void fill_elements(const Model& model, const Workspace& ws, CaseResult& out) {
+  out.elements.resize(model.elements());
+  for (size_t e = 0; e < model.elements(); ++e) {
+    ElementResult& r = out.elements[e];
+    r.tension = clean(ws.tension[e]);
+    r.length = clean(ws.length[e]);
+    r.rest_length = model.laws[e].rest_length;
+    r.slack = !model.compresses[e] && r.tension <= 0;
+  }
+}
+
+void fill_surfaces(const Model& model, const Workspace& ws, CaseResult& out) {
+  out.surfaces.resize(model.surfaces.size());
+  for (size_t s = 0; s < model.surfaces.size(); ++s)
+    out.surfaces[s].reaction = to_vec(ws.surface_force.col(col(s)));
+  for (const PackedWrap& w : model.wraps) {
+    const size_t p =
+        model.path_begin[static_cast<size_t>(w.element)] + static_cast<size_t>(w.segment);
+    const SegmentGeometry& g = ws.seg[p];
+    WrapResult r;
+    r.element = ir::ElementId(w.element);
+    r.segment = static_cast<uint32_t>(w.segment);
+    r.surface = ir::SurfaceId(w.surface);
+    r.in_contact = g.wrapped;
+    r.wrap_angle = clean(g.angle);
+    r.tangent_in = to_vec(g.tangent_a);
+    r.tangent_out = to_vec(g.tangent_b);
+    out.wraps.push_back(r);
+  }
+}
+
+}  // namespace
+
+CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which,
+                      const SolverOptions& options) {
+  CaseResult out;
+  out.name = which ? ir_model.cases.at(which->index()).name : "default";
+  const Model model = lower(ir_model, which);
+  const Workspace* ws = nullptr;
+  Workspace relax_ws;
+  std::optional<NewtonSolver> newton;
+  if (options.solver == SolverKind::relax) {
+    init_workspace(model, relax_ws);
+    out.report = relax(model, relax_ws, options);
+    ws = &relax_ws;
+  } else {
+    newton.emplace(model, options);
+    out.report = newton->run();
+    ws = &newton->workspace();
+  }
+  fill_nodes(ir_model, model, *ws, out);
+  fill_elements(model, *ws, out);
+  fill_surfaces(model, *ws, out);
+  return out;
+}
+
+std::string_view to_string(SolverKind k) { return k == SolverKind::relax ? "relax" : "newton"; }
+
+std::string_view to_string(Status s) {
+  switch (s) {
+    case Status::converged:
+      return "converged";
+    case Status::max_iterations:
+      return "max_iterations";
+    case Status::diverged:
+      return "diverged";
+    case Status::mechanism:
+      return "mechanism";
+    case Status::non_finite:
+      return "non_finite";
+  }
+  return "?";
+}
+
+}  // namespace sinew::runtime

@@ -1,0 +1,39 @@
+// The two solvers over a packed Model. Both stop on the same measure: the largest generalized
+// force (N) on any node's free coordinates. Internal to runtime/ and its tests.
+#pragma once
+#include <memory>
+
+#include "runtime/packed.hpp"
+#include "runtime/solve.hpp"
+#include "runtime/state.hpp"
+
+namespace sinew::runtime {
+
+inline constexpr int kRelaxDefaultCap = 200000;
+inline constexpr int kNewtonDefaultCap = 500;
+
+/// The paper's relaxation: per iteration every node moves by under_relaxation x its
+/// generalized force / its stiffness, then contacts are pushed out. ws must be initialised.
+SolveReport relax(const Model& model, Workspace& ws, const SolverOptions& options);
+
+/// Damped Newton on the total potential energy. Set-up (pattern, ordering, workspace)
+/// allocates; iterate() does not.
+class NewtonSolver {
+ public:
+  NewtonSolver(const Model& model, const SolverOptions& options);
+  ~NewtonSolver();
+  NewtonSolver(const NewtonSolver&) = delete;
+  NewtonSolver& operator=(const NewtonSolver&) = delete;
+
+  Workspace& workspace();
+  /// One Newton iteration from the current state; false once finished (converged or failed).
+  bool iterate();
+  /// Iterates to the end and fills the report (mechanism check at equilibrium).
+  SolveReport run();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sinew::runtime

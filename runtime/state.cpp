@@ -1,0 +1,226 @@
+#include "runtime/state.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinew::runtime {
+namespace {
+
+using Eigen::Index;
+using Eigen::Vector3d;
+
+Index col(int32_t i) { return static_cast<Index>(i); }
+Index col(size_t i) { return static_cast<Index>(i); }
+
+std::span<const std::array<double, 2>> table_of(const Model& model, const PackedLaw& law) {
+  return {model.table_points.data() + law.table_begin, law.table_end - law.table_begin};
+}
+
+/// Centre and axis of surface `s` at positions x (anchored surfaces follow their nodes).
+void surface_frame(const Model& model, const Eigen::Matrix3Xd& x, size_t s, Vector3d& center,
+                   Vector3d& axis) {
+  const PackedSurface& surf = model.surfaces[s];
+  center = surf.center;
+  axis = surf.axis;
+  if (surf.anchor_a >= 0) center = x.col(col(surf.anchor_a));
+  if (surf.anchor_a >= 0 && surf.anchor_b >= 0) {
+    const Vector3d d = x.col(col(surf.anchor_b)) - x.col(col(surf.anchor_a));
+    if (d.norm() > 0) axis = d.normalized();
+  }
+}
+
+/// Outward normal and signed clearance (mm) of point p from surface s, minus `clearance`.
+double surface_gap(const Model& model, const Eigen::Matrix3Xd& x, size_t s, const Vector3d& p,
+                   double clearance, Vector3d& normal) {
+  Vector3d center, axis;
+  surface_frame(model, x, s, center, axis);
+  Vector3d d = p - center;
+  if (model.surfaces[s].kind == ir::SurfaceKind::cylinder) d -= d.dot(axis) * axis;
+  const double dist = d.norm();
+  normal = dist > 0 ? Vector3d(d / dist) : Vector3d::UnitZ();
+  return dist - model.surfaces[s].radius - clearance;
+}
+
+/// The push of a strand on surface s (minus the surface's reaction R on it) passed to the
+/// surface's anchor nodes, split along a cylinder's axis at the contact's position.
+void load_anchors(const Model& model, Workspace& ws, size_t s, const Vector3d& reaction,
+                  const Vector3d& where) {
+  const PackedSurface& surf = model.surfaces[s];
+  if (surf.anchor_a < 0) return;
+  double t = 0;
+  if (surf.anchor_b >= 0) {
+    const Vector3d xa = ws.x.col(col(surf.anchor_a)), xb = ws.x.col(col(surf.anchor_b));
+    const double len2 = (xb - xa).squaredNorm();
+    if (len2 > 0) t = std::clamp((where - xa).dot(xb - xa) / len2, 0.0, 1.0);
+    ws.force.col(col(surf.anchor_b)) -= t * reaction;
+  }
+  ws.force.col(col(surf.anchor_a)) -= (1 - t) * reaction;
+}
+
+void element_forces(const Model& model, Workspace& ws) {
+  for (size_t e = 0; e < model.elements(); ++e) {
+    const uint32_t begin = model.path_begin[e], end = model.path_begin[e + 1];
+    double l = 0;
+    for (uint32_t p = begin; p + 1 < end; ++p) {
+      ws.seg[p] = segment_geometry(model, ws.x, p);
+      l += ws.seg[p].length;
+    }
+    const PackedLaw& law = model.laws[e];
+    const LawValue v = law_eval(law, l, table_of(model, law));
+    ws.length[e] = l;
+    ws.tension[e] = v.tension;
+    ws.tangent[e] = v.tangent;
+    for (uint32_t p = begin; p + 1 < end; ++p) {
+      const SegmentGeometry& g = ws.seg[p];
+      ws.force.col(col(model.path_nodes[p])) += v.tension * g.dir_a;
+      ws.force.col(col(model.path_nodes[p + 1])) += v.tension * g.dir_b;
+      const int32_t w = model.seg_wrap[p];
+      if (w < 0 || !g.wrapped) continue;
+      const size_t s = static_cast<size_t>(model.wraps[static_cast<size_t>(w)].surface);
+      const Vector3d reaction = v.tension * (g.dir_a + g.dir_b);
+      ws.surface_force.col(col(s)) += reaction;
+      load_anchors(model, ws, s, reaction, 0.5 * (g.tangent_a + g.tangent_b));
+    }
+  }
+}
+
+/// A contact is active while its node sits on the surface and is pushed into it; the surface
+/// then cancels the normal push (never pulls).
+void contact_forces(const Model& model, Workspace& ws) {
+  for (size_t c = 0; c < model.contacts.size(); ++c) {
+    const Contact& ct = model.contacts[c];
+    const size_t s = static_cast<size_t>(ct.surface);
+    Vector3d n;
+    const double gap = surface_gap(model, ws.x, s, ws.x.col(col(ct.node)),
+                                   model.node_radius[static_cast<size_t>(ct.node)], n);
+    ws.contact_normal[c] = n;
+    const double push = ws.force.col(col(ct.node)).dot(n);
+    const bool active = gap <= 1e-9 && push < 0;
+    ws.contact_active[c] = active ? 1 : 0;
+    ws.contact_force[c] = active ? -push : 0;
+    if (!active) continue;
+    const Vector3d reaction = -push * n;
+    ws.force.col(col(ct.node)) += reaction;
+    ws.surface_force.col(col(s)) += reaction;
+    load_anchors(model, ws, s, reaction, ws.x.col(col(ct.node)));
+  }
+}
+
+void gather(const Model& model, Workspace& ws) {
+  ws.primary_force.setZero();
+  for (size_t i = 0; i < model.nodes(); ++i)
+    for (size_t k = 0; k < 2; ++k)
+      if (model.weight[i][k] != 0)
+        ws.primary_force.col(col(model.source[i][k])) += model.weight[i][k] * ws.force.col(col(i));
+  for (size_t i = 0; i < model.nodes(); ++i) {
+    const int32_t off = model.dof_offset[i];
+    for (uint8_t j = 0; j < model.dof_count[i]; ++j)
+      ws.gen_force[off + j] = model.basis[i].col(j).dot(ws.primary_force.col(col(i)));
+  }
+}
+
+}  // namespace
+
+void init_workspace(const Model& model, Workspace& ws) {
+  const Index n = col(model.nodes()), dof = model.dof;
+  ws.q = Eigen::VectorXd::Zero(dof);
+  ws.q_trial = Eigen::VectorXd::Zero(dof);
+  ws.gen_force = Eigen::VectorXd::Zero(dof);
+  ws.x = model.start;
+  ws.x_trial = model.start;
+  ws.force = Eigen::Matrix3Xd::Zero(3, n);
+  ws.primary_force = Eigen::Matrix3Xd::Zero(3, n);
+  ws.length.assign(model.elements(), 0);
+  ws.tension.assign(model.elements(), 0);
+  ws.tangent.assign(model.elements(), 0);
+  ws.seg.assign(model.path_nodes.size(), SegmentGeometry{});
+  ws.surface_force = Eigen::Matrix3Xd::Zero(3, col(model.surfaces.size()));
+  ws.contact_normal.assign(model.contacts.size(), Vector3d::UnitZ());
+  ws.contact_force.assign(model.contacts.size(), 0);
+  ws.contact_active.assign(model.contacts.size(), 0);
+}
+
+void compute_positions(const Model& model, const Eigen::VectorXd& q, Eigen::Matrix3Xd& x) {
+  for (size_t i = 0; i < model.nodes(); ++i) {
+    if (!model.is_primary[i]) continue;
+    Vector3d p = model.start.col(col(i));
+    const int32_t off = model.dof_offset[i];
+    for (uint8_t j = 0; j < model.dof_count[i]; ++j) p += q[off + j] * model.basis[i].col(j);
+    x.col(col(i)) = p;
+  }
+  for (size_t i = 0; i < model.nodes(); ++i)
+    if (!model.is_primary[i])
+      x.col(col(i)) = model.weight[i][0] * x.col(col(model.source[i][0])) +
+                      model.weight[i][1] * x.col(col(model.source[i][1]));
+}
+
+SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p) {
+  const Vector3d a = x.col(col(model.path_nodes[p])), b = x.col(col(model.path_nodes[p + 1]));
+  const int32_t w = model.seg_wrap[p];
+  if (w < 0) return straight_segment(a, b);
+  const PackedWrap& wrap = model.wraps[static_cast<size_t>(w)];
+  const size_t s = static_cast<size_t>(wrap.surface);
+  Vector3d center, axis;
+  surface_frame(model, x, s, center, axis);
+  const PackedSurface& surf = model.surfaces[s];
+  if (surf.kind == ir::SurfaceKind::sphere) return sphere_segment(a, b, center, surf.radius);
+  return cylinder_segment(a, b, center, axis, surf.radius, wrap.side);
+}
+
+void evaluate(const Model& model, Workspace& ws) {
+  compute_positions(model, ws.q, ws.x);
+  ws.force = model.load;
+  ws.surface_force.setZero();
+  element_forces(model, ws);
+  contact_forces(model, ws);
+  gather(model, ws);
+  double energy = 0;
+  for (size_t e = 0; e < model.elements(); ++e)
+    energy += law_energy(model.laws[e], ws.length[e], table_of(model, model.laws[e]));
+  energy -= (model.load.cwiseProduct(ws.x - model.start)).sum();
+  ws.energy = energy;
+}
+
+double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws) {
+  compute_positions(model, q, ws.x_trial);
+  double energy = -(model.load.cwiseProduct(ws.x_trial - model.start)).sum();
+  for (size_t e = 0; e < model.elements(); ++e) {
+    double l = 0;
+    for (uint32_t p = model.path_begin[e]; p + 1 < model.path_begin[e + 1]; ++p)
+      l += segment_geometry(model, ws.x_trial, p).length;
+    energy += law_energy(model.laws[e], l, table_of(model, model.laws[e]));
+  }
+  return energy;
+}
+
+void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& x) {
+  for (const Contact& ct : model.contacts) {
+    const size_t i = static_cast<size_t>(ct.node);
+    if (!model.is_primary[i] || model.dof_count[i] == 0) continue;
+    Vector3d n;
+    const double gap = surface_gap(model, x, static_cast<size_t>(ct.surface), x.col(col(i)),
+                                   model.node_radius[i], n);
+    if (gap >= 0) continue;
+    // Move out along the normal, as far as the node's kind allows (least squares in its basis).
+    const int32_t off = model.dof_offset[i];
+    for (uint8_t j = 0; j < model.dof_count[i]; ++j)
+      q[off + j] += -gap * model.basis[i].col(j).dot(n);
+  }
+  compute_positions(model, q, x);
+}
+
+Residual max_residual(const Model& model, const Workspace& ws) {
+  Residual r;
+  for (size_t i = 0; i < model.nodes(); ++i) {
+    const int32_t off = model.dof_offset[i];
+    if (off < 0) continue;
+    const double v = ws.gen_force.segment(off, model.dof_count[i]).norm();
+    if (!(v <= r.value)) {  // also catches NaN, which must win
+      r.value = v;
+      r.node = static_cast<int32_t>(i);
+    }
+  }
+  return r;
+}
+
+}  // namespace sinew::runtime

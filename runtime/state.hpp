@@ -1,0 +1,57 @@
+// The mutable state of a solve and the evaluation both solvers share: positions from the
+// generalized coordinates, element lengths and tensions, node forces, contacts, energy.
+// A Workspace is sized once by init_workspace(); evaluating never allocates.
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "runtime/packed.hpp"
+#include "runtime/wrap.hpp"
+
+namespace sinew::runtime {
+
+struct Workspace {
+  Eigen::VectorXd q;               ///< dof: coordinates along each node's basis, mm
+  Eigen::Matrix3Xd x;              ///< 3 x n: node positions, mm
+  Eigen::Matrix3Xd force;          ///< 3 x n: net force on each node (elements, loads, contact), N
+  Eigen::Matrix3Xd primary_force;  ///< 3 x n: forces gathered on primary nodes, N
+  Eigen::VectorXd gen_force;       ///< dof: generalized force J^T force = -dE/dq, N
+  std::vector<double> length;      ///< m: path length, mm
+  std::vector<double> tension;     ///< m: N
+  std::vector<double> tangent;     ///< m: dT/dl, N/mm
+  std::vector<SegmentGeometry> seg;  ///< per path index: the segment starting there
+  Eigen::Matrix3Xd surface_force;    ///< 3 x s: force each surface applies to strands and nodes, N
+  std::vector<Eigen::Vector3d> contact_normal;  ///< per contact: outward unit normal
+  std::vector<double> contact_force;            ///< per contact: normal force, N (>= 0)
+  std::vector<uint8_t> contact_active;          ///< per contact: 1 while pressed on
+  double energy = 0;                            ///< N mm
+  Eigen::VectorXd q_trial;                      ///< dof: line search / relax scratch
+  Eigen::Matrix3Xd x_trial;                     ///< 3 x n scratch
+};
+
+void init_workspace(const Model& model, Workspace& ws);
+
+/// x = positions for coordinates q.
+void compute_positions(const Model& model, const Eigen::VectorXd& q, Eigen::Matrix3Xd& x);
+
+/// Segment starting at path index `p` for positions x (wrapped when it has a wrap).
+SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p);
+
+/// Evaluates everything at ws.q (positions, tensions, forces, contacts, generalized force,
+/// energy). Contacts on a surface that the node presses become active and cancel the push.
+void evaluate(const Model& model, Workspace& ws);
+
+/// Total potential energy (N mm) at coordinates q, using ws.x_trial as scratch.
+double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws);
+
+/// Moves every contact node that is inside its surface back onto it (changes q and x).
+void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& x);
+
+struct Residual {
+  double value = 0;   ///< N: largest generalized force norm of any node
+  int32_t node = -1;  ///< the node where it is
+};
+/// Largest residual of ws.gen_force over the primary nodes that have coordinates.
+Residual max_residual(const Model& model, const Workspace& ws);
+
+}  // namespace sinew::runtime

@@ -1,0 +1,34 @@
+// Path geometry of one element segment a -> b: straight, or wrapped over a sphere or an
+// infinite cylinder along the shortest path (straight, tangent arc or helix, straight).
+// All lengths mm, angles rad.
+#pragma once
+#include <Eigen/Core>
+
+namespace sinew::runtime {
+
+struct SegmentGeometry {
+  double length = 0;                                ///< mm, total path length a -> b
+  Eigen::Vector3d dir_a = Eigen::Vector3d::Zero();  ///< unit: a pulled toward here (= -dL/da)
+  Eigen::Vector3d dir_b = Eigen::Vector3d::Zero();  ///< unit: b pulled toward here (= -dL/db)
+  double straight_a = 0, straight_b = 0;  ///< mm, straight parts at a and b (curvature terms)
+  bool wrapped = false;                   ///< true when the path touches the surface
+  double angle = 0;                       ///< rad, wrap angle about the centre / axis
+  Eigen::Vector3d tangent_a = Eigen::Vector3d::Zero(), tangent_b = Eigen::Vector3d::Zero();
+};
+
+/// Straight segment; a zero-length segment pulls nowhere (dir zero).
+SegmentGeometry straight_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+/// Shortest path over a sphere of centre `c`, radius `r` (mm). An end inside the sphere, or
+/// a straight segment that misses it, gives the straight segment.
+SegmentGeometry sphere_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c, double r);
+
+/// Shortest path over an infinite cylinder through `c` along unit `axis`, radius `r` (mm).
+/// side 0: the shorter way round; +1 / -1: pass in the positive / negative sense about the
+/// axis (right hand) going from a to b, wrapping only when the straight line would cross.
+SegmentGeometry cylinder_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Eigen::Vector3d& c, const Eigen::Vector3d& axis, double r,
+                                 int side);
+
+}  // namespace sinew::runtime

@@ -1,0 +1,4 @@
+# runtime tests: closed-form mechanics, laws, wrapping, node kinds, the Newton solver.
+sinew_test(NAME runtime_tests
+  SOURCES closed_form_test.cpp
+  DEPS sinew::runtime)

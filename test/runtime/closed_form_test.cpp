@@ -1,0 +1,229 @@
+// Closed-form statics (issue 2, PHYSICS.md checks 1 and 3): both solvers against the answers.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "build.hpp"
+
+using namespace sinew;
+using runtime::SolverKind;
+using test::Builder;
+
+namespace {
+
+/// Sag z (mm, > 0) of the middle node of a V-cable: two strands of EA, rest length L0 from
+/// grounded points at +-d, a downward pull W; solves 2 T z / l = W by bisection.
+double v_cable_sag(double d, double l0, double ea, double w) {
+  double lo = 0, hi = 10 * l0;
+  for (int i = 0; i < 200; ++i) {
+    const double z = 0.5 * (lo + hi), l = std::hypot(d, z);
+    const double t = std::max(0.0, ea * (l - l0) / l0);
+    (2 * t * z / l < w ? lo : hi) = z;
+  }
+  return 0.5 * (lo + hi);
+}
+
+/// V-cable pulled down by a force-source muscle of force W to a grounded point below.
+Builder v_cable(double w, double half_span, double rest, double start_sag) {
+  Builder b;
+  auto a = b.ground("A", {-half_span, 0, 0});
+  auto c = b.ground("B", {half_span, 0, 0});
+  auto m = b.node("M", {0, 0, -start_sag});
+  auto g = b.ground("G", {0, 0, -200});
+  b.tendon("left", {a, m}, 785, rest);
+  b.tendon("right", {m, c}, 785, rest);
+  b.force_muscle("pull", m, g, w);
+  b.the_case();
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("V-cable: each half carries W / (2 sin theta)", "[runtime][closed-form]") {
+  // Steep V (about 60 degrees): relax's node threshold bounds the tension error by itself.
+  const double w = 20;
+  const double z = v_cable_sag(20, 40, 785, w);
+  const double t_exact = 785 * (std::hypot(20, z) - 40) / 40;
+  for (auto kind : {SolverKind::newton, SolverKind::relax}) {
+    CAPTURE(runtime::to_string(kind));
+    const auto r = test::solve(v_cable(w, 20, 40, 20).m, kind);
+    REQUIRE(r.report.converged());
+    const auto& m = r.nodes[2].position;
+    const double theta = std::atan2(-m[2], 20.0);
+    const double tol = kind == SolverKind::newton ? 1e-6 : 0.25;
+    CHECK(r.elements[0].tension == Approx(w / (2 * std::sin(theta))).margin(tol));
+    CHECK(r.elements[0].tension == Approx(t_exact).margin(tol));
+    CHECK(r.elements[1].tension == Approx(t_exact).margin(tol));
+    CHECK(-m[2] == Approx(z).margin(kind == SolverKind::newton ? 1e-9 : 0.05));
+    CHECK(r.elements[2].tension == Approx(w));
+    // Grounded A: the strand pulls it down and in; the ground holds it with W / 2 upward.
+    REQUIRE(r.nodes[0].reaction);
+    CHECK((*r.nodes[0].reaction)[2] == Approx(w / 2).margin(tol));
+    if (kind == SolverKind::newton)
+      CHECK(r.report.residual < 1e-9);
+    else
+      CHECK(r.report.residual < 0.25);
+  }
+}
+
+TEST_CASE("shallow V-cable: relax within threshold / (2 sin theta)", "[runtime][closed-form]") {
+  const double w = 20;
+  const double z = v_cable_sag(40, 40.5, 785, w);
+  const double theta = std::atan2(z, 40.0);
+  const double t_exact = 785 * (std::hypot(40, z) - 40.5) / 40.5;
+  const auto r = test::solve(v_cable(w, 40, 40.5, 5).m, SolverKind::relax);
+  REQUIRE(r.report.converged());
+  // The residual bounds the imbalance at M; through statics it bounds each tension's error.
+  const double bound = 0.25 * (1 / (2 * std::sin(theta)) + 1 / (2 * std::cos(theta)));
+  CHECK(r.elements[0].tension == Approx(t_exact).margin(bound));
+  CHECK(r.elements[1].tension == Approx(t_exact).margin(bound));
+}
+
+TEST_CASE("V-cable that starts straight and unstressed converges", "[runtime][closed-form]") {
+  Builder b;
+  auto a = b.ground("A", {-40, 0, 0});
+  auto c = b.ground("B", {40, 0, 0});
+  auto m = b.node("M", {0, 0, 0});
+  b.tendon("left", {a, m});  // rest length = start length: no tension, no lateral stiffness
+  b.tendon("right", {m, c});
+  b.load(m, {0, 0, -10});
+  const double z = v_cable_sag(40, 40, 785, 10);
+  for (auto kind : {SolverKind::newton, SolverKind::relax}) {
+    CAPTURE(runtime::to_string(kind));
+    const auto r = test::solve(b.m, kind);
+    REQUIRE(r.report.converged());
+    CHECK(-r.nodes[2].position[2] == Approx(z).epsilon(kind == SolverKind::newton ? 1e-9 : 0.05));
+    const double theta = std::atan2(z, 40.0);
+    const double bound = 0.25 * (1 / (2 * std::sin(theta)) + 1 / (2 * std::cos(theta)));
+    CHECK(r.elements[0].tension ==
+          Approx(10 / (2 * std::sin(theta))).margin(kind == SolverKind::newton ? 1e-6 : bound));
+  }
+}
+
+TEST_CASE("V-cable pulled by a length actuator (legacy muscle)", "[runtime][closed-form]") {
+  Builder b;
+  auto a = b.ground("A", {-40, 0, 0});
+  auto c = b.ground("B", {40, 0, 0});
+  auto m = b.node("M", {0, 0, -5});
+  auto g = b.ground("G", {0, 0, -60});
+  b.tendon("left", {a, m}, 785, 40.5);
+  b.tendon("right", {m, c}, 785, 40.5);
+  // A muscle from M to G whose rest length is shorter than the gap: it contracts and pulls.
+  auto mu =
+      b.element("muscle", {m, g}, ir::LawKind::length_actuator, 200, 40, ir::ElementKind::muscle);
+  b.setting(mu).rest_length = 45.0;
+  for (auto kind : {SolverKind::newton, SolverKind::relax}) {
+    CAPTURE(runtime::to_string(kind));
+    const auto r = test::solve(b.m, kind);
+    REQUIRE(r.report.converged());
+    CHECK(r.elements[2].rest_length == 45.0);
+    const auto& x = r.nodes[2].position;
+    const double theta = std::atan2(-x[2], 40.0);
+    const double w = r.elements[2].tension;
+    CHECK(w == Approx(200 * (x[2] + 60 - 45) / 45).margin(1e-6));
+    CHECK(w > 1);
+    const double bound = 0.25 * (1 / (2 * std::sin(theta)) + 1 / (2 * std::cos(theta)));
+    CHECK(r.elements[0].tension ==
+          Approx(w / (2 * std::sin(theta))).margin(kind == SolverKind::newton ? 1e-6 : bound));
+  }
+}
+
+TEST_CASE("a tendon that must stay slack carries 0 N", "[runtime][closed-form]") {
+  Builder b;
+  auto a = b.ground("A", {-40, 0, 0});
+  auto c = b.ground("B", {40, 0, 0});
+  auto m = b.node("M", {0, 0, -5});
+  b.tendon("left", {a, m}, 785, 40.5);
+  b.tendon("right", {m, c}, 785, 40.5);
+  // Above M, to a point it moves away from... no: M moves down, this one hangs loose.
+  auto top = b.ground("T", {0, 0, 10});
+  b.tendon("loose", {m, top}, 785, 30);  // rest 30 mm > 15 mm gap: slack whatever happens
+  b.load(m, {0, 0, -10});
+  for (auto kind : {SolverKind::newton, SolverKind::relax}) {
+    CAPTURE(runtime::to_string(kind));
+    const auto r = test::solve(b.m, kind);
+    REQUIRE(r.report.converged());
+    CHECK(r.elements[2].tension == 0.0);
+    CHECK(r.elements[2].slack);
+    CHECK_FALSE(r.elements[0].slack);
+  }
+}
+
+TEST_CASE("three strands, one goes slack: the other two carry the load", "[runtime][closed-form]") {
+  Builder b;
+  auto n = b.node("N", {0, 0, 0});
+  auto l = b.ground("L", {-30, 0, 30});
+  auto r = b.ground("R", {30, 0, 30});
+  auto d = b.ground("D", {0, 0, -30});
+  b.tendon("left", {n, l});
+  b.tendon("right", {n, r});
+  b.tendon("down", {n, d});  // the load pushes N toward D: this strand shortens and goes slack
+  b.load(n, {0, 0, -50});
+  for (auto kind : {SolverKind::newton, SolverKind::relax}) {
+    CAPTURE(runtime::to_string(kind));
+    const auto res = test::solve(b.m, kind);
+    REQUIRE(res.report.converged());
+    CHECK(res.elements[2].tension == 0.0);
+    const auto& x = res.nodes[0].position;
+    const double s = (30 - x[2]) / std::hypot(30.0, 30 - x[2]);  // sin of the strands' angle
+    const double tol = kind == SolverKind::newton ? 1e-6 : 0.25;
+    CHECK(res.elements[0].tension == Approx(50 / (2 * s)).margin(tol));
+    CHECK(res.elements[1].tension == Approx(50 / (2 * s)).margin(tol));
+  }
+}
+
+TEST_CASE("symmetric rhombus: sides W / (2 sin theta), strut W cot theta",
+          "[runtime][closed-form]") {
+  Builder b;
+  auto top = b.ground("top", {0, 0, 20});
+  auto left = b.node("left", {-20, 0, 0});
+  auto right = b.node("right", {20, 0, 0});
+  auto bottom = b.node("bottom", {0, 0, -20});
+  b.tendon("tl", {top, left});
+  b.tendon("tr", {top, right});
+  b.tendon("bl", {left, bottom});
+  b.tendon("br", {right, bottom});
+  b.bone("strut", left, right, 1e6);
+  b.load(bottom, {0, 0, -30});
+  for (auto kind : {SolverKind::newton, SolverKind::relax}) {
+    CAPTURE(runtime::to_string(kind));
+    const auto r = test::solve(b.m, kind);
+    REQUIRE(r.report.converged());
+    const auto& xl = r.nodes[1].position;
+    const auto& xb = r.nodes[3].position;
+    const double theta = std::atan2(xl[2] - xb[2], -xl[0]);  // lower sides below horizontal
+    const double tol =
+        kind == SolverKind::newton ? 1e-6 : 0.25 * (1 / std::sin(theta) + 1 / std::cos(theta));
+    for (int e = 0; e < 4; ++e)
+      CHECK(r.elements[e].tension == Approx(30 / (2 * std::sin(theta))).margin(tol));
+    CHECK(r.elements[4].tension == Approx(-30 / std::tan(theta)).margin(tol));
+    CHECK(r.nodes[1].position[0] == Approx(-r.nodes[2].position[0]).margin(1e-3));
+  }
+}
+
+TEST_CASE("relax reports not converging honestly", "[runtime][relax]") {
+  const auto b = v_cable(20, 40, 40.5, 5);
+  runtime::SolverOptions o;
+  o.max_iterations = 3;
+  const auto r = test::solve(b.m, SolverKind::relax, o);
+  CHECK(r.report.status == runtime::Status::max_iterations);
+  CHECK_FALSE(r.report.converged());
+  CHECK(r.report.residual >= 0.25);
+  CHECK(r.report.worst_node.value == 2);
+  CHECK(r.report.iterations == 3);
+}
+
+TEST_CASE("relax threshold and under-relaxation are options", "[runtime][relax]") {
+  const auto b = v_cable(20, 40, 40.5, 5);
+  runtime::SolverOptions tight;
+  tight.threshold = 1e-6;
+  const auto fine = test::solve(b.m, SolverKind::relax, tight);
+  REQUIRE(fine.report.converged());
+  CHECK(fine.report.residual < 1e-6);
+  runtime::SolverOptions slow = tight;
+  slow.under_relaxation = 0.1;
+  const auto slower = test::solve(b.m, SolverKind::relax, slow);
+  REQUIRE(slower.report.converged());
+  CHECK(slower.report.iterations > fine.report.iterations);
+  const auto newton = test::solve(b.m, SolverKind::newton);
+  CHECK(fine.elements[0].tension == Approx(newton.elements[0].tension).margin(1e-5));
+}
