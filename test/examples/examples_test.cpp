@@ -1,0 +1,115 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "frontend/compile.hpp"
+#include "ir/verify.hpp"
+#include "runtime/solve.hpp"
+#include "support/render.hpp"
+
+namespace fs = std::filesystem;
+using namespace sinew;
+
+namespace {
+
+// Example paths relative to the project root (CTest runs there), sorted for a stable order.
+std::vector<std::string> example_files() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator("examples"))
+    if (e.is_regular_file() && e.path().extension() == ".sinew" &&
+        e.path().filename().string().rfind("fail_", 0) != 0)
+      out.push_back(e.path().generic_string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::optional<nlohmann::json> sidecar(const std::string& file) {
+  fs::path p = fs::path(file).replace_extension(".expected.json");
+  if (!fs::exists(p)) return std::nullopt;
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+runtime::CaseResult solve(const ir::Model& m, std::optional<ir::CaseId> which, runtime::SolverKind kind) {
+  runtime::SolverOptions options;
+  options.solver = kind;
+  return runtime::solve_case(m, which, options);
+}
+
+// Both solvers on one case: converged, finite, agreeing within relax's threshold (PHYSICS.md 7).
+std::vector<double> solve_both(const ir::Model& m, std::optional<ir::CaseId> which) {
+  runtime::CaseResult newton = solve(m, which, runtime::SolverKind::newton);
+  runtime::CaseResult relax = solve(m, which, runtime::SolverKind::relax);
+  INFO("newton: " << runtime::to_string(newton.report.status) << " " << newton.report.detail);
+  INFO("relax: " << runtime::to_string(relax.report.status) << " " << relax.report.detail);
+  REQUIRE(newton.report.converged());
+  REQUIRE(relax.report.converged());
+  std::vector<double> tensions;
+  for (size_t i = 0; i < m.elements.size(); ++i) {
+    INFO("element " << m.elements[i].name);
+    REQUIRE(std::isfinite(newton.elements.at(i).tension));
+    CHECK(std::abs(newton.elements[i].tension - relax.elements.at(i).tension) <= 0.25);
+    tensions.push_back(newton.elements[i].tension);
+  }
+  return tensions;
+}
+
+void match_sidecar(const ir::Model& m, const nlohmann::json& expected) {
+  double tol = expected.value("tolerance_N", 0.25);
+  for (const auto& c : expected.at("cases")) {
+    std::string name = c.at("name");
+    std::optional<ir::CaseId> which;
+    for (size_t i = 0; i < m.cases.size(); ++i)
+      if (m.cases[i].name == name) which = ir::CaseId(static_cast<int32_t>(i));
+    REQUIRE((which || (name == "default" && m.cases.empty())));
+    std::vector<double> tensions = solve_both(m, which);
+    for (const auto& [element, value] : c.at("tension_N").items()) {
+      auto id = m.find_element(element);
+      INFO("case " << name << ", element " << element);
+      REQUIRE(id);
+      CHECK(std::abs(tensions[id->index()] - value.get<double>()) <= tol);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every example compiles, verifies, solves and matches its sidecar", "[examples]") {
+  std::vector<std::string> files = example_files();
+  REQUIRE(files.size() >= 3);
+  for (const auto& file : files) {
+    SECTION(file) {
+      support::SourceManager sm;
+      support::DiagnosticEngine diags(sm);
+      auto model = frontend::compile_file(file, sm, diags);
+      INFO(support::render_text_all(diags.sorted(), sm));
+      REQUIRE(model);
+      REQUIRE(diags.diagnostics().empty());
+      REQUIRE(ir::verify(*model, diags));
+      if (auto expected = sidecar(file)) {
+        match_sidecar(*model, *expected);
+      } else if (model->cases.empty()) {
+        solve_both(*model, std::nullopt);
+      } else {
+        for (size_t i = 0; i < model->cases.size(); ++i) solve_both(*model, ir::CaseId(static_cast<int32_t>(i)));
+      }
+    }
+  }
+}
+
+TEST_CASE("the legacy sidecars agree with hand statics", "[examples]") {
+  // V-cable: T_tendon = F_muscle / (2 cos a), cos a = |y_C| / l, l = sqrt(30^2 + y_C^2).
+  auto v = sidecar("examples/legacy/v_cable.sinew");
+  REQUIRE(v);
+  const auto& c = v->at("cases")[0];
+  double y = c.at("free_node_position_mm").at("C")[1];
+  double l = std::sqrt(900 + y * y);
+  double f = c.at("tension_N").at("CM");
+  CHECK(c.at("tension_N").at("AC").get<double>() == Approx(f / (2 * std::abs(y) / l)).epsilon(1e-3));
+  // and each tension is EA (l - L0) / L0 with EA = 1000 N/mm^2 * pi 0.5^2 mm^2.
+  double ea = 1000 * M_PI * 0.25;
+  CHECK(c.at("tension_N").at("AC").get<double>() == Approx(ea * (l - 49.9) / 49.9).epsilon(1e-3));
+  CHECK(f == Approx(ea * (100 + y - 55) / 55).epsilon(1e-3));
+}
