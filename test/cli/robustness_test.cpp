@@ -111,7 +111,7 @@ TEST_CASE("10^6 statements compile", "[cli][robust]") {
     for (int i = 0; i + 1 < joints; ++i) out << "T" << i << " = TENDON J" << i << " J" << i + 1 << " 1 1e9 0.5\n";
     out << "T" << joints << " = TENDON J0 J2 2 1e9 0.5\n";
   }
-  Outcome o = sinew("check -Wno-error --color=never '" + (scratch() / "big.sinew").string() + "' 2>/dev/null");
+  Outcome o = sinew("check --color=never '" + (scratch() / "big.sinew").string() + "'");
   CHECK((o.exit == 0 || o.exit == 1));
   o = sinew("ir --color=never '" + (scratch() / "big.sinew").string() + "'");
   CHECK(o.exit == 0);
