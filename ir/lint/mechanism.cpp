@@ -122,7 +122,10 @@ class MechanismCheck {
     for (const Vector& g : local_modes_) {
       Vector v(cols.size(), 0.0);
       bool here = false;
-      for (size_t j = 0; j < cols.size(); ++j) here = here || (v[j] = g[cols[j]]) != 0;
+      for (size_t j = 0; j < cols.size(); ++j) {
+        v[j] = g[cols[j]];
+        here = here || v[j] != 0;
+      }
       if (here) known.push_back(std::move(v));
     }
     std::vector<Vector> basis;

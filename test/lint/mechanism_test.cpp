@@ -1,0 +1,98 @@
+// W1016: the rank check of the linearised equilibrium system, per node and per part.
+#include <catch2/catch.hpp>
+
+#include "test/lint/model_builder.hpp"
+
+using sinew::ir::NodeKind;
+using sinew::lint::test::ModelBuilder;
+using sinew::lint::test::tripod;
+using sinew::support::Code;
+
+TEST_CASE("W1016: a node held by two strands can swing out of their plane") {
+  ModelBuilder b;
+  auto g1 = b.ground("G1", {0, 0, 0});
+  auto g2 = b.ground("G2", {10, 0, 0});
+  b.ground("G3", {0, 0, 7});  // keeps the model out of one plane
+  b.tendon("T3", {*b.m.find_node("G3"), g1});
+  auto f = b.node("F", {5, 5, 0});
+  b.tendon("T1", {g1, f});
+  b.tendon("T2", {g2, f});
+  b.load_case("pull");
+  b.point_load("pull", f, {0, 1, 0});
+  auto r = b.lint();
+  INFO(r.codes());
+  REQUIRE(r.count(Code::lint_mechanism) == 1);
+  const auto* d = r.first(Code::lint_mechanism);
+  CHECK(d->message.find("node `F` is a mechanism: it can move along (0, 0, 1)") !=
+        std::string::npos);
+}
+
+TEST_CASE("W1016: three strands in general position hold a node") {
+  CHECK(tripod().lint().count(Code::lint_mechanism) == 0);
+}
+
+TEST_CASE("W1016: a planar network is checked in its plane only") {
+  ModelBuilder b;
+  auto g1 = b.ground("G1", {0, 0, 0});
+  auto g2 = b.ground("G2", {10, 0, 0});
+  auto f = b.node("F", {5, 5, 0});
+  b.tendon("T1", {g1, f});
+  b.tendon("T2", {g2, f});
+  CHECK(b.lint().count(Code::lint_mechanism) == 0);
+  // On the line between the grounds it can move across the line, in the plane.
+  b.m.nodes[f.index()].position = {5, 0, 0};
+  b.ground("G3", {0, 5, 0});  // keeps the plane z = 0 defined
+  b.tendon("T3", {*b.m.find_node("G3"), g1});
+  auto r = b.lint();
+  INFO(r.codes());
+  REQUIRE(r.count(Code::lint_mechanism) == 1);
+  CHECK(r.first(Code::lint_mechanism)->message.find("along (0, 1, 0)") != std::string::npos);
+}
+
+TEST_CASE("W1016: a four-bar linkage sways: found by the part's rank, not by any node alone") {
+  ModelBuilder b;
+  auto g1 = b.ground("G1", {0, 0, 0});
+  auto g2 = b.ground("G2", {10, 0, 0});
+  auto a = b.node("A", {0, 5, 0});
+  auto c = b.node("B", {10, 5, 0});
+  b.bone("GA", g1, a);
+  b.bone("AB", a, c);
+  b.bone("BG", c, g2);
+  auto r = b.lint();
+  INFO(r.codes());
+  REQUIRE(r.count(Code::lint_mechanism) == 1);
+  const auto* d = r.first(Code::lint_mechanism);
+  CHECK(d->message.find("part of a mechanism") != std::string::npos);
+  CHECK(d->message.find("together with 1 other node ") != std::string::npos);
+  CHECK((d->message.find("along (1, 0, 0)") != std::string::npos ||
+         d->message.find("along (-1, 0, 0)") != std::string::npos));
+  // A diagonal brace makes it rigid.
+  b.bone("Brace", g1, c);
+  CHECK(b.lint().count(Code::lint_mechanism) == 0);
+}
+
+TEST_CASE("W1016: a slider along its only strand is held; across it would not be") {
+  ModelBuilder b;
+  auto g = b.ground("G", {0, 0, 0});
+  auto s = b.node("S", {10, 0, 0}, NodeKind::slider);
+  b.m.nodes[s.index()].axis = {1, 0, 0};
+  b.tendon("T", {g, s});
+  b.load_case("pull");
+  b.point_load("pull", s, {1, 0, 0});
+  CHECK(b.lint().count(Code::lint_mechanism) == 0);
+  b.m.nodes[s.index()].axis = {0, 1, 0};
+  CHECK(b.lint().count(Code::lint_mechanism) == 1);
+}
+
+TEST_CASE("W1016: a force-source muscle gives no stiffness") {
+  auto b = tripod();
+  auto g4 = b.ground("G4", {3, 3, 20});
+  auto& mus = b.m.elements[b.tendon("M", {g4, *b.m.find_node("F")}).index()];
+  mus.kind = sinew::ir::ElementKind::muscle;
+  mus.law.kind = sinew::ir::LawKind::force_source;
+  CHECK(b.lint().count(Code::lint_mechanism) == 0);                    // the tripod still holds F
+  b.m.elements.erase(b.m.elements.begin(), b.m.elements.begin() + 2);  // drop T1, T2
+  auto r = b.lint();
+  INFO(r.codes());
+  CHECK(r.count(Code::lint_mechanism) == 1);  // T3 alone: F swings in a plane
+}
