@@ -1,0 +1,152 @@
+// Wrapped segment lengths against an independent shortest path (a polyline relaxed outside
+// the obstacle) for many end-point placements, wrapping or not, and closed forms.
+#include "runtime/wrap.hpp"
+
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+using Eigen::Vector3d;
+using namespace sinew::runtime;
+
+namespace {
+
+/// Pushes p out of the obstacle: a sphere (axis zero) or an infinite cylinder along `axis`.
+Vector3d push_out(const Vector3d& p, const Vector3d& c, const Vector3d& axis, double r) {
+  Vector3d d = p - c;
+  if (axis.norm() > 0) d -= d.dot(axis) * axis;
+  const double n = d.norm();
+  return n >= r || n == 0 ? p : Vector3d(p + (r / n - 1) * d);
+}
+
+/// Length of the shortest path a -> b outside the obstacle, by Gauss-Seidel smoothing of a
+/// polyline with projection, refined from 8 to 256 segments.
+double polyline_shortest(const Vector3d& a, const Vector3d& b, const Vector3d& c,
+                         const Vector3d& axis, double r) {
+  std::vector<Vector3d> pts;
+  for (int i = 0; i <= 8; ++i) pts.push_back(push_out(a + (b - a) * (i / 8.0), c, axis, r));
+  for (int level = 0; level < 6; ++level) {
+    for (int it = 0; it < (level == 0 ? 400 : 150); ++it)
+      for (size_t i = 1; i + 1 < pts.size(); ++i)
+        pts[i] = push_out(0.5 * (pts[i - 1] + pts[i + 1]), c, axis, r);
+    if (level == 5) break;
+    std::vector<Vector3d> finer;
+    for (size_t i = 0; i + 1 < pts.size(); ++i) {
+      finer.push_back(pts[i]);
+      finer.push_back(push_out(0.5 * (pts[i] + pts[i + 1]), c, axis, r));
+    }
+    finer.push_back(pts.back());
+    pts = std::move(finer);
+  }
+  double l = 0;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) l += (pts[i + 1] - pts[i]).norm();
+  return l;
+}
+
+Vector3d random_outside(std::mt19937& rng, const Vector3d& axis, double r) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (;;) {
+    Vector3d p(u(rng), u(rng), u(rng));
+    p *= 4 * r;
+    Vector3d radial = p;
+    if (axis.norm() > 0) radial -= radial.dot(axis) * axis;
+    if (radial.norm() > 1.2 * r) return p;
+  }
+}
+
+bool outside(Vector3d p, const Vector3d& axis, double r) {
+  if (axis.norm() > 0) p -= p.dot(axis) * axis;
+  return p.norm() > 1.2 * r;
+}
+
+}  // namespace
+
+TEST_CASE("cylinder wrap lengths match the relaxed shortest path", "[runtime][wrap]") {
+  std::mt19937 rng(7);
+  const Vector3d c(0.5, -0.3, 0.2), axis = Vector3d(0.2, 0.1, 1).normalized();
+  const double r = 5;
+  int wrapped = 0, straight = 0;
+  for (int k = 0; k < 20; ++k) {
+    const Vector3d a = c + random_outside(rng, axis, r);
+    Vector3d b = c + random_outside(rng, axis, r);
+    if (k % 2 == 0) b = c - 0.8 * (b - c).norm() / (a - c).norm() * (a - c) + 0.3 * (b - c);
+    if (!outside(b - c, axis, r)) continue;
+    const SegmentGeometry g = cylinder_segment(a, b, c, axis, r, 0);
+    const double reference = polyline_shortest(a, b, c, axis, r);
+    CAPTURE(k, g.wrapped, g.angle);
+    CHECK(g.length == Approx(reference).epsilon(2e-4));
+    CHECK(g.length >= (b - a).norm() - 1e-12);
+    (g.wrapped ? wrapped : straight)++;
+    if (!g.wrapped) CHECK(g.length == Approx((b - a).norm()));
+  }
+  CHECK(wrapped >= 4);
+  CHECK(straight >= 3);
+}
+
+TEST_CASE("sphere wrap lengths match the relaxed shortest path", "[runtime][wrap]") {
+  std::mt19937 rng(11);
+  const Vector3d c(1, 2, -1), no_axis = Vector3d::Zero();
+  const double r = 4;
+  int wrapped = 0, straight = 0;
+  for (int k = 0; k < 20; ++k) {
+    const Vector3d a = c + random_outside(rng, no_axis, r);
+    Vector3d b = c + random_outside(rng, no_axis, r);
+    if (k % 2 == 0) b = c - 0.8 * (b - c).norm() / (a - c).norm() * (a - c) + 0.3 * (b - c);
+    if (!outside(b - c, no_axis, r)) continue;
+    const SegmentGeometry g = sphere_segment(a, b, c, r);
+    CAPTURE(k, g.wrapped, g.angle);
+    CHECK(g.length == Approx(polyline_shortest(a, b, c, no_axis, r)).epsilon(2e-4));
+    (g.wrapped ? wrapped : straight)++;
+  }
+  CHECK(wrapped >= 4);
+  CHECK(straight >= 3);
+}
+
+TEST_CASE("forced side: over the top of a cylinder, half a turn", "[runtime][wrap]") {
+  const Vector3d c(0, 0, 0), z(0, 0, 1);
+  const Vector3d a(-5, -30, 0), b(5, -30, 7);
+  // Shortest: the straight line below the cylinder, no contact.
+  const SegmentGeometry shortest = cylinder_segment(a, b, c, z, 5, 0);
+  CHECK_FALSE(shortest.wrapped);
+  // The negative sense goes over the top: 30 mm up, a half turn of radius 5, 30 mm down,
+  // unrolled into one straight line with the 7 mm rise.
+  const SegmentGeometry over = cylinder_segment(a, b, c, z, 5, -1);
+  REQUIRE(over.wrapped);
+  CHECK(over.angle == Approx(std::numbers::pi));
+  CHECK(over.length == Approx(std::hypot(60 + 5 * std::numbers::pi, 7.0)));
+  CHECK(over.tangent_a.x() == Approx(-5));
+  CHECK(over.tangent_a.y() == Approx(0).margin(1e-12));
+  // The positive sense from a to b is the short way below: the straight line again.
+  CHECK_FALSE(cylinder_segment(a, b, c, z, 5, +1).wrapped);
+}
+
+TEST_CASE("wrapped length gradient is minus the end directions", "[runtime][wrap]") {
+  const Vector3d c(0, 2, 0), z(0, 0, 1);
+  const Vector3d a(-20, 0, 1), b(20, -1, -2);
+  for (int surface = 0; surface < 2; ++surface) {
+    const auto length = [&](const Vector3d& pa, const Vector3d& pb) {
+      return surface == 0 ? cylinder_segment(pa, pb, c, z, 5, 0) : sphere_segment(pa, pb, c, 5);
+    };
+    const SegmentGeometry g = length(a, b);
+    REQUIRE(g.wrapped);
+    for (int i = 0; i < 3; ++i) {
+      const Vector3d h = 1e-6 * Vector3d::Unit(i);
+      const double da = (length(a + h, b).length - length(a - h, b).length) / 2e-6;
+      const double db = (length(a, b + h).length - length(a, b - h).length) / 2e-6;
+      CHECK(da == Approx(-g.dir_a[i]).margin(1e-6));
+      CHECK(db == Approx(-g.dir_b[i]).margin(1e-6));
+    }
+  }
+}
+
+TEST_CASE("ends inside the obstacle give the straight segment", "[runtime][wrap]") {
+  const Vector3d c(0, 0, 0);
+  const SegmentGeometry g = sphere_segment(Vector3d(1, 0, 0), Vector3d(20, 0, 0), c, 5);
+  CHECK_FALSE(g.wrapped);
+  CHECK(g.length == Approx(19));
+  CHECK(std::isfinite(
+      cylinder_segment(Vector3d(0, 0, 0), Vector3d(0, 0, 9), c, Vector3d(0, 0, 1), 5, 0).length));
+}
