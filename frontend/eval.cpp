@@ -118,8 +118,9 @@ std::optional<Value> Evaluator::eval(const Expr& e) {
       return eval_name(e);
     case ExprKind::index:
     case ExprKind::member:
-      diags_.emit(Code::wrong_type, e.span, "`" + std::string(e.text.empty() ? "" : e.text) +
-                                                "` names a node or element, not a value",
+      diags_.emit(Code::wrong_type, e.span,
+                  "`" + std::string(e.text.empty() ? "" : e.text) +
+                      "` names a node or element, not a value",
                   "expected a value");
       return std::nullopt;
     case ExprKind::unary:
@@ -155,8 +156,9 @@ std::optional<Value> Evaluator::eval_name(const Expr& e) {
   if (later_) {
     auto it = later_->find(e.text);
     if (it != later_->end()) {
-      diags_.emit(Code::use_before_definition, e.span, "`" + e.text + "` is used before its definition",
-                  "used here")
+      diags_
+          .emit(Code::use_before_definition, e.span,
+                "`" + e.text + "` is used before its definition", "used here")
           .label(it->second, "defined later here")
           .help("move the definition above its first use");
       return std::nullopt;
@@ -187,7 +189,8 @@ std::optional<Value> Evaluator::eval_unary(const Expr& e) {
   }
   if (v->kind == Value::Kind::scalar) return Value::scalar(-v->x, v->dim);
   if (v->kind == Value::Kind::vector) return Value::vector({-v->v[0], -v->v[1], -v->v[2]}, v->dim);
-  diags_.emit(Code::wrong_type, e.operands[0]->span, "`-` needs a number or a vector", describe(*v));
+  diags_.emit(Code::wrong_type, e.operands[0]->span, "`-` needs a number or a vector",
+              describe(*v));
   return std::nullopt;
 }
 

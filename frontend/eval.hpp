@@ -59,7 +59,9 @@ class Evaluator {
                                  std::string_view what);
   std::optional<long long> integer(const syntax::Expr& e, std::string_view what);
   std::optional<bool> boolean(const syntax::Expr& e, std::string_view what);
-  std::optional<Value> eval_law_public(const syntax::Expr& e, bool* known) { return eval_law(e, known); }
+  std::optional<Value> eval_law_public(const syntax::Expr& e, bool* known) {
+    return eval_law(e, known);
+  }
   /// Parses a number literal (reports E0204 for 1e999 and the like).
   std::optional<double> literal(const syntax::Expr& e);
 

@@ -11,9 +11,9 @@ using syntax::Expr;
 using Kind = Value::Kind;
 
 namespace {
-const char* const kFunctions[] = {"sqrt", "abs",   "sin",  "cos",  "tan",   "asin", "acos",
-                                  "atan", "atan2", "min",  "max",  "exp",   "log",  "floor",
-                                  "ceil", "round", "norm", "dot",  "cross", "hypot"};
+const char* const kFunctions[] = {"sqrt", "abs",   "sin",  "cos", "tan",   "asin", "acos",
+                                  "atan", "atan2", "min",  "max", "exp",   "log",  "floor",
+                                  "ceil", "round", "norm", "dot", "cross", "hypot"};
 }  // namespace
 
 std::optional<Value> Evaluator::eval_call(const Expr& e) {
@@ -43,17 +43,24 @@ std::optional<Value> Evaluator::eval_call(const Expr& e) {
   };
   auto num = [&](size_t i) { return args[i].kind == Kind::scalar; };
   auto plain = [&](size_t i) { return num(i) && args[i].dim.dimensionless(); };
-  auto angle = [&](size_t i) { return num(i) && (args[i].dim.dimensionless() || args[i].dim == dims::angle); };
+  auto angle = [&](size_t i) {
+    return num(i) && (args[i].dim.dimensionless() || args[i].dim == dims::angle);
+  };
   if (f == "sin" || f == "cos" || f == "tan") {
     if (!arity(1) || !need(0, angle(0), "an angle")) return std::nullopt;
     double x = args[0].x;
-    return finite(e, Value::scalar(f == "sin" ? std::sin(x) : f == "cos" ? std::cos(x) : std::tan(x)));
+    return finite(e, Value::scalar(f == "sin"   ? std::sin(x)
+                                   : f == "cos" ? std::cos(x)
+                                                : std::tan(x)));
   }
   if (f == "asin" || f == "acos" || f == "atan" || f == "exp" || f == "log") {
     if (!arity(1) || !need(0, plain(0), "a plain number")) return std::nullopt;
     double x = args[0].x;
-    double r = f == "asin" ? std::asin(x) : f == "acos" ? std::acos(x) : f == "atan" ? std::atan(x)
-             : f == "exp" ? std::exp(x) : std::log(x);
+    double r = f == "asin"   ? std::asin(x)
+               : f == "acos" ? std::acos(x)
+               : f == "atan" ? std::atan(x)
+               : f == "exp"  ? std::exp(x)
+                             : std::log(x);
     return finite(e, Value::scalar(r, (f == "exp" || f == "log") ? dims::none : dims::angle));
   }
   if (f == "sqrt") {
@@ -68,8 +75,10 @@ std::optional<Value> Evaluator::eval_call(const Expr& e) {
   if (f == "abs" || f == "floor" || f == "ceil" || f == "round") {
     if (!arity(1) || !need(0, num(0), "a number")) return std::nullopt;
     double x = args[0].x;
-    double r = f == "abs" ? std::abs(x) : f == "floor" ? std::floor(x) : f == "ceil" ? std::ceil(x)
-             : std::round(x);
+    double r = f == "abs"     ? std::abs(x)
+               : f == "floor" ? std::floor(x)
+               : f == "ceil"  ? std::ceil(x)
+                              : std::round(x);
     return Value::scalar(r, args[0].dim);
   }
   if (f == "atan2" || f == "hypot" || f == "min" || f == "max") {
@@ -79,8 +88,10 @@ std::optional<Value> Evaluator::eval_call(const Expr& e) {
       if (!need(i, num(i) && args[i].dim == args[0].dim, "a " + dim_name(args[0].dim)))
         return std::nullopt;
     }
-    if (f == "atan2") return finite(e, Value::scalar(std::atan2(args[0].x, args[1].x), dims::angle));
-    if (f == "hypot") return finite(e, Value::scalar(std::hypot(args[0].x, args[1].x), args[0].dim));
+    if (f == "atan2")
+      return finite(e, Value::scalar(std::atan2(args[0].x, args[1].x), dims::angle));
+    if (f == "hypot")
+      return finite(e, Value::scalar(std::hypot(args[0].x, args[1].x), args[0].dim));
     double r = args[0].x;
     for (const Value& v : args) r = f == "min" ? std::min(r, v.x) : std::max(r, v.x);
     return Value::scalar(r, args[0].dim);
@@ -88,7 +99,8 @@ std::optional<Value> Evaluator::eval_call(const Expr& e) {
   if (f == "norm") {
     if (!arity(1) || !need(0, args[0].kind == Kind::vector, "a vector")) return std::nullopt;
     const auto& v = args[0].v;
-    return finite(e, Value::scalar(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), args[0].dim));
+    return finite(e,
+                  Value::scalar(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), args[0].dim));
   }
   if (f == "dot" || f == "cross") {
     if (!arity(2) || !need(0, args[0].kind == Kind::vector, "a vector") ||
@@ -100,14 +112,16 @@ std::optional<Value> Evaluator::eval_call(const Expr& e) {
     Dim d = args[0].dim * args[1].dim;
     if (f == "dot") return finite(e, Value::scalar(a[0] * b[0] + a[1] * b[1] + a[2] * b[2], d));
     return finite(e, Value::vector({a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                                    a[0] * b[1] - a[1] * b[0]}, d));
+                                    a[0] * b[1] - a[1] * b[0]},
+                                   d));
   }
   std::vector<std::string> names(std::begin(kFunctions), std::end(kFunctions));
   for (const char* l : {"linear", "tension_linear", "toe_linear", "exponential", "table",
                         "force_source", "length_actuator", "hill"}) {
     names.emplace_back(l);
   }
-  auto b = diags_.emit(Code::unknown_function, e.span, "unknown function `" + f + "`", "not a function");
+  auto b =
+      diags_.emit(Code::unknown_function, e.span, "unknown function `" + f + "`", "not a function");
   if (auto close = support::closest_name(f, names)) b.help("did you mean `" + *close + "`?");
   return std::nullopt;
 }
@@ -128,12 +142,13 @@ std::optional<double> Evaluator::scalar(const Expr& e, Dim want, std::string_vie
   }
   if (v->dim != want) {
     std::string expected = want.dimensionless() ? "a plain number" : "a " + dim_name(want);
-    diags_.emit(Code::unit_mismatch, e.span,
-                std::string(what) + " must be " + expected + ", not " + describe(*v),
-                describe(*v))
-        .help(want.dimensionless() ? "remove the unit"
-                                   : "write it with a unit of " + dim_name(want) + ", e.g. `" +
-                                         (bare_unit.empty() ? internal_unit(want) : std::string(bare_unit)) + "`");
+    diags_
+        .emit(Code::unit_mismatch, e.span,
+              std::string(what) + " must be " + expected + ", not " + describe(*v), describe(*v))
+        .help(want.dimensionless()
+                  ? "remove the unit"
+                  : "write it with a unit of " + dim_name(want) + ", e.g. `" +
+                        (bare_unit.empty() ? internal_unit(want) : std::string(bare_unit)) + "`");
     return std::nullopt;
   }
   return v->x;
@@ -158,7 +173,8 @@ std::optional<ir::Vec3> Evaluator::vector(const Expr& e, Dim want, std::string_v
   if (v->dim != want) {
     diags_.emit(Code::unit_mismatch, e.span,
                 std::string(what) + " must be a vector of " +
-                    (want.dimensionless() ? "plain numbers" : dim_name(want)) + ", not " + describe(*v),
+                    (want.dimensionless() ? "plain numbers" : dim_name(want)) + ", not " +
+                    describe(*v),
                 describe(*v));
     return std::nullopt;
   }

@@ -45,21 +45,27 @@ std::optional<Value> Evaluator::eval_binary(const Expr& e) {
       return std::nullopt;
     }
     double x = a->x, y = b->x;
-    bool r = op == "==" ? x == y : op == "!=" ? x != y : op == "<" ? x < y : op == ">" ? x > y
-           : op == "<=" ? x <= y : x >= y;
+    bool r = op == "=="   ? x == y
+             : op == "!=" ? x != y
+             : op == "<"  ? x < y
+             : op == ">"  ? x > y
+             : op == "<=" ? x <= y
+                          : x >= y;
     return Value::boolean(r);
   }
   if (op == "+" || op == "-") {
     double s = op == "+" ? 1 : -1;
     if (a->kind != b->kind || (!is_num(*a) && !is_vec(*a)) || a->dim != b->dim) {
-      mismatch(e, std::string("cannot ") + (op == "+" ? "add " : "subtract ") + describe(*b) +
-                      (op == "+" ? " to " : " from ") + describe(*a),
+      mismatch(e,
+               std::string("cannot ") + (op == "+" ? "add " : "subtract ") + describe(*b) +
+                   (op == "+" ? " to " : " from ") + describe(*a),
                *a, *b);
       return std::nullopt;
     }
     if (is_num(*a)) return finite(e, Value::scalar(a->x + s * b->x, a->dim));
-    return finite(e, Value::vector({a->v[0] + s * b->v[0], a->v[1] + s * b->v[1],
-                                    a->v[2] + s * b->v[2]}, a->dim));
+    return finite(
+        e, Value::vector({a->v[0] + s * b->v[0], a->v[1] + s * b->v[1], a->v[2] + s * b->v[2]},
+                         a->dim));
   }
   if (op == "*" || op == "/") {
     bool div = op == "/";
@@ -107,8 +113,8 @@ std::optional<Value> Evaluator::eval_binary(const Expr& e) {
 
 std::optional<Value> Evaluator::eval_tuple(const Expr& e) {
   if (e.operands.size() != 3) {
-    diags_.emit(Code::wrong_type, e.span, "a vector has 3 components, this has " +
-                                              std::to_string(e.operands.size()),
+    diags_.emit(Code::wrong_type, e.span,
+                "a vector has 3 components, this has " + std::to_string(e.operands.size()),
                 "not a 3-vector");
     return std::nullopt;
   }
@@ -122,8 +128,9 @@ std::optional<Value> Evaluator::eval_tuple(const Expr& e) {
       return std::nullopt;
     }
     if (i > 0 && c->dim != out.dim) {
-      diags_.emit(Code::unit_mismatch, e.operands[i]->span,
-                  "vector components must share one dimension", describe(*c))
+      diags_
+          .emit(Code::unit_mismatch, e.operands[i]->span,
+                "vector components must share one dimension", describe(*c))
           .label(e.operands[0]->span, describe(Value::scalar(0, out.dim)));
       return std::nullopt;
     }

@@ -23,7 +23,11 @@ const LawSig kLaws[] = {
     {"toe_linear", ir::LawKind::toe_linear, 0, 2, {dims::none, dims::none}},
     {"exponential", ir::LawKind::exponential, 2, 2, {dims::force, dims::none}},
     {"force_source", ir::LawKind::force_source, 0, 1, {dims::force}},
-    {"hill", ir::LawKind::hill, 2, 5, {dims::force, dims::length, dims::none, dims::none, dims::none}},
+    {"hill",
+     ir::LawKind::hill,
+     2,
+     5,
+     {dims::force, dims::length, dims::none, dims::none, dims::none}},
     {"table", ir::LawKind::table, 1, 1000000, {}},
 };
 }  // namespace
@@ -38,7 +42,9 @@ std::optional<Value> Evaluator::eval_law(const Expr& e, bool* known) {
   if (n < sig->min_args || n > sig->max_args) {
     diags_.emit(Code::wrong_function_arity, e.span,
                 "`" + e.text + "` takes " + std::to_string(sig->min_args) +
-                    (sig->max_args != sig->min_args ? " to " + std::to_string(std::min<size_t>(sig->max_args, 5)) : "") +
+                    (sig->max_args != sig->min_args
+                         ? " to " + std::to_string(std::min<size_t>(sig->max_args, 5))
+                         : "") +
                     " arguments, not " + std::to_string(n),
                 "wrong number of arguments");
     return std::nullopt;
@@ -58,8 +64,8 @@ std::optional<Value> Evaluator::eval_law(const Expr& e, bool* known) {
       auto tension = scalar(*p->operands[1], dims::force, "N", "a tension");
       if (!strain || !tension) return std::nullopt;
       if (*strain <= last) {
-        diags_.emit(Code::non_positive, p->operands[0]->span,
-                    "table strains must increase", "not above the previous point");
+        diags_.emit(Code::non_positive, p->operands[0]->span, "table strains must increase",
+                    "not above the previous point");
         return std::nullopt;
       }
       last = *strain;
@@ -73,7 +79,8 @@ std::optional<Value> Evaluator::eval_law(const Expr& e, bool* known) {
     v.law.params.push_back(*x);
   }
   if (sig->kind == ir::LawKind::toe_linear && v.law.params.empty()) v.law.params = {0.02, 0.874};
-  if (sig->kind == ir::LawKind::toe_linear && v.law.params.size() == 1) v.law.params.push_back(0.874);
+  if (sig->kind == ir::LawKind::toe_linear && v.law.params.size() == 1)
+    v.law.params.push_back(0.874);
   return v;
 }
 

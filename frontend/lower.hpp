@@ -29,8 +29,16 @@ struct Defined {
 
 /// A reference to resolve once every statement is lowered.
 struct Pending {
-  enum Slot { element_path, insertion_bone, wrap_surface, node_contact, surface_anchor,
-              case_muscle, case_load, report } slot;
+  enum Slot {
+    element_path,
+    insertion_bone,
+    wrap_surface,
+    node_contact,
+    surface_anchor,
+    case_muscle,
+    case_load,
+    report
+  } slot;
   NameRef ref;
   int32_t owner = -1;  ///< element / node / surface / case index
   int32_t index = -1;  ///< position inside the owner's list
@@ -104,7 +112,7 @@ class Lowerer {
   std::vector<std::unordered_map<std::string, NameRef>> port_frames_;
   std::vector<support::Child> context_;  ///< outermost first
   std::shared_ptr<const std::vector<support::Child>> context_snapshot_;
-  size_t generated_ = 0;   ///< statements executed, against opt_.expansion_limit
+  size_t generated_ = 0;  ///< statements executed, against opt_.expansion_limit
   bool limit_hit_ = false;
   int suggestions_left_ = 0;
   std::vector<std::string> loop_names_;  ///< enclosing loops, innermost last (for the limit error)

@@ -44,12 +44,13 @@ std::optional<NameRef> Lowerer::node_ref(const Expr& e, std::string_view what) {
   return name_of(e);
 }
 
-bool Lowerer::define(std::unordered_map<std::string, Defined>& ns, const NameRef& name,
-                     int32_t id, std::string_view what) {
+bool Lowerer::define(std::unordered_map<std::string, Defined>& ns, const NameRef& name, int32_t id,
+                     std::string_view what) {
   auto [it, inserted] = ns.emplace(name.key, Defined{id, name.span});
   if (inserted) return true;
-  diags_.emit(Code::duplicate_name, name.span,
-              std::string(what) + " `" + name.key + "` is defined twice", "defined again here")
+  diags_
+      .emit(Code::duplicate_name, name.span,
+            std::string(what) + " `" + name.key + "` is defined twice", "defined again here")
       .label(it->second.span, "first defined here");
   return false;
 }
@@ -99,16 +100,18 @@ bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t ma
   bool ok = true;
   auto pos = positional(s);
   if (pos.size() < min_positional || pos.size() > max_positional) {
-    std::string expected = min_positional == max_positional
-                               ? std::to_string(min_positional)
-                               : std::to_string(min_positional) + " to " + std::to_string(max_positional);
+    std::string expected =
+        min_positional == max_positional
+            ? std::to_string(min_positional)
+            : std::to_string(min_positional) + " to " + std::to_string(max_positional);
     support::Span where = s.head_span;
     if (pos.size() > max_positional) where = pos[max_positional]->span;
     if (pos.size() > max_positional) where.end = pos.back()->span.end;
-    diags_.emit(Code::wrong_argument_count, where,
-                "`" + s.head + "` takes " + expected + " arguments, " + std::to_string(pos.size()) +
-                    (pos.size() == 1 ? " was" : " were") + " given",
-                pos.size() > max_positional ? "extra arguments" : "too few arguments")
+    diags_
+        .emit(Code::wrong_argument_count, where,
+              "`" + s.head + "` takes " + expected + " arguments, " + std::to_string(pos.size()) +
+                  (pos.size() == 1 ? " was" : " were") + " given",
+              pos.size() > max_positional ? "extra arguments" : "too few arguments")
         .note(std::string("the form is `") + std::string(form) + "`");
     ok = false;
   }
@@ -118,7 +121,8 @@ bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t ma
     if (std::find(allowed.begin(), allowed.end(), a.key) != allowed.end()) continue;
     auto b = diags_.emit(Code::unknown_argument, a.key_span,
                          "`" + s.head + "` has no argument `" + a.key + "`", "unknown argument");
-    if (auto close = support::closest_name(a.key, allowed)) b.help("did you mean `" + *close + "`?");
+    if (auto close = support::closest_name(a.key, allowed))
+      b.help("did you mean `" + *close + "`?");
     ok = false;
   }
   return ok;
@@ -135,8 +139,9 @@ void Lowerer::override_param(const syntax::Stmt& s, Value& value, const std::str
     if (!e) return;
     auto x = eval_.scalar(*e, value.dim, unit, "the value of `" + o.name + "`");
     if (!x) {
-      diags_.emit(Code::bad_override, o.span, "bad value for param `" + o.name + "`",
-                  "from the command line")
+      diags_
+          .emit(Code::bad_override, o.span, "bad value for param `" + o.name + "`",
+                "from the command line")
           .label(s.value->span, "declared as " + describe(value));
       return;
     }

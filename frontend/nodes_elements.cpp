@@ -19,8 +19,8 @@ std::string upper(std::string_view s) {
 
 bool positive(support::DiagnosticEngine& d, const syntax::Expr& e, double v, const char* what) {
   if (v > 0) return true;
-  d.emit(Code::non_positive, e.span, std::string(what) + " must be positive", "is " +
-                                                                                 (v == 0 ? std::string("zero") : std::string("negative")));
+  d.emit(Code::non_positive, e.span, std::string(what) + " must be positive",
+         "is " + (v == 0 ? std::string("zero") : std::string("negative")));
   return false;
 }
 
@@ -79,10 +79,11 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
       if (r) n.radius = *r;
     }
   } else if (!(pos.empty() && bone) && pos.size() <= 4) {
-    diags_.emit(Code::wrong_argument_count, s.head_span,
-                "`" + s.head + "` takes 4 arguments (X Y Z R), " + std::to_string(pos.size()) +
-                    (pos.size() == 1 ? " was" : " were") + " given",
-                "wrong number of arguments")
+    diags_
+        .emit(Code::wrong_argument_count, s.head_span,
+              "`" + s.head + "` takes 4 arguments (X Y Z R), " + std::to_string(pos.size()) +
+                  (pos.size() == 1 ? " was" : " were") + " given",
+              "wrong number of arguments")
         .note("the form is `NAME = JOINT X Y Z R [/FLAGS]` or `NAME = JOINT (x, y, z) R`");
     ok = false;
   }
@@ -126,7 +127,8 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
       ok = false;
     } else if (auto tv = eval_.scalar(*t->value, dims::none, "", "`t`")) {
       if (*tv < 0 || *tv > 1) {
-        diags_.emit(Code::non_positive, t->value->span, "`t` must be between 0 and 1", "out of range");
+        diags_.emit(Code::non_positive, t->value->span, "`t` must be between 0 and 1",
+                    "out of range");
         ok = false;
       }
       n.t = *tv;
@@ -142,11 +144,11 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
 
 // NAME = KIND Ja Jb L K R [via=(..)] [law=..]: L rest length (mm), K modulus (Pa), R radius (mm).
 void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
-  bool ok = check_args(s, 5, 5, {"via", "law", "wrap", "over"}, "NAME = " + upper(s.head) + " Ja Jb L K R");
+  bool ok = check_args(s, 5, 5, {"via", "law", "wrap", "over"},
+                       "NAME = " + upper(s.head) + " Ja Jb L K R");
   for (const auto& a : s.args) {
     if (!a.is_flag) continue;
-    diags_.emit(Code::unknown_flag, a.span, "unknown flag `/" + a.key + "`",
-                "links take no flags");
+    diags_.emit(Code::unknown_flag, a.span, "unknown flag `/" + a.key + "`", "links take no flags");
     ok = false;
   }
   if (!ok) return;

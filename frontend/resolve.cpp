@@ -46,13 +46,15 @@ void Lowerer::resolve(const Pending& p) {
   int32_t id = it->second.id;
   switch (p.slot) {
     case Pending::element_path:
-      model_.elements[static_cast<size_t>(p.owner)].path[static_cast<size_t>(p.index)] = ir::NodeId(id);
+      model_.elements[static_cast<size_t>(p.owner)].path[static_cast<size_t>(p.index)] =
+          ir::NodeId(id);
       break;
     case Pending::insertion_bone:
       model_.nodes[static_cast<size_t>(p.owner)].bone = ir::ElementId(id);
       break;
     case Pending::wrap_surface:
-      model_.elements[static_cast<size_t>(p.owner)].wraps[static_cast<size_t>(p.index)].surface = ir::SurfaceId(id);
+      model_.elements[static_cast<size_t>(p.owner)].wraps[static_cast<size_t>(p.index)].surface =
+          ir::SurfaceId(id);
       break;
     case Pending::node_contact:
       model_.nodes[static_cast<size_t>(p.owner)].contacts.push_back(ir::SurfaceId(id));
@@ -63,10 +65,12 @@ void Lowerer::resolve(const Pending& p) {
       break;
     }
     case Pending::case_muscle:
-      model_.cases[static_cast<size_t>(p.owner)].muscles[static_cast<size_t>(p.index)].element = ir::ElementId(id);
+      model_.cases[static_cast<size_t>(p.owner)].muscles[static_cast<size_t>(p.index)].element =
+          ir::ElementId(id);
       break;
     case Pending::case_load:
-      model_.cases[static_cast<size_t>(p.owner)].loads[static_cast<size_t>(p.index)].node = ir::NodeId(id);
+      model_.cases[static_cast<size_t>(p.owner)].loads[static_cast<size_t>(p.index)].node =
+          ir::NodeId(id);
       break;
     case Pending::report:
       model_.reports[static_cast<size_t>(p.index)] = ir::ElementId(id);
@@ -94,9 +98,10 @@ void Lowerer::finish() {
       const auto& prov = model_.prov(e.prov);
       for (auto it = prov.frames.rbegin(); it != prov.frames.rend(); ++it)
         diags_.push_context({support::Severity::note, it->what, it->span});
-      diags_.emit(Code::self_loop, prov.span,
-                  "`" + e.name + "` joins joint `" + model_.node(e.path[i]).name + "` to itself",
-                  "both ends are the same joint")
+      diags_
+          .emit(Code::self_loop, prov.span,
+                "`" + e.name + "` joins joint `" + model_.node(e.path[i]).name + "` to itself",
+                "both ends are the same joint")
           .help("an element needs two different joints");
       for (size_t k = 0; k < prov.frames.size(); ++k) diags_.pop_context();
     }

@@ -55,9 +55,10 @@ bool Lowerer::count_generated(support::Span where) {
   limit_hit_ = true;
   support::Span at = loop_spans_.empty() ? where : loop_spans_.front();
   std::string loop = loop_names_.empty() ? "the model" : "loop `" + loop_names_.front() + "`";
-  diags_.emit(Code::expansion_limit, at,
-              loop + " generates more than " + std::to_string(opt_.expansion_limit) + " statements",
-              "expansion stopped here")
+  diags_
+      .emit(Code::expansion_limit, at,
+            loop + " generates more than " + std::to_string(opt_.expansion_limit) + " statements",
+            "expansion stopped here")
       .note("the limit guards against runaway loops; it is CompileOptions::expansion_limit");
   return false;
 }
@@ -120,8 +121,9 @@ void Lowerer::let_or_param(const Stmt& s) {
     model_.params.push_back(std::move(p));
   }
   if (Binding* old = scopes_.bind(s.name, b)) {
-    diags_.emit(Code::redefinition, s.name_span, "`" + s.name + "` is already defined",
-                "defined again here")
+    diags_
+        .emit(Code::redefinition, s.name_span, "`" + s.name + "` is already defined",
+              "defined again here")
         .label(old->defined_at, "first defined here")
         .help("choose another name; names are not shadowed");
   }
@@ -133,7 +135,8 @@ void Lowerer::for_loop(const Stmt& s) {
   if (!from || !to) return;
   long long count = *to >= *from ? *to - *from + 1 : 0;
   // Reject an oversized loop before running it: iterations x statements per iteration.
-  double estimate = static_cast<double>(count) * static_cast<double>(std::max<size_t>(1, s.body.size()));
+  double estimate =
+      static_cast<double>(count) * static_cast<double>(std::max<size_t>(1, s.body.size()));
   if (estimate + static_cast<double>(generated_) > static_cast<double>(opt_.expansion_limit)) {
     loop_names_.push_back(s.name);
     loop_spans_.push_back(s.span);
@@ -152,14 +155,15 @@ void Lowerer::for_loop(const Stmt& s) {
     b.defined_at = s.name_span;
     b.used = true;
     if (Binding* old = scopes_.bind(s.name, b)) {
-      diags_.emit(Code::redefinition, s.name_span, "loop variable `" + s.name + "` hides a name",
-                  "defined again here")
+      diags_
+          .emit(Code::redefinition, s.name_span, "loop variable `" + s.name + "` hides a name",
+                "defined again here")
           .label(old->defined_at, "first defined here");
       scopes_.pop();
       break;
     }
-    push_context({support::Severity::note, "in loop `" + s.name + " = " + std::to_string(i) + "`",
-                  s.span});
+    push_context(
+        {support::Severity::note, "in loop `" + s.name + " = " + std::to_string(i) + "`", s.span});
     stmts(s.body);
     pop_context();
     scopes_.pop();
@@ -189,8 +193,8 @@ void Lowerer::decl(const Stmt& s) {
   if (kind == "sphere" || kind == "cylinder") return surface(s, *name, kind == "sphere");
   if (kind == "mirror") return mirror(s, *name);
   if (submodels_.count(s.head)) return instance(s, *name);
-  std::vector<std::string> kinds = {"JOINT", "NODE", "BONE", "MUSCLE", "TENDON", "PULLEY",
-                                    "LIGAMENT", "SPHERE", "CYLINDER", "MIRROR"};
+  std::vector<std::string> kinds = {"JOINT",  "NODE",     "BONE",   "MUSCLE",   "TENDON",
+                                    "PULLEY", "LIGAMENT", "SPHERE", "CYLINDER", "MIRROR"};
   for (const auto& [sub, def] : submodels_) kinds.push_back(sub);
   auto b = diags_.emit(Code::unknown_kind, s.head_span, "unknown kind `" + s.head + "`",
                        "not a statement kind");

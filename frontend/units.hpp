@@ -14,8 +14,12 @@ struct Dim {
   int force = 0;
   int angle = 0;
   friend bool operator==(const Dim&, const Dim&) = default;
-  Dim operator*(const Dim& o) const { return {length + o.length, force + o.force, angle + o.angle}; }
-  Dim operator/(const Dim& o) const { return {length - o.length, force - o.force, angle - o.angle}; }
+  Dim operator*(const Dim& o) const {
+    return {length + o.length, force + o.force, angle + o.angle};
+  }
+  Dim operator/(const Dim& o) const {
+    return {length - o.length, force - o.force, angle - o.angle};
+  }
   bool dimensionless() const { return length == 0 && force == 0 && angle == 0; }
 };
 

@@ -11,12 +11,12 @@ namespace sinew::frontend {
 struct Value {
   enum class Kind { scalar, vector, boolean, string, law };
   Kind kind = Kind::scalar;
-  double x = 0;      ///< scalar, internal units
-  ir::Vec3 v{};      ///< vector, internal units
-  Dim dim;           ///< scalar and vector
-  bool b = false;    ///< boolean
-  std::string s;     ///< string
-  ir::Law law;       ///< law: kind and parameters; `ea` is 0 (it comes from the element)
+  double x = 0;    ///< scalar, internal units
+  ir::Vec3 v{};    ///< vector, internal units
+  Dim dim;         ///< scalar and vector
+  bool b = false;  ///< boolean
+  std::string s;   ///< string
+  ir::Law law;     ///< law: kind and parameters; `ea` is 0 (it comes from the element)
 
   static Value scalar(double x, Dim d = {}) {
     Value r;

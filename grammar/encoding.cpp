@@ -81,18 +81,21 @@ void report_line_problem(support::DiagnosticEngine& diags, support::FileId file,
                      static_cast<uint32_t>(p.offset + p.length)};
   switch (p.kind) {
     case LineProblem::invalid_utf8:
-      diags.emit(support::Code::invalid_utf8, span, "this line holds bytes that are not UTF-8 text",
-                 "invalid byte")
+      diags
+          .emit(support::Code::invalid_utf8, span, "this line holds bytes that are not UTF-8 text",
+                "invalid byte")
           .note("the line is skipped; is this a binary file?");
       break;
     case LineProblem::control_byte:
-      diags.emit(support::Code::invalid_utf8, span, "this line holds a control character",
-                 "not text")
+      diags
+          .emit(support::Code::invalid_utf8, span, "this line holds a control character",
+                "not text")
           .note("the line is skipped; is this a binary file?");
       break;
     case LineProblem::too_deep:
-      diags.emit(support::Code::syntax_error, span, "expression nested too deeply",
-                 "nesting limit reached here")
+      diags
+          .emit(support::Code::syntax_error, span, "expression nested too deeply",
+                "nesting limit reached here")
           .note("at most " + std::to_string(syntax::kMaxExprDepth) +
                 " nested parentheses, brackets, unary operators or `^` per line");
       break;

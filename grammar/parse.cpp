@@ -20,7 +20,9 @@ std::string describe_found(std::string_view text, size_t at) {
   char c = text[at];
   if (c == '\n' || c == '\r') return "end of line";
   size_t end = at;
-  auto word_char = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; };
+  auto word_char = [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+  };
   while (end < text.size() && word_char(text[end]) && end - at < 32) ++end;
   if (end == at) end = at + 1;
   return "`" + std::string(text.substr(at, end - at)) + "`";
@@ -44,7 +46,11 @@ class Driver {
  public:
   Driver(support::FileId file, const support::SourceManager& sm, support::DiagnosticEngine& d,
          syntax::File& out)
-      : file_(file), text_(sm.file(file).text()), path_(sm.file(file).path()), diags_(d), out_(out) {}
+      : file_(file),
+        text_(sm.file(file).text()),
+        path_(sm.file(file).path()),
+        diags_(d),
+        out_(out) {}
 
   bool run();
 
@@ -72,6 +78,7 @@ class Driver {
 
 bool Driver::run() {
   out_.file = file_;
+  out_.stmts.reserve(static_cast<size_t>(std::count(text_.begin(), text_.end(), '\n')) + 1);
   LineChecker lines(text_);
   while (pos_ < text_.size()) {
     if (pos_ >= checked_line_end_) {
@@ -143,9 +150,9 @@ void Driver::report_failure(const FailureTracker& t) {
   size_t len = (found.size() > 2 && found[0] == '`') ? found.size() - 2 : 1;
   if (where >= text_.size() || text_[where] == '\n' || text_[where] == '\r') len = 0;
   std::string message = "unexpected " + found;
-  auto b = diags_.emit(Code::syntax_error, at(where, where + len), message,
-                       t.expected.empty() ? std::string("not valid here")
-                                          : "expected " + join_expected(t.expected));
+  auto b = diags_.emit(
+      Code::syntax_error, at(where, where + len), message,
+      t.expected.empty() ? std::string("not valid here") : "expected " + join_expected(t.expected));
   (void)b;
 }
 
@@ -177,8 +184,8 @@ void Driver::close_block(const Node& n) {
   Span close = conv.span(n);
   bool has_else = !n.children.empty();
   if (blocks_.empty()) {
-    diags_.emit(Code::syntax_error, Span{file_, close.begin, close.begin + 1},
-                "unexpected `}`", "no block is open here");
+    diags_.emit(Code::syntax_error, Span{file_, close.begin, close.begin + 1}, "unexpected `}`",
+                "no block is open here");
     ok_ = false;
     return;
   }
@@ -201,8 +208,8 @@ void Driver::close_block(const Node& n) {
 
 }  // namespace
 
-bool parse(support::FileId file, const support::SourceManager& sm,
-           support::DiagnosticEngine& diags, syntax::File& out) {
+bool parse(support::FileId file, const support::SourceManager& sm, support::DiagnosticEngine& diags,
+           syntax::File& out) {
   Driver d(file, sm, diags, out);
   return d.run();
 }
@@ -227,8 +234,8 @@ syntax::ExprPtr parse_expression(support::FileId file, const support::SourceMana
     root.reset();
   }
   if (!root || root->children.empty()) {
-    diags.emit(Code::syntax_error, Span{file, 0, static_cast<uint32_t>(text.size())},
-               "not a value", "expected a value such as `12 mm`");
+    diags.emit(Code::syntax_error, Span{file, 0, static_cast<uint32_t>(text.size())}, "not a value",
+               "expected a value such as `12 mm`");
     return nullptr;
   }
   return TreeConverter(file, text.data()).expr(*root->children[0]);

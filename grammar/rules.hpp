@@ -105,17 +105,16 @@ struct kind_word : ident {};
 /// `NAME = KIND args /FLAGS`: joints, links, nodes, surfaces, instances.
 struct decl : seq<name_ref, pad, one<'='>, not_at<one<'='>>, pad, kind_word, arg_list> {};
 /// `WORD args`: report, mode, force, length, activation, load, import.
-struct command_word
-    : sor<kw<TAO_PEGTL_STRING("report")>, kw<TAO_PEGTL_STRING("mode")>,
-          kw<TAO_PEGTL_STRING("force")>, kw<TAO_PEGTL_STRING("length")>,
-          kw<TAO_PEGTL_STRING("activation")>, kw<TAO_PEGTL_STRING("load")>,
-          kw<TAO_PEGTL_STRING("import")>> {};
+struct command_word : sor<kw<TAO_PEGTL_STRING("report")>, kw<TAO_PEGTL_STRING("mode")>,
+                          kw<TAO_PEGTL_STRING("force")>, kw<TAO_PEGTL_STRING("length")>,
+                          kw<TAO_PEGTL_STRING("activation")>, kw<TAO_PEGTL_STRING("load")>,
+                          kw<TAO_PEGTL_STRING("import")>> {};
 struct command : seq<command_word, arg_list> {};
 struct let_stmt : seq<kw_let, pad, stmt_name, pad, one<'='>, pad, expr> {};
 struct param_stmt : seq<kw_param, pad, stmt_name, pad, one<'='>, pad, expr> {};
 struct choice : ident {};
-struct variant_stmt
-    : seq<kw_variant, pad, stmt_name, pad, one<'='>, pad, choice, star<pad, one<'|'>, pad, choice>> {};
+struct variant_stmt : seq<kw_variant, pad, stmt_name, pad, one<'='>, pad, choice,
+                          star<pad, one<'|'>, pad, choice>> {};
 
 struct block_open : one<'{'> {};
 struct for_head : seq<kw_for, pad, stmt_name, pad, kw_in, pad, add_expr, pad,
@@ -128,9 +127,8 @@ struct port : ident {};
 struct sub_param : seq<ident, pad, one<'='>, pad, expr> {};
 struct sub_item : sor<sub_param, port> {};
 struct sub_items : opt<sub_item, star<pad, one<','>, pad, sub_item>> {};
-struct submodel_head
-    : seq<kw_submodel, pad, stmt_name, pad, one<'('>, pad, sub_items, pad, one<')'>, pad,
-          block_open> {};
+struct submodel_head : seq<kw_submodel, pad, stmt_name, pad, one<'('>, pad, sub_items, pad,
+                           one<')'>, pad, block_open> {};
 
 struct header : sor<for_head, if_head, case_head, submodel_head, block_close> {};
 struct simple : sor<let_stmt, param_stmt, variant_stmt, decl, command> {};

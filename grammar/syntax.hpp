@@ -46,15 +46,15 @@ struct Arg {
 };
 
 enum class StmtKind {
-  decl,      ///< target = head args...   (JOINT, BONE, ..., NODE, SPHERE, an instance)
-  command,   ///< head args...            (report, mode, force, length, activation, load, import)
-  let,       ///< let name = value
-  param,     ///< param name = value
-  variant,   ///< variant name = choices[0] | choices[1] ...
-  for_loop,  ///< for name in from..to { body }
-  if_block,  ///< if value { body } else { else_body }
-  case_block,      ///< case name { body }
-  submodel,        ///< submodel name(ports, params) { body }
+  decl,        ///< target = head args...   (JOINT, BONE, ..., NODE, SPHERE, an instance)
+  command,     ///< head args...            (report, mode, force, length, activation, load, import)
+  let,         ///< let name = value
+  param,       ///< param name = value
+  variant,     ///< variant name = choices[0] | choices[1] ...
+  for_loop,    ///< for name in from..to { body }
+  if_block,    ///< if value { body } else { else_body }
+  case_block,  ///< case name { body }
+  submodel,    ///< submodel name(ports, params) { body }
 };
 
 struct SubItem {  ///< a submodel port (value null) or a parameter with its default
@@ -65,18 +65,18 @@ struct SubItem {  ///< a submodel port (value null) or a parameter with its defa
 
 struct Stmt {
   StmtKind kind = StmtKind::decl;
-  Span span;      ///< the statement (for blocks: the header)
-  ExprPtr target;  ///< decl: the defined name (`J1`, `J[i]`)
+  Span span;         ///< the statement (for blocks: the header)
+  ExprPtr target;    ///< decl: the defined name (`J1`, `J[i]`)
   std::string head;  ///< decl: the kind word as written; command: the command word
   Span head_span;
   std::string name;  ///< let/param/variant/for/case/submodel
   Span name_span;
   std::vector<Arg> args;
-  ExprPtr value;  ///< let/param value, if condition, for start
-  ExprPtr to;     ///< for: end (inclusive)
+  ExprPtr value;                     ///< let/param value, if condition, for start
+  ExprPtr to;                        ///< for: end (inclusive)
   std::vector<std::string> choices;  ///< variant
   std::vector<Span> choice_spans;
-  std::vector<SubItem> items;        ///< submodel ports and parameters, in order
+  std::vector<SubItem> items;  ///< submodel ports and parameters, in order
   std::vector<Stmt> body, else_body;
   bool has_else = false;
   Span close_span;  ///< the closing `}` of a block
@@ -98,8 +98,8 @@ namespace sinew::grammar {
 /// Parses `file` of `sm` into `out`, reporting every syntax error (E01xx) to `diags`; recovers
 /// by skipping to the next line. Returns false when any syntax error was reported (the
 /// statements that did parse are still in `out`).
-bool parse(support::FileId file, const support::SourceManager& sm,
-           support::DiagnosticEngine& diags, syntax::File& out);
+bool parse(support::FileId file, const support::SourceManager& sm, support::DiagnosticEngine& diags,
+           syntax::File& out);
 
 /// Parses a single expression (a `--set` value); nullptr and an E0100 when it is not one.
 syntax::ExprPtr parse_expression(support::FileId file, const support::SourceManager& sm,

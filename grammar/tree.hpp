@@ -25,9 +25,8 @@ using selector = pt::selector<
         rules::add_expr, rules::cmp_expr, rules::and_expr, rules::expr, rules::arg_key,
         rules::keyword_arg, rules::flag, rules::stmt_name, rules::kind_word, rules::decl,
         rules::command_word, rules::command, rules::let_stmt, rules::param_stmt, rules::choice,
-        rules::variant_stmt, rules::for_head, rules::if_head, rules::else_head,
-        rules::block_close, rules::case_head, rules::port, rules::sub_param,
-        rules::submodel_head>>;
+        rules::variant_stmt, rules::for_head, rules::if_head, rules::else_head, rules::block_close,
+        rules::case_head, rules::port, rules::sub_param, rules::submodel_head>>;
 
 /// The furthest position where a named rule failed, and what was expected there.
 struct FailureTracker {
@@ -42,10 +41,10 @@ template <class Rule>
 struct expected_name {
   static constexpr const char* value = nullptr;
 };
-#define SINEW_EXPECTED(rule, text)                 \
-  template <>                                      \
-  struct expected_name<rule> {                     \
-    static constexpr const char* value = text;     \
+#define SINEW_EXPECTED(rule, text)             \
+  template <>                                  \
+  struct expected_name<rule> {                 \
+    static constexpr const char* value = text; \
   };
 SINEW_EXPECTED(rules::number, "a number")
 SINEW_EXPECTED(rules::ident, "a name")
@@ -69,7 +68,8 @@ struct tracking_control : tao::pegtl::normal<Rule> {
   template <class Input, class... States>
   static void failure(const Input& in, States&&... /*unused*/) {
     if constexpr (expected_name<Rule>::value != nullptr) {
-      if (FailureTracker* t = current_tracker()) t->record(in.current(), expected_name<Rule>::value);
+      if (FailureTracker* t = current_tracker())
+        t->record(in.current(), expected_name<Rule>::value);
     }
   }
 };

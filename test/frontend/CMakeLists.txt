@@ -1,0 +1,3 @@
+sinew_test(NAME frontend_tests
+  SOURCES legacy_test.cpp
+  DEPS sinew::frontend)

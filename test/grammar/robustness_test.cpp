@@ -1,0 +1,72 @@
+// Bad input never crashes the parser: binary bytes, huge lines, deep nesting, many statements.
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "grammar/syntax.hpp"
+
+using namespace sinew;
+
+namespace {
+struct Parsed {
+  support::SourceManager sm;
+  support::DiagnosticEngine diags{sm};
+  syntax::File file;
+  bool ok = false;
+  explicit Parsed(std::string text) {
+    auto id = sm.add("t.sinew", std::move(text));
+    ok = grammar::parse(id, sm, diags, file);
+  }
+  bool has(support::Code c) const {
+    for (const auto& d : diags.diagnostics())
+      if (d.code == c) return true;
+    return false;
+  }
+};
+}  // namespace
+
+TEST_CASE("invalid UTF-8 and control bytes are E0101, other lines still parse") {
+  Parsed p("A = JOINT 0 0 0 1\n\xC3\x28 oops\nB = JOINT 0 0 0 1 % caf\xC3\xA9 is fine\n\x01\x02\n");
+  CHECK(p.has(support::Code::invalid_utf8));
+  CHECK(p.diags.error_count() == 2);
+  CHECK(p.file.stmts.size() == 2);
+}
+
+TEST_CASE("a NUL-filled binary blob gives diagnostics, not a crash") {
+  std::string blob;
+  for (int i = 0; i < 4096; ++i) blob += static_cast<char>((i * 7919) % 256);
+  Parsed p(blob);
+  CHECK_FALSE(p.ok);
+  CHECK(p.diags.error_count() > 0);
+}
+
+TEST_CASE("deep nesting is a syntax error, not a stack overflow") {
+  Parsed parens("let x = " + std::string(100000, '(') + "1" + std::string(100000, ')') + "\n");
+  CHECK_FALSE(parens.ok);
+  Parsed negs("let x = " + std::string(100000, '-') + "1\n");
+  CHECK_FALSE(negs.ok);
+  std::string blocks;
+  for (int i = 0; i < 200; ++i) blocks += "if true {\n";
+  for (int i = 0; i < 200; ++i) blocks += "}\n";
+  Parsed b(blocks);
+  CHECK_FALSE(b.ok);
+}
+
+TEST_CASE("a 100 MB line is handled in one pass") {
+  std::string line = "A = JOINT 0 0 0 1 % " + std::string(100u << 20, 'x') + "\n";
+  Parsed comment(std::move(line));
+  CHECK(comment.ok);
+  CHECK(comment.file.stmts.size() == 1);
+  Parsed garbage(std::string(10u << 20, 'a') + " junk\n");
+  CHECK_FALSE(garbage.ok);
+  CHECK(garbage.diags.error_count() == 1);
+}
+
+// 10^6 statements are the compile benchmark's (bench/); here 10^5 keep the debug suite quick.
+TEST_CASE("10^5 statements parse") {
+  std::string text;
+  text.reserve(6u << 20);
+  for (int i = 0; i < 100000; ++i) text += "J" + std::to_string(i) + " = JOINT 1 2 3 0.5\n";
+  Parsed p(std::move(text));
+  CHECK(p.ok);
+  CHECK(p.file.stmts.size() == 100000);
+}
