@@ -1,0 +1,29 @@
+# Benchmarks (Google Benchmark). Built in CI (warning-free), run by bench/report, never in CI.
+add_library(sinew_bench_support STATIC models.cpp)
+target_link_libraries(sinew_bench_support PUBLIC sinew::frontend sinew::runtime sinew::ir
+                                                 sinew::support fmt::fmt)
+target_compile_definitions(sinew_bench_support PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sinew_warnings(sinew_bench_support)
+
+# heap_meter.cpp replaces the global operator new: it goes into each executable, not a library.
+function(sinew_bench name)
+  add_executable(${name} ${ARGN} heap_meter.cpp)
+  target_link_libraries(${name} PRIVATE sinew_bench_support benchmark::benchmark)
+  sinew_warnings(${name})
+endfunction()
+
+sinew_bench(bench_solve solve_bench.cpp)
+sinew_bench(bench_compile compile_bench.cpp)
+
+# The general-purpose baseline: Debian's Ceres 2.1 (libceres-dev), bench-only and optional.
+find_package(Ceres 2 QUIET)
+if(Ceres_FOUND)
+  sinew_bench(bench_ceres ceres_bench.cpp)
+  target_link_libraries(bench_ceres PRIVATE Ceres::ceres)
+else()
+  message(STATUS "Ceres not found: bench_ceres is not built (apt-get install libceres-dev)")
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/batch/CMakeLists.txt)
+  add_subdirectory(batch)
+endif()

@@ -1,0 +1,68 @@
+// Batch throughput in runs per second: each iteration runs a batch of kRuns runs of one model
+// (compile + verify + solve every case, rows rendered) through the batch's ordered thread
+// pool with 1 or 2 threads. Models: examples/extensor/*.sinew if present, else
+// examples/legacy/*.sinew. Run: build-x/bench/batch/bench_batch (from any directory).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "cli/batch_pool.hpp"
+#include "cli/batch_run.hpp"
+#include "cli/batch_table.hpp"
+
+namespace fs = std::filesystem;
+using namespace sinew::cli::batch;
+
+namespace {
+
+constexpr size_t kRuns = 16;
+
+std::vector<fs::path> models() {
+  for (const char* dir : {"examples/extensor", "examples/legacy"}) {
+    fs::path d = fs::path(SINEW_SOURCE_DIR) / dir;
+    std::vector<fs::path> found;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(d, ec))
+      if (e.path().extension() == ".sinew") found.push_back(e.path());
+    std::sort(found.begin(), found.end());
+    if (!found.empty()) return found;
+  }
+  return {};
+}
+
+void run_batch(benchmark::State& state, const fs::path& model) {
+  Plan plan;
+  plan.files.assign(kRuns, FilePlan{model.string(), {}});
+  auto jobs = static_cast<unsigned>(state.range(0));
+  size_t failed = 0, bytes = 0;
+  for (auto _ : state) {
+    std::function<RunOutcome(size_t)> work = [&](size_t i) { return execute_run(plan, run_key(plan, i)); };
+    std::function<void(size_t, RunOutcome&&)> sink = [&](size_t i, RunOutcome&& o) {
+      failed += o.failed;
+      bytes += render_run(plan, run_key(plan, i), o.rows, Format::csv).size();
+    };
+    std::function<void(size_t)> tick = [](size_t) {};
+    run_ordered<RunOutcome>(kRuns, jobs, work, sink, tick, nullptr);
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * kRuns));
+  state.counters["failed_runs"] = static_cast<double>(failed);
+  state.counters["csv_bytes_per_run"] =
+      static_cast<double>(bytes) / static_cast<double>(state.iterations() * kRuns);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const auto& m : models())
+    benchmark::RegisterBenchmark(("batch/" + m.filename().string()).c_str(), run_batch, m)
+        ->ArgName("jobs")
+        ->Arg(1)
+        ->Arg(2)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
