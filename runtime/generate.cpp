@@ -79,25 +79,32 @@ ir::Model mesh(size_t nx, size_t ny, const Options& o) {
 
 ir::Model tree(size_t depth, const Options& o) {
   ir::Model m;
-  // Level d (0 = root) has 2^d nodes at height d * spacing, spread over the leaves' width.
+  // Level d (0 = the grounded root at the top) has 2^d nodes at height -d * spacing, spread
+  // over the leaves' width; each leaf is pulled away from its parent, so every strand is taut.
   const size_t leaves = size_t{1} << (depth - 1);
   std::vector<ir::NodeId> previous;
-  for (size_t d = depth; d-- > 0;) {
+  for (size_t d = 0; d < depth; ++d) {
     const size_t count = size_t{1} << d;
     std::vector<ir::NodeId> level;
     for (size_t k = 0; k < count; ++k) {
       const double x =
           (static_cast<double>(k) + 0.5) * static_cast<double>(leaves / count) * o.spacing;
       level.push_back(add_node(m, "T" + std::to_string(d) + "_" + std::to_string(k),
-                               {x, 0, static_cast<double>(d) * o.spacing}, d + 1 == depth));
-      if (!previous.empty()) {
-        add_strand(m, level.back(), previous[2 * k], o);
-        add_strand(m, level.back(), previous[2 * k + 1], o);
-      }
+                               {x, 0, -static_cast<double>(d) * o.spacing}, d == 0));
+      if (!previous.empty()) add_strand(m, previous[k / 2], level.back(), o);
     }
     previous = std::move(level);
   }
-  load_nodes(m, previous, o);
+  ir::LoadCase c;
+  c.name = "load";
+  for (ir::NodeId leaf : previous) {
+    const ir::Element& strand = m.elements[static_cast<size_t>(leaf.value - 1)];
+    const auto& from = m.node(strand.path.front()).position;
+    const auto& to = m.node(leaf).position;
+    const double dx = to[0] - from[0], dz = to[2] - from[2], n = std::hypot(dx, dz);
+    c.loads.push_back({leaf, {o.load * dx / n, 0, o.load * dz / n}});
+  }
+  m.cases.push_back(std::move(c));
   return m;
 }
 

@@ -21,8 +21,8 @@ ir::Model chain(size_t nodes, const Options& options = {});
 /// A square net of nx x ny nodes (>= 3 each): the border grounded, the inside loaded.
 ir::Model mesh(size_t nx, size_t ny, const Options& options = {});
 
-/// A binary tree of `depth` levels (>= 2): 2^(depth-1) grounded leaves at the top, the root
-/// at the bottom loaded, every inner node hanging from its two children.
+/// A binary tree of `depth` levels (>= 2): the root grounded at the top, 2^(depth-1) leaves
+/// at the bottom, each pulled away from its parent along their strand.
 ir::Model tree(size_t depth, const Options& options = {});
 
 }  // namespace sinew::runtime::generate

@@ -16,7 +16,7 @@ struct StrainValue {
 };
 
 StrainValue toe_linear(const PackedLaw& law, double e) {
-  if (e <= 0) return {};
+  if (e < 0) return {};
   const double e_t = law.p[0] > 0 ? law.p[0] : kDefaultToeStrain;
   const double c = law.p[1] > 0 ? law.p[1] : kDefaultToeShape;
   // C1 at e_t: the toe's end slope equals EA, which fixes the toe's end tension T_t.
@@ -66,11 +66,13 @@ StrainValue strain_law(const PackedLaw& law, double e, Table table) {
       return {law.ea * e, law.ea};
     case LawKind::tension_linear:
     case LawKind::length_actuator:
-      return e > 0 ? StrainValue{law.ea * e, law.ea} : StrainValue{};
+      // At e = 0 exactly the tangent is the taut one: a straight unstressed strand is stiff
+      // along its line (the Newton solver relies on it at the start).
+      return e >= 0 ? StrainValue{law.ea * e, law.ea} : StrainValue{};
     case LawKind::toe_linear:
       return toe_linear(law, e);
     case LawKind::exponential: {
-      if (e <= 0) return {};
+      if (e < 0) return {};
       const double ex = std::exp(law.p[1] * e);
       return {law.p[0] * (ex - 1), law.p[0] * law.p[1] * ex};
     }

@@ -255,14 +255,17 @@ struct NewtonSolver::Impl {
   }
 
   /// At equilibrium, a (near) zero pivot of the undamped model Hessian is a free direction.
+  /// A tiny shift keeps the factorization going past an exactly zero pivot.
   void check_mechanism(SolveReport& report) {
     if (model.dof == 0) return;
     assemble();
+    const double max_diag = std::max(diag0.maxCoeff(), 1e-300);
+    for (size_t i = 0; i < diag.size(); ++i) *diag[i] = diag0[col(i)] + 1e-13 * max_diag;
     ldlt.factorize_in_place(hessian);
     const auto& d = ldlt.vectorD();
     Index k = 0;
     const double d_min = d.minCoeff(&k), d_max = std::max(d.cwiseAbs().maxCoeff(), 1e-300);
-    if (ldlt.info() == Eigen::Success && d_min > 1e-10 * d_max) return;
+    if (ldlt.info() == Eigen::Success && d_min > 1e-9 * d_max) return;
     // The null vector z solves L^T z = e_k (then H z = L D e_k ~ 0).
     Eigen::VectorXd z = Eigen::VectorXd::Zero(model.dof);
     z[k] = 1;

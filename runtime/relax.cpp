@@ -46,7 +46,7 @@ SolveReport relax(const Model& model, Workspace& ws, const SolverOptions& option
   Residual r;
   int it = 0;
   for (;; ++it) {
-    evaluate(model, ws);
+    evaluate(model, ws, /*with_energy=*/false);
     r = max_residual(model, ws);
     if (!ws.q.allFinite() || !std::isfinite(r.value)) {
       report.status = Status::non_finite;
@@ -66,7 +66,6 @@ SolveReport relax(const Model& model, Workspace& ws, const SolverOptions& option
       for (uint8_t j = 0; j < model.dof_count[i]; ++j)
         ws.q[off + j] += options.under_relaxation * ws.gen_force[off + j] / primary[i];
     }
-    compute_positions(model, ws.q, ws.x);
     project_contacts(model, ws.q, ws.x);
   }
   report.iterations = it;

@@ -167,13 +167,14 @@ SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, 
   return cylinder_segment(a, b, center, axis, surf.radius, wrap.side);
 }
 
-void evaluate(const Model& model, Workspace& ws) {
+void evaluate(const Model& model, Workspace& ws, bool with_energy) {
   compute_positions(model, ws.q, ws.x);
   ws.force = model.load;
   ws.surface_force.setZero();
   element_forces(model, ws);
   contact_forces(model, ws);
   gather(model, ws);
+  if (!with_energy) return;
   double energy = 0;
   for (size_t e = 0; e < model.elements(); ++e)
     energy += law_energy(model.laws[e], ws.length[e], table_of(model, model.laws[e]));
@@ -194,6 +195,8 @@ double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws) {
 }
 
 void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& x) {
+  compute_positions(model, q, x);
+  if (model.contacts.empty()) return;
   for (const Contact& ct : model.contacts) {
     const size_t i = static_cast<size_t>(ct.node);
     if (!model.is_primary[i] || model.dof_count[i] == 0) continue;

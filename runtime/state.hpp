@@ -38,13 +38,14 @@ void compute_positions(const Model& model, const Eigen::VectorXd& q, Eigen::Matr
 SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p);
 
 /// Evaluates everything at ws.q (positions, tensions, forces, contacts, generalized force,
-/// energy). Contacts on a surface that the node presses become active and cancel the push.
-void evaluate(const Model& model, Workspace& ws);
+/// energy unless `with_energy` is false). Contacts on a surface that the node presses become
+/// active and cancel the push.
+void evaluate(const Model& model, Workspace& ws, bool with_energy = true);
 
 /// Total potential energy (N mm) at coordinates q, using ws.x_trial as scratch.
 double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws);
 
-/// Moves every contact node that is inside its surface back onto it (changes q and x).
+/// x = positions for q, then every contact node inside its surface moved back onto it.
 void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& x);
 
 struct Residual {
