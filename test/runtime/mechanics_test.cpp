@@ -297,3 +297,68 @@ TEST_CASE("forces mode holds the bones and reports joint reactions", "[runtime][
   CHECK((*r.nodes[1].reaction)[2] == Approx(18));
   CHECK(r.nodes[1].position[0] == 40.0);
 }
+
+TEST_CASE("anchored sphere: the strand's push goes to its anchor node", "[runtime][mechanics]") {
+  Builder b;
+  auto a = b.ground("A", {-20, 0, 2});
+  auto end = b.node("B", {20, 0, 2});
+  auto centre = b.ground("C", {0, 0, 0});
+  auto sph = b.surface(ir::SurfaceKind::sphere, {0, 0, 0}, 5);
+  b.m.surfaces[sph.index()].anchor_a = centre;
+  auto e = b.tendon("strand", {a, end}, 785, 40);
+  b.m.elements[e.index()].wraps.push_back({0, sph, 0});
+  b.load(end, {12, 0, 0});
+  const auto r = test::solve(b.m, SolverKind::newton);
+  REQUIRE(r.report.converged());
+  REQUIRE(r.nodes[2].reaction);
+  for (int i = 0; i < 3; ++i)
+    CHECK((*r.nodes[2].reaction)[i] == Approx(r.surfaces[0].reaction[i]).margin(1e-9));
+  CHECK(test::norm(r.surfaces[0].reaction) > 1);
+}
+
+TEST_CASE("anchored cylinder follows its bone and loads both ends", "[runtime][mechanics]") {
+  // The cylinder's axis runs along bone p-q (z); a strand wraps it as in the fixed case.
+  Builder b;
+  auto p = b.ground("p", {0, 2, -10});
+  auto q = b.ground("q", {0, 2, 10});
+  b.bone("bone", p, q);
+  auto a = b.ground("A", {-20, 0, 0});
+  auto end = b.node("B", {20, 0, 0});
+  auto cyl = b.surface(ir::SurfaceKind::cylinder, {0, 0, 0}, 5, {1, 0, 0});  // overridden
+  b.m.surfaces[cyl.index()].anchor_a = p;
+  b.m.surfaces[cyl.index()].anchor_b = q;
+  auto e = b.tendon("strand", {a, end}, 785, 40);
+  b.m.elements[e.index()].wraps.push_back({0, cyl, 0});
+  b.load(end, {15, 0, 0});
+  const auto r = test::solve(b.m, SolverKind::newton);
+  REQUIRE(r.report.converged());
+  CHECK(r.nodes[3].position[1] == Approx(-3).margin(1e-7));  // as over the fixed cylinder
+  REQUIRE(r.nodes[0].reaction);
+  REQUIRE(r.nodes[1].reaction);
+  // The contact is at z = 0, midway: each end of the bone takes half the push.
+  for (int i = 0; i < 2; ++i)
+    CHECK((*r.nodes[0].reaction)[i] == Approx((*r.nodes[1].reaction)[i]).margin(1e-6));
+  CHECK((*r.nodes[0].reaction)[1] + (*r.nodes[1].reaction)[1] ==
+        Approx(r.surfaces[0].reaction[1]).margin(1e-6));
+}
+
+TEST_CASE("Hill muscle holds a load at its force-length balance", "[runtime][mechanics]") {
+  Builder b;
+  auto top = b.ground("top", {0, 0, 0});
+  auto end = b.node("end", {0, 0, -20});
+  auto mus = b.element("hill", {top, end}, ir::LawKind::hill, 0, 20, ir::ElementKind::muscle);
+  b.m.elements[mus.index()].law.params = {100, 20, 0.45, 0.0};  // F_max, L_opt, width, passive
+  b.setting(mus).activation = 0.5;
+  b.load(end, {0, 0, -30});  // below 0.5 x 100 N at L_opt: the muscle shortens
+  for (auto kind : kBoth) {
+    CAPTURE(runtime::to_string(kind));
+    const auto r = test::solve(b.m, kind);
+    REQUIRE(r.report.converged());
+    CHECK(r.elements[0].tension == Approx(30).margin(tol(kind)));
+    // Active force 50 exp(-x^2) = 30 on the stable, ascending limb l < L_opt (on the
+    // descending limb dT/dl < 0: that balance is unstable).
+    const double x = std::sqrt(-std::log(30.0 / 50.0)) * 0.45;
+    CHECK(r.elements[0].length ==
+          Approx(20 * (1 - x)).margin(kind == SolverKind::newton ? 1e-6 : 0.3));
+  }
+}
