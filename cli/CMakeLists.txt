@@ -13,4 +13,7 @@ if(TARGET sinew_frontend AND TARGET sinew_runtime)
                                       sinew::ir sinew::support CLI11::CLI11)
   target_compile_definitions(sinew PRIVATE SINEW_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
   sinew_warnings(sinew)
+  # The project lint config (.sinew-lint.json) read by `sinew check`; owned by the lint engineer.
+  target_sources(sinew PRIVATE lint_config.cpp)
+  target_link_libraries(sinew PRIVATE nlohmann_json::nlohmann_json)
 endif()

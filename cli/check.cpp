@@ -2,6 +2,7 @@
 // Extension points (for the lint engineer): `check_one` is the per-file pipeline, and
 // `policy_for` builds the severity policy; a config file or suppression comments slot in there.
 #include "cli/commands.hpp"
+#include "cli/lint_config.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/warning_flags.hpp"
 #include "ir/lint/lint.hpp"
@@ -31,8 +32,12 @@ int run_check(const CheckArgs& args) {
   auto policy = policy_for(args, session);
   auto options = compile_options(args.common, session);
   if (policy && options) {
-    session.diags().set_policy(*policy);
-    for (const auto& file : args.files) check_one(file, *options, session);
+    LintConfigs configs;  // each model's nearest .sinew-lint.json, under the -W flags
+    for (const auto& file : args.files) {
+      session.diags().set_policy(
+          configs.policy_for(file, *policy, session.sources(), session.diags()));
+      check_one(file, *options, session);
+    }
   }
   session.render(args.common);
   return session.exit_code();
