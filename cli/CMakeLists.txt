@@ -5,11 +5,16 @@ sinew_library(NAME cli
   SOURCES session.cpp warning_flags.cpp results.cpp output.cpp solve_report.cpp
   DEPS sinew::ir sinew::support)
 target_compile_definitions(sinew_cli PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
+# batch/merge pieces that need no frontend or runtime: plan, params, table, spec, output, progress.
+sinew_library(NAME cli_batch
+  SOURCES batch_plan.cpp batch_params.cpp batch_table.cpp batch_spec.cpp batch_output.cpp progress.cpp
+  DEPS sinew::cli nlohmann_json::nlohmann_json Threads::Threads)
 
 # The executable needs every layer; it is built once the frontend and runtime targets exist.
 if(TARGET sinew_frontend AND TARGET sinew_runtime)
-  add_executable(sinew main.cpp options.cpp pipeline.cpp run.cpp check.cpp ir_command.cpp explain.cpp)
-  target_link_libraries(sinew PRIVATE sinew::cli sinew::frontend sinew::runtime sinew::lint
+  add_executable(sinew main.cpp options.cpp pipeline.cpp run.cpp check.cpp ir_command.cpp explain.cpp
+                       batch.cpp batch_run.cpp batch_planner.cpp merge.cpp)
+  target_link_libraries(sinew PRIVATE sinew::cli_batch sinew::cli sinew::frontend sinew::runtime sinew::lint
                                       sinew::ir sinew::support CLI11::CLI11)
   target_compile_definitions(sinew PRIVATE SINEW_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
   sinew_warnings(sinew)

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli/batch_command.hpp"  // batch, merge
 #include "cli/commands.hpp"
 
 namespace {
@@ -34,6 +35,10 @@ int dispatch(int argc, char** argv) {
   CLI::App* ir_cmd = add_ir(app, ir);
   CLI::App* explain_cmd = add_explain(app, explain);
   CLI::App* help_cmd = add_help(app, help);
+  BatchArgs batch;
+  MergeArgs merge;
+  CLI::App* batch_cmd = add_batch(app, batch);
+  CLI::App* merge_cmd = add_merge(app, merge);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -44,6 +49,8 @@ int dispatch(int argc, char** argv) {
   if (ir_cmd->parsed()) return run_ir(ir);
   if (explain_cmd->parsed()) return run_explain(explain);
   if (help_cmd->parsed()) return run_help(app, help);
+  if (batch_cmd->parsed()) return run_batch(batch);
+  if (merge_cmd->parsed()) return run_merge(merge);
   return kUsage;
 }
 

@@ -1,0 +1,176 @@
+// `sinew batch`: plan the runs, pick this shard's share, skip what --resume finds done, run
+// the rest on a thread pool and append each run's rows in run order as soon as the runs
+// before it are done, so an interrupted batch keeps every run it wrote.
+#include <fmt/format.h>
+
+#include <signal.h>
+
+#include <csignal>
+#include <set>
+#include <thread>
+
+#include "cli/batch_command.hpp"
+#include "cli/batch_output.hpp"
+#include "cli/batch_pool.hpp"
+#include "cli/batch_run.hpp"
+#include "cli/batch_spec.hpp"
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
+
+namespace sinew::cli {
+namespace {
+
+using namespace batch;
+
+std::atomic<bool> g_interrupted{false};
+void on_interrupt(int) { g_interrupted.store(true); }
+
+// SIGINT / SIGTERM (Ctrl-C, a cluster's time limit): stop starting runs, keep what is done.
+// A second signal kills as usual.
+void catch_interrupts() {
+  struct sigaction sa {};
+  sa.sa_handler = on_interrupt;
+  sa.sa_flags = SA_RESETHAND;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+Text command_line(Session& s, const std::string& option, const std::string& value) {
+  support::Span span = s.add_command_line(option + " " + value);
+  span.begin = static_cast<uint32_t>(option.size() + 1);
+  return {value, span};
+}
+
+bool given(const BatchArgs& a, const std::string& option) { return a.app && a.app->count(option) > 0; }
+
+// The command line and the spec file as one request; command-line scalars win over the spec's.
+std::optional<Request> build_request(BatchArgs& a, Session& s) {
+  Request req;
+  SpecSettings spec;
+  if (!a.spec.empty() && !read_spec(a.spec, s, req, spec)) return std::nullopt;
+  for (const auto& f : a.files) req.files.push_back(command_line(s, "FILE", f));
+  for (const auto& p : a.params) req.params.push_back(command_line(s, "--param", p));
+  for (const auto& v : a.common.variants) req.variants.push_back(command_line(s, "--variant", v));
+  for (const auto& v : a.common.sets) req.sets.push_back(command_line(s, "--set", v));
+  for (const auto& c : a.cases) req.cases.push_back(command_line(s, "--case", c));
+  if (given(a, "--sample")) req.samples = a.sample;
+  if (given(a, "--seed")) req.seed = a.seed;
+  if (given(a, "--solver")) req.solver = a.solver;
+  if (given(a, "--threshold")) req.threshold = a.common.threshold;
+  if (given(a, "--under-relaxation")) req.under_relaxation = a.common.under_relaxation;
+  if (given(a, "--max-iterations")) req.max_iterations = a.common.max_iterations;
+  if (spec.format && !given(a, "--format")) a.format = *spec.format;
+  if (spec.output && !given(a, "--output")) a.output = *spec.output;
+  if (spec.shard && !given(a, "--shard")) a.shard = *spec.shard;
+  if (spec.jobs && !given(a, "--jobs")) a.jobs = *spec.jobs;
+  if (req.files.empty()) {
+    s.diags()
+        .emit_global(support::Code::bad_option_value, "`sinew batch` needs at least one FILE")
+        .help("name model files on the command line or in the spec's `files`");
+    return std::nullopt;
+  }
+  return req;
+}
+
+// Shown at most this many failed runs as diagnostics; the table has every one.
+constexpr size_t kReportedFailures = 20;
+
+struct Counts {
+  size_t done = 0, failed = 0, skipped = 0, skipped_failed = 0;
+};
+
+void report_failure(Session& s, const Plan& plan, const RunKey& key, const RunOutcome& out,
+                    Counts& counts) {
+  if (counts.failed > kReportedFailures) return;
+  if (counts.failed == kReportedFailures) {
+    s.diags().emit_global(support::Code::batch_run_failed, "more runs failed").note(
+        "only the first 20 are reported here; the table's `status` and `message` columns have every one");
+    return;
+  }
+  s.diags().emit_global(support::Code::batch_run_failed,
+                        fmt::format("{} failed: {}", describe(plan, key), out.summary));
+}
+
+int execute(BatchArgs& a, const Plan& plan, Session& s) {
+  std::optional<Shard> shard = Shard{};
+  if (!a.shard.empty()) shard = parse_shard(a.shard, command_line(s, "--shard", a.shard).span, s.diags());
+  if (!shard) return kUsage;
+  Format format = a.format == "jsonl" ? Format::jsonl : Format::csv;
+  TableWriter out(plan, format, *shard);
+  std::set<size_t> done;
+  Counts counts;
+  if (!out.open(a.output, a.resume, done, counts.skipped_failed, s)) return kUsage;
+  std::vector<size_t> todo;
+  for (size_t r = 0; r < plan.total(); ++r)
+    if (shard->selects(r) && !done.count(r)) todo.push_back(r);
+  counts.skipped = done.size();
+  unsigned jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  Progress progress(todo.size(), !a.no_progress);
+  catch_interrupts();
+  bool write_ok = true;
+  std::function<RunOutcome(size_t)> work = [&](size_t i) { return execute_run(plan, run_key(plan, todo[i])); };
+  std::function<void(size_t, RunOutcome&&)> sink = [&](size_t i, RunOutcome&& o) {
+    RunKey key = run_key(plan, todo[i]);
+    write_ok = out.append(render_run(plan, key, o.rows, format), s) && write_ok;
+    if (o.failed) {
+      report_failure(s, plan, key, o, counts);
+      ++counts.failed;
+    }
+    ++counts.done;
+  };
+  std::function<void(size_t)> tick = [&](size_t) { progress.update(counts.done, counts.failed); };
+  run_ordered<RunOutcome>(todo.size(), jobs, work, sink, tick, &g_interrupted);
+  progress.finish();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (!out.close(s) || !write_ok) return kUsage;
+  std::string where = out.to_stdout() ? "stdout" : "`" + a.output + "`";
+  std::string line = fmt::format("batch: {} of {} runs written to {}", counts.done, todo.size(), where);
+  if (counts.failed) line += fmt::format(", {} failed", counts.failed);
+  if (counts.skipped) line += fmt::format("; {} already there (resumed)", counts.skipped);
+  if (g_interrupted.load()) line += "; interrupted: run again with --resume to finish";
+  std::fprintf(stderr, "%s\n", line.c_str());
+  if (g_interrupted.load()) return 130;
+  return counts.failed || counts.skipped_failed ? kNotConverged : kOk;
+}
+
+}  // namespace
+
+CLI::App* add_batch(CLI::App& app, BatchArgs& args) {
+  CLI::App* sub = app.add_subcommand(
+      "batch", "files x variants x parameter values x cases, in parallel; one tidy table");
+  sub->add_option("FILE", args.files, "model files (.sinew)");
+  sub->add_option("--spec", args.spec, "a JSON batch spec (docs/batch.md)");
+  sub->add_option("--param", args.params,
+                  "NAME=1,2,3 | NAME=10mm:20mm:5 | NAME=uniform(A,B) | NAME=normal(MEAN,SD)");
+  sub->add_option("--sample", args.sample, "points drawn from the distribution params");
+  sub->add_option("--seed", args.seed, "seed of the sampled values (0)");
+  sub->add_option("--case", args.cases, "solve only this case (repeatable)");
+  sub->add_option("--solver", args.solver, "newton (default) or relax")
+      ->check(CLI::IsMember({"newton", "relax"}));
+  sub->add_option("--format", args.format, "csv (default) or jsonl")
+      ->check(CLI::IsMember({"csv", "jsonl"}));
+  sub->add_option("-o,--output", args.output, "the table (streamed run by run; default stdout)");
+  sub->add_option("-j,--jobs", args.jobs, "threads (default: every core)");
+  sub->add_option("--shard", args.shard, "K/N: run only the runs whose number is K modulo N");
+  sub->add_flag("--resume", args.resume, "keep the runs already in -o and run only the others");
+  sub->add_flag("--no-progress", args.no_progress, "no progress bar even on a terminal");
+  add_common_options(*sub, args.common);
+  args.app = sub;
+  return sub;
+}
+
+int run_batch(BatchArgs& args) {
+  Session session;
+  int code = kUsage;
+  if (auto request = build_request(args, session)) {
+    if (auto plan = make_plan(*request, session)) code = execute(args, *plan, session);
+  }
+  session.render(args.common);
+  int from_diagnostics = session.exit_code();
+  if (code == kUsage || from_diagnostics == kUsage) return kUsage;
+  return code;
+}
+
+}  // namespace sinew::cli

@@ -1,0 +1,14 @@
+# Batch pieces that need no frontend: plan order and keys, --param parsing, sampling, the
+# table's write/read round trip, the ordered thread pool.
+sinew_test(NAME batch_unit_tests
+  SOURCES plan_test.cpp params_test.cpp table_test.cpp pool_test.cpp
+  DEPS sinew::cli_batch)
+
+# The sinew binary end to end: determinism across --jobs, failures kept, resume, shards + merge.
+if(TARGET sinew)
+  sinew_test(NAME batch_cli_tests
+    SOURCES batch_cli_test.cpp
+    DEPS nlohmann_json::nlohmann_json)
+  target_compile_definitions(batch_cli_tests PRIVATE SINEW_BINARY="$<TARGET_FILE:sinew>")
+  add_dependencies(batch_cli_tests sinew)
+endif()

@@ -1,0 +1,124 @@
+// The table's header and rows, written and read back (resume and merge depend on it).
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/batch_table.hpp"
+
+using namespace sinew::cli::batch;
+
+namespace {
+
+Plan plan() {
+  Plan p;
+  p.files = {{"m.sinew", {{"topology", {"a", "b"}}}}};
+  p.params = {{"L", "mm", {10, 20}, Dist::none, 0, 0}};
+  return p;
+}
+
+std::vector<Row> solved() {
+  Row r;
+  r.case_name = "I";
+  r.element = "PL";
+  r.kind = "tendon";
+  r.tension = 5.25;
+  r.slack = false;
+  r.converged = true;
+  r.residual = 1e-10;
+  r.iterations = 7;
+  r.status = "converged";
+  Row s = r;
+  s.element = "x,\"y\"";  // needs quoting
+  s.tension = 0;
+  s.slack = true;
+  return {r, s};
+}
+
+std::vector<Row> failed() {
+  Row r;
+  r.status = "compile_error";
+  r.message = "E0206 m.sinew:3:4: rest length\nmust be positive";
+  return {r};
+}
+
+std::string table(Format f, const std::vector<size_t>& runs) {
+  Plan p = plan();
+  std::string text = header_text(p, f, Shard{});
+  for (size_t r : runs) text += render_run(p, run_key(p, r), r == 2 ? failed() : solved(), f);
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("csv: a header line, the columns, one line per row", "[batch][table]") {
+  std::string t = table(Format::csv, {0, 2});
+  CHECK(t.rfind("# sinew-batch {", 0) == 0);
+  CHECK(t.find("\nrun,file,variant.topology,param.L_mm,case,element,kind,tension_N,slack,converged,"
+               "residual_N,iterations,status,message\n") != std::string::npos);
+  CHECK(t.find("\n0,m.sinew,a,10,I,PL,tendon,5.25,false,true,1e-10,7,converged,\n") !=
+        std::string::npos);
+  CHECK(t.find("\"x,\"\"y\"\"\"") != std::string::npos);
+  // Run 2 is (b, 10): a failure row with no element and the message on one line.
+  CHECK(t.find("\n2,m.sinew,b,10,,,,,,false,,,compile_error,E0206 m.sinew:3:4: rest length must be "
+               "positive\n") != std::string::npos);
+}
+
+TEST_CASE("jsonl: a header object, then one object per row", "[batch][table]") {
+  std::string t = table(Format::jsonl, {1});
+  std::istringstream in(t);
+  std::string line;
+  std::getline(in, line);
+  auto h = nlohmann::json::parse(line);
+  CHECK(h["sinew_batch_version"] == 1);
+  CHECK(h["total_runs"] == 4);
+  CHECK(h["shard"] == nlohmann::json::array({0, 1}));
+  std::getline(in, line);
+  auto r = nlohmann::json::parse(line);
+  CHECK(r["run"] == 1);
+  CHECK(r["variants"]["topology"] == "a");
+  CHECK(r["params"]["L_mm"] == 20);
+  CHECK(r["tension_N"] == 5.25);
+  CHECK(r["slack"] == false);
+}
+
+TEST_CASE("a table reads back run by run, in both formats", "[batch][table]") {
+  for (Format f : {Format::csv, Format::jsonl}) {
+    std::string text = table(f, {0, 1, 2});
+    std::string why;
+    auto t = read_table(text, why);
+    REQUIRE(t);
+    CHECK(t->format == f);
+    CHECK(t->plan_hash == plan_hash(plan()));
+    CHECK(t->total_runs == 4);
+    REQUIRE(t->groups.size() == 3);
+    CHECK(t->groups[0].run == 0);
+    CHECK_FALSE(t->groups[0].failed);
+    CHECK(t->groups[2].failed);
+    CHECK(t->complete_bytes == text.size());
+    CHECK_FALSE(t->torn);
+    CHECK(plan_json(t->plan) == plan_json(plan()));
+  }
+}
+
+TEST_CASE("a torn last line drops its whole run", "[batch][table]") {
+  std::string whole = table(Format::csv, {0, 1});
+  std::string prefix = table(Format::csv, {0});
+  std::string torn = whole.substr(0, whole.size() - 5);
+  std::string why;
+  auto t = read_table(torn, why);
+  REQUIRE(t);
+  CHECK(t->torn);
+  REQUIRE(t->groups.size() == 1);
+  CHECK(t->complete_bytes == prefix.size());
+}
+
+TEST_CASE("what is not a batch table is refused with a reason", "[batch][table]") {
+  std::string why;
+  CHECK_FALSE(read_table("", why));
+  CHECK_FALSE(read_table("element,tension\nPL,3\n", why));
+  CHECK_FALSE(why.empty());
+  std::string t = table(Format::csv, {0});
+  t += "garbage line\n";
+  CHECK_FALSE(read_table(t, why));
+  CHECK(why.find("line") != std::string::npos);
+}
