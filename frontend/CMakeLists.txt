@@ -1,6 +1,7 @@
 # frontend: names, values with units, loops, submodels, mirrors, imports, lowering to IR.
 sinew_library(NAME frontend
   SOURCES compile.cpp units.cpp eval.cpp eval_ops.cpp eval_funcs.cpp laws.cpp statements.cpp
-          names.cpp nodes_elements.cpp links.cpp language.cpp resolve.cpp
+          names.cpp nodes_elements.cpp links.cpp language.cpp commands.cpp instances.cpp
+          mirrors.cpp imports.cpp resolve.cpp
   DEPS sinew::support sinew::grammar sinew::ir)
 target_compile_definitions(sinew_frontend PRIVATE SINEW_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")

@@ -29,23 +29,32 @@ std::string describe(const Value& v) {
 
 size_t Scopes::lowest_visible() const { return barriers_.empty() ? 0 : barriers_.back(); }
 
+// Inside a submodel body (a barrier) only the body's scopes and the file's top level are seen.
 Binding* Scopes::find(const std::string& name) {
   for (size_t i = frames_.size(); i-- > lowest_visible();) {
     auto it = frames_[i].find(name);
     if (it != frames_[i].end()) return &it->second;
   }
+  if (lowest_visible() > 0) {
+    auto it = frames_[0].find(name);
+    if (it != frames_[0].end()) return &it->second;
+  }
   return nullptr;
 }
 
 Binding* Scopes::bind(const std::string& name, Binding b) {
-  Binding* old = find(name);
-  if (old) return old;
+  for (size_t i = frames_.size(); i-- > lowest_visible();) {
+    auto it = frames_[i].find(name);
+    if (it != frames_[i].end()) return &it->second;
+  }
   frames_.back().emplace(name, std::move(b));
   return nullptr;
 }
 
 std::vector<std::string> Scopes::visible_names() const {
   std::vector<std::string> out;
+  if (lowest_visible() > 0)
+    for (const auto& [name, b] : frames_[0]) out.push_back(name);
   for (size_t i = lowest_visible(); i < frames_.size(); ++i)
     for (const auto& [name, b] : frames_[i]) out.push_back(name);
   return out;
@@ -143,6 +152,9 @@ std::optional<Value> Evaluator::eval(const Expr& e) {
 std::optional<Value> Evaluator::eval_name(const Expr& e) {
   if (Binding* b = scopes_.find(e.text)) {
     b->used = true;
+    if (b->is_param && params_ && b->index < params_->size()) (*params_)[b->index].used = true;
+    if (b->is_variant && variants_ && b->index < variants_->size())
+      (*variants_)[b->index].used = true;
     return b->value;
   }
   std::string lower;

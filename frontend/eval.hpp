@@ -16,7 +16,8 @@ struct Binding {
   Value value;
   support::Span defined_at;
   bool is_param = false;
-  size_t param_index = 0;  ///< into ir::Model::params when is_param
+  bool is_variant = false;
+  size_t index = 0;  ///< into ir::Model::params / variants when is_param / is_variant
   bool used = false;
 };
 
@@ -49,6 +50,11 @@ class Evaluator {
   void set_later_names(const std::unordered_map<std::string, support::Span>* later) {
     later_ = later;
   }
+  /// Where to mark params and variants as used (for lint W1012).
+  void set_usage(std::vector<ir::Param>* params, std::vector<ir::Variant>* variants) {
+    params_ = params;
+    variants_ = variants;
+  }
   /// Evaluates `e`; reports and returns nullopt on any error.
   std::optional<Value> eval(const syntax::Expr& e);
   /// A scalar of dimension `want`; a dimensionless value is read in `bare_unit` (the legacy
@@ -80,6 +86,8 @@ class Evaluator {
   support::DiagnosticEngine& diags_;
   Scopes& scopes_;
   const std::unordered_map<std::string, support::Span>* later_ = nullptr;
+  std::vector<ir::Param>* params_ = nullptr;
+  std::vector<ir::Variant>* variants_ = nullptr;
 };
 
 }  // namespace sinew::frontend

@@ -1,5 +1,7 @@
-// The statements beyond the legacy netlist: variants, cases, commands, submodels, mirrors,
-// surfaces.
+// Statements beyond the legacy netlist: surfaces, variants, cases and their commands, reports.
+#include <algorithm>
+#include <cmath>
+
 #include "frontend/lower.hpp"
 
 namespace sinew::frontend {
@@ -8,17 +10,153 @@ using support::Code;
 using syntax::Stmt;
 
 namespace {
-void unsupported(support::DiagnosticEngine& d, const Stmt& s, const std::string& what) {
-  d.emit(Code::unsupported, s.span, what + " is not supported yet", "not compiled");
+ir::Vec3 normalized(ir::Vec3 v) {
+  double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  return {v[0] / n, v[1] / n, v[2] / n};
 }
+bool is_zero(const ir::Vec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
 }  // namespace
 
-void Lowerer::variant(const Stmt& s) { unsupported(diags_, s, "`variant`"); }
-void Lowerer::case_block(const Stmt& s) { unsupported(diags_, s, "`case`"); }
-void Lowerer::command(const Stmt& s) { unsupported(diags_, s, "`" + s.head + "`"); }
-void Lowerer::submodel_def(const Stmt& s) { unsupported(diags_, s, "`submodel`"); }
-void Lowerer::instance(const Stmt& s, const NameRef&) { unsupported(diags_, s, "an instance"); }
-void Lowerer::mirror(const Stmt& s, const NameRef&) { unsupported(diags_, s, "`MIRROR`"); }
-void Lowerer::surface(const Stmt& s, const NameRef&, bool) { unsupported(diags_, s, "a surface"); }
+// S = SPHERE (x, y, z) R | SPHERE R anchor=J
+// C = CYLINDER (x, y, z) (ax, ay, az) R | CYLINDER R anchor=(A, B) | CYLINDER R bone=B1
+void Lowerer::surface(const Stmt& s, const NameRef& name, bool sphere) {
+  const char* form = sphere
+                         ? "S = SPHERE (x, y, z) R | S = SPHERE R anchor=J"
+                         : "C = CYLINDER (x, y, z) (ax, ay, az) R | C = CYLINDER R anchor=(A, B)";
+  const syntax::Arg* anchor = keyword(s, "anchor");
+  const syntax::Arg* bone = sphere ? nullptr : keyword(s, "bone");
+  size_t fixed_args = sphere ? 2 : 3;
+  size_t want = (anchor || bone) ? 1 : fixed_args;
+  bool ok = check_args(s, want, want,
+                       sphere ? std::initializer_list<std::string_view>{"anchor"}
+                              : std::initializer_list<std::string_view>{"anchor", "bone"},
+                       form);
+  if (!ok) return;
+  auto pos = positional(s);
+  ir::Surface surf;
+  surf.name = name.key;
+  surf.kind = sphere ? ir::SurfaceKind::sphere : ir::SurfaceKind::cylinder;
+  auto r = eval_.scalar(*pos.back()->value, dims::length, "mm", "a surface radius");
+  if (!r) return;
+  if (*r <= 0) {
+    diags_.emit(Code::non_positive, pos.back()->value->span, "a surface radius must be positive",
+                "not positive");
+    return;
+  }
+  surf.radius = *r;
+  if (want == fixed_args) {
+    auto c = eval_.vector(*pos[0]->value, dims::length, "mm", "a centre");
+    if (!c) return;
+    surf.center = *c;
+    if (!sphere) {
+      auto ax = eval_.vector(*pos[1]->value, dims::none, "", "a cylinder axis");
+      if (!ax) return;
+      if (is_zero(*ax)) {
+        diags_.emit(Code::non_positive, pos[1]->value->span, "an axis must not be zero", "zero");
+        return;
+      }
+      surf.axis = normalized(*ax);
+    }
+  }
+  int32_t id = static_cast<int32_t>(model_.surfaces.size());
+  std::vector<NameRef> anchors;
+  if (anchor) {
+    if (!via_refs(*anchor, anchors)) return;
+    size_t need = sphere ? 1 : 2;
+    if (anchors.size() != need) {
+      diags_.emit(
+          Code::wrong_argument_count, anchor->value->span,
+          sphere ? "a sphere is anchored to one node" : "a cylinder is anchored to two nodes",
+          "wrong number of nodes");
+      return;
+    }
+  }
+  if (bone) {
+    // A cylinder along a bone: anchored to the bone's end nodes, resolved with the bone.
+    auto ref = node_ref(*bone->value, "`bone`");
+    if (!ref) return;
+    bone_cylinders_.push_back({id, *ref});
+  }
+  if (!define(surfaces_, name, id, "surface")) return;
+  for (size_t i = 0; i < anchors.size(); ++i)
+    defer(Pending::surface_anchor, anchors[i], id, static_cast<int32_t>(i));
+  surf.prov = provenance(s.span);
+  model_.surfaces.push_back(std::move(surf));
+}
+
+// variant NAME = a | b | c — binds NAME to the chosen choice as a string.
+void Lowerer::variant(const Stmt& s) {
+  ir::Variant v;
+  v.name = s.name;
+  v.choices = s.choices;
+  v.chosen = s.choices.front();
+  for (size_t i = 0; i < opt_.variants.size(); ++i) {
+    const Override& o = opt_.variants[i];
+    if (o.name != s.name) continue;
+    if (variant_used_.size() < opt_.variants.size())
+      variant_used_.resize(opt_.variants.size(), false);
+    variant_used_[i] = true;
+    if (std::find(s.choices.begin(), s.choices.end(), o.value) == s.choices.end()) {
+      std::string list;
+      for (const auto& c : s.choices) list += (list.empty() ? "`" : ", `") + c + "`";
+      auto b = diags_.emit(Code::unknown_variant_choice, o.span,
+                           "`" + o.value + "` is not a choice of variant `" + s.name + "`",
+                           "not a choice");
+      b.label(s.name_span, "the choices are " + list);
+      if (auto close = support::closest_name(o.value, s.choices))
+        b.help("did you mean `" + *close + "`?");
+      continue;
+    }
+    v.chosen = o.value;
+  }
+  for (size_t i = 1; i < s.choices.size(); ++i) {
+    for (size_t k = 0; k < i; ++k) {
+      if (s.choices[i] != s.choices[k]) continue;
+      diags_
+          .emit(Code::duplicate_name, s.choice_spans[i],
+                "choice `" + s.choices[i] + "` is listed twice", "again here")
+          .label(s.choice_spans[k], "first listed here");
+    }
+  }
+  Binding b;
+  b.value = Value::string(v.chosen);
+  b.defined_at = s.name_span;
+  b.is_variant = true;
+  b.index = model_.variants.size();
+  v.used = false;
+  if (Binding* old = scopes_.bind(s.name, b)) {
+    diags_
+        .emit(Code::redefinition, s.name_span, "`" + s.name + "` is already defined",
+              "defined again here")
+        .label(old->defined_at, "first defined here");
+    return;
+  }
+  v.prov = provenance(s.span);
+  model_.variants.push_back(std::move(v));
+}
+
+// case NAME { mode ..., force M F, length M L, activation M a, load J (fx, fy, fz) }
+void Lowerer::case_block(const Stmt& s) {
+  if (current_case_ >= 0) {
+    diags_.emit(Code::misplaced_statement, s.span, "a case cannot be inside another case",
+                "nested case");
+    return;
+  }
+  for (const auto& c : model_.cases) {
+    if (c.name != s.name) continue;
+    diags_.emit(Code::duplicate_name, s.name_span, "case `" + s.name + "` is defined twice",
+                "again here");
+    return;
+  }
+  ir::LoadCase lc;
+  lc.name = s.name;
+  lc.prov = provenance(s.span);
+  model_.cases.push_back(std::move(lc));
+  current_case_ = static_cast<int32_t>(model_.cases.size() - 1);
+  scopes_.push();
+  stmts(s.body);
+  scopes_.pop();
+  current_case_ = -1;
+}
 
 }  // namespace sinew::frontend

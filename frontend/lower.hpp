@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "frontend/compile.hpp"
@@ -45,6 +46,14 @@ struct Pending {
   std::shared_ptr<const std::vector<support::Child>> context;
 };
 
+/// A MIRROR statement, applied in finish() once every statement is lowered.
+struct MirrorRequest {
+  NameRef image, source;
+  ir::Vec3 normal{}, point{};  ///< unit normal; a point of the plane (mm)
+  support::Span span;
+  std::vector<support::Child> prov_frames;
+};
+
 class Lowerer {
  public:
   Lowerer(support::SourceManager& sm, support::DiagnosticEngine& diags, const CompileOptions& opt,
@@ -71,6 +80,10 @@ class Lowerer {
   void instance(const syntax::Stmt& s, const NameRef& name);
   void mirror(const syntax::Stmt& s, const NameRef& name);
   void surface(const syntax::Stmt& s, const NameRef& name, bool sphere);
+  void apply_mirror(const MirrorRequest& r);
+  void import(const syntax::Stmt& s);
+  std::optional<std::string> find_import(const syntax::Stmt& s, const syntax::Expr& what);
+  void lower_stmts_of(const syntax::File& file);
   // links.cpp: the parts of a link statement beyond `Ja Jb L K R`
   bool via_refs(const syntax::Arg& a, std::vector<NameRef>& path);
   void contact_refs(const syntax::Arg& a, int32_t node);
@@ -108,6 +121,16 @@ class Lowerer {
   std::vector<Pending> pending_;
   std::unordered_map<std::string, const syntax::Stmt*> submodels_;
   std::vector<bool> override_used_;
+  std::unordered_map<std::string, size_t> submodel_index_;  ///< into model_.submodels
+  std::vector<std::string> instantiating_;  ///< submodels being instantiated, outermost first
+  std::vector<MirrorRequest> mirrors_;
+  std::vector<std::pair<int32_t, NameRef>> bone_cylinders_;  ///< surface, bone
+  std::vector<bool> variant_used_;
+  int32_t current_case_ = -1;
+  std::vector<support::FileId> file_stack_;   ///< the importing chain, root first
+  std::unordered_set<std::string> imported_;  ///< canonical paths already elaborated
+  std::vector<std::unique_ptr<syntax::File>>
+      files_;           ///< imported trees (submodels point into them)
   std::string prefix_;  ///< instance path of the submodel body being elaborated (`radial.`)
   std::vector<std::unordered_map<std::string, NameRef>> port_frames_;
   std::vector<support::Child> context_;  ///< outermost first

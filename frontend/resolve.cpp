@@ -80,7 +80,30 @@ void Lowerer::resolve(const Pending& p) {
 
 void Lowerer::finish() {
   suggestions_left_ = kSuggestionBudget;
+  for (const MirrorRequest& r : mirrors_) apply_mirror(r);
   for (const Pending& p : pending_) resolve(p);
+  for (const auto& [surface, bone] : bone_cylinders_) {
+    auto it = elements_.find(bone.key);
+    if (it == elements_.end()) {
+      diags_.emit(Code::unknown_name, bone.span, "unknown element `" + bone.key + "`",
+                  "not defined");
+      continue;
+    }
+    const auto& e = model_.elements[static_cast<size_t>(it->second.id)];
+    auto& s = model_.surfaces[static_cast<size_t>(surface)];
+    s.anchor_a = e.path.front();
+    s.anchor_b = e.path.back();
+  }
+  for (size_t i = 0; i < opt_.variants.size(); ++i) {
+    if (i < variant_used_.size() && variant_used_[i]) continue;
+    std::vector<std::string> names;
+    for (const auto& v : model_.variants) names.push_back(v.name);
+    auto b =
+        diags_.emit(Code::unknown_variant, opt_.variants[i].span,
+                    "the model has no variant `" + opt_.variants[i].name + "`", "not a variant");
+    if (auto close = support::closest_name(opt_.variants[i].name, names))
+      b.help("did you mean `" + *close + "`?");
+  }
   pending_.clear();
   for (size_t i = 0; i < opt_.sets.size(); ++i) {
     if (i < override_used_.size() && override_used_[i]) continue;

@@ -1,6 +1,7 @@
 // Statement elaboration: let / param, loops, conditions, and the dispatch of declarations.
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 
 #include "frontend/lower.hpp"
 
@@ -34,9 +35,17 @@ Lowerer::Lowerer(support::SourceManager& sm, support::DiagnosticEngine& diags,
                  const CompileOptions& opt, ir::Model& model)
     : sm_(sm), diags_(diags), opt_(opt), model_(model), eval_(diags, scopes_) {
   context_snapshot_ = std::make_shared<const std::vector<support::Child>>();
+  eval_.set_usage(&model_.params, &model_.variants);
 }
 
 void Lowerer::lower_file(const syntax::File& file) {
+  file_stack_.push_back(file.file);
+  imported_.insert(std::filesystem::weakly_canonical(sm_.file(file.file).path()).string());
+  lower_stmts_of(file);
+  file_stack_.pop_back();
+}
+
+void Lowerer::lower_stmts_of(const syntax::File& file) {
   collect_value_names(file.stmts, all_value_names_);
   eval_.set_later_names(&all_value_names_);
   stmts(file.stmts);
@@ -117,7 +126,7 @@ void Lowerer::let_or_param(const Stmt& s) {
     p.prov = provenance(s.span);
     p.used = false;
     b.is_param = true;
-    b.param_index = model_.params.size();
+    b.index = model_.params.size();
     model_.params.push_back(std::move(p));
   }
   if (Binding* old = scopes_.bind(s.name, b)) {
@@ -181,6 +190,13 @@ void Lowerer::if_block(const Stmt& s) {
 }
 
 void Lowerer::decl(const Stmt& s) {
+  if (current_case_ >= 0) {
+    diags_
+        .emit(Code::misplaced_statement, s.span,
+              "a case sets loads; `" + s.head + "` declarations belong outside it", "inside a case")
+        .help("move it above the `case`");
+    return;
+  }
   auto name = name_of(*s.target);
   if (!name) return;
   std::string kind = lower_case(s.head);

@@ -1,0 +1,95 @@
+// `import "path/file.sinew"` (relative to the importing file, then CompileOptions::import_paths)
+// and `import module` (stdlib/module.sinew). Each file is elaborated once, into the top-level
+// scope; a file that imports one of the files importing it is a cycle, reported with the chain.
+#include <algorithm>
+#include <filesystem>
+
+#include "frontend/lower.hpp"
+
+#ifndef SINEW_STDLIB_DIR
+#define SINEW_STDLIB_DIR "stdlib"
+#endif
+
+namespace sinew::frontend {
+
+using support::Code;
+using syntax::Stmt;
+namespace fs = std::filesystem;
+
+namespace {
+std::string canonical_path(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(p, ec);
+  return ec ? p.lexically_normal().string() : c.string();
+}
+}  // namespace
+
+std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Expr& what) {
+  std::vector<fs::path> candidates;
+  if (what.kind == syntax::ExprKind::string) {
+    fs::path rel(what.text);
+    fs::path here = fs::path(sm_.file(file_stack_.back()).path()).parent_path();
+    candidates.push_back(rel.is_absolute() ? rel : here / rel);
+    for (const auto& dir : opt_.import_paths) candidates.push_back(fs::path(dir) / rel);
+  } else if (what.kind == syntax::ExprKind::name) {
+    std::string dir = opt_.stdlib_path.empty() ? SINEW_STDLIB_DIR : opt_.stdlib_path;
+    candidates.push_back(fs::path(dir) / (what.text + ".sinew"));
+  } else {
+    diags_.emit(Code::wrong_type, what.span,
+                "`import` takes a file name in quotes or a stdlib module", "not a file or module");
+    return std::nullopt;
+  }
+  for (const auto& c : candidates) {
+    std::error_code ec;
+    if (fs::is_regular_file(c, ec)) return canonical_path(c);
+  }
+  auto b = diags_.emit(Code::import_not_found, what.span,
+                       what.kind == syntax::ExprKind::string
+                           ? "cannot find file `" + what.text + "` to import"
+                           : "there is no stdlib module `" + what.text + "`",
+                       "not found");
+  for (const auto& c : candidates) b.note("looked for `" + c.string() + "`");
+  (void)s;
+  return std::nullopt;
+}
+
+void Lowerer::import(const Stmt& s) {
+  if (current_case_ >= 0 || !prefix_.empty()) {
+    diags_.emit(Code::misplaced_statement, s.head_span,
+                "`import` belongs at the top level of a file", "not allowed here");
+    return;
+  }
+  if (!check_args(s, 1, 1, {}, "import \"file.sinew\" | import module")) return;
+  auto path = find_import(s, *positional(s)[0]->value);
+  if (!path) return;
+  for (size_t i = 0; i < file_stack_.size(); ++i) {
+    if (canonical_path(sm_.file(file_stack_[i]).path()) != *path) continue;
+    std::string chain;
+    for (size_t k = i; k < file_stack_.size(); ++k)
+      chain += "`" + sm_.file(file_stack_[k]).path() + "` -> ";
+    chain += "`" + sm_.file(file_stack_[i]).path() + "`";
+    diags_
+        .emit(Code::import_cycle, s.span, "import cycle: this file imports a file that imports it",
+              "closes the cycle")
+        .note("the chain is " + chain);
+    return;
+  }
+  if (!imported_.insert(*path).second) return;  // each file once
+  support::LoadError error = support::LoadError::none;
+  support::FileId f = sm_.load(*path, &error);
+  if (error != support::LoadError::none || !f.valid()) {
+    diags_.emit(Code::import_not_found, s.span, "cannot read `" + *path + "`", "import failed");
+    return;
+  }
+  auto file = std::make_unique<syntax::File>();
+  grammar::parse(f, sm_, diags_, *file);
+  push_context(
+      {support::Severity::note, "in file `" + sm_.file(f).path() + "` imported here", s.span});
+  file_stack_.push_back(f);
+  lower_stmts_of(*file);
+  file_stack_.pop_back();
+  pop_context();
+  files_.push_back(std::move(file));
+}
+
+}  // namespace sinew::frontend

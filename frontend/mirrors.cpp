@@ -1,0 +1,169 @@
+// `IMAGE = MIRROR INSTANCE normal=(nx, ny, nz) [point=(x, y, z)]`: a reflected copy of every
+// node, element and surface of an instance. Applied in finish(), when every statement has
+// been lowered, on the not-yet-resolved references (pending_), so the image's references are
+// the source's with the instance prefix swapped. A connection from the instance to a node
+// outside it must lie on the plane (it maps to itself); anything else cannot be mirrored.
+#include <cmath>
+
+#include "frontend/lower.hpp"
+
+namespace sinew::frontend {
+
+using support::Code;
+using syntax::Stmt;
+
+namespace {
+double dot(const ir::Vec3& a, const ir::Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+ir::Vec3 reflect_dir(const ir::Vec3& v, const ir::Vec3& n) {
+  double d = 2 * dot(v, n);
+  return {v[0] - d * n[0], v[1] - d * n[1], v[2] - d * n[2]};
+}
+ir::Vec3 reflect_point(const ir::Vec3& p, const ir::Vec3& o, const ir::Vec3& n) {
+  ir::Vec3 rel{p[0] - o[0], p[1] - o[1], p[2] - o[2]};
+  ir::Vec3 r = reflect_dir(rel, n);
+  return {r[0] + o[0], r[1] + o[1], r[2] + o[2]};
+}
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
+}
+}  // namespace
+
+void Lowerer::mirror(const Stmt& s, const NameRef& name) {
+  if (!check_args(s, 1, 1, {"normal", "point"}, "IMAGE = MIRROR INSTANCE normal=(x, y, z)")) return;
+  auto src = node_ref(*positional(s)[0]->value, "the mirrored instance");
+  const syntax::Arg* normal = keyword(s, "normal");
+  if (!src) return;
+  if (!normal) {
+    diags_.emit(Code::missing_argument, s.span, "a mirror needs its plane: `normal=(x, y, z)`",
+                "no plane");
+    return;
+  }
+  auto n = eval_.vector(*normal->value, dims::none, "", "a plane normal");
+  ir::Vec3 point{};
+  if (const syntax::Arg* p = keyword(s, "point")) {
+    auto v = eval_.vector(*p->value, dims::length, "mm", "a point of the plane");
+    if (!v) return;
+    point = *v;
+  }
+  if (!n) return;
+  double len = std::sqrt(dot(*n, *n));
+  if (len == 0) {
+    diags_.emit(Code::cannot_mirror, normal->value->span, "a mirror plane needs a non-zero normal",
+                "zero vector");
+    return;
+  }
+  MirrorRequest r;
+  r.image = name;
+  r.source = *src;
+  r.normal = {(*n)[0] / len, (*n)[1] / len, (*n)[2] / len};
+  r.point = point;
+  r.span = s.span;
+  r.prov_frames = context_;
+  mirrors_.push_back(std::move(r));
+}
+
+void Lowerer::apply_mirror(const MirrorRequest& r) {
+  const std::string from = r.source.key + ".", to = r.image.key + ".";
+  auto map_key = [&](const std::string& k) { return to + k.substr(from.size()); };
+  ir::Mirror record;
+  record.name = r.image.key;
+  record.plane_point = r.point;
+  record.plane_normal = r.normal;
+  std::string frame = "in instance `" + r.image.key + "` (mirror of `" + r.source.key + "`)";
+  auto image_prov = [&](ir::ProvId src) {
+    ir::Provenance p = model_.prov(src);
+    p.frames.push_back(ir::Frame{frame, r.span});
+    model_.provenance.push_back(std::move(p));
+    return ir::ProvId(static_cast<int32_t>(model_.provenance.size() - 1));
+  };
+  std::unordered_map<int32_t, int32_t> node_map, element_map, surface_map;
+  size_t n_nodes = model_.nodes.size(), n_elements = model_.elements.size(),
+         n_surfaces = model_.surfaces.size();
+  for (size_t i = 0; i < n_nodes; ++i) {
+    if (!starts_with(model_.nodes[i].name, from)) continue;
+    ir::Node img = model_.nodes[i];
+    img.name = map_key(img.name);
+    img.position = reflect_point(img.position, r.point, r.normal);
+    img.axis = reflect_dir(img.axis, r.normal);
+    img.prov = image_prov(model_.nodes[i].prov);
+    img.contacts.clear();
+    int32_t id = static_cast<int32_t>(model_.nodes.size());
+    if (!define(nodes_, NameRef{img.name, r.span}, id, "joint")) continue;
+    node_map[static_cast<int32_t>(i)] = id;
+    record.nodes.push_back({ir::NodeId(static_cast<int32_t>(i)), ir::NodeId(id)});
+    model_.nodes.push_back(std::move(img));
+  }
+  for (size_t i = 0; i < n_elements; ++i) {
+    if (!starts_with(model_.elements[i].name, from)) continue;
+    ir::Element img = model_.elements[i];
+    img.name = map_key(img.name);
+    for (auto& w : img.wraps) w.side = static_cast<int8_t>(-w.side);  // reflection flips sides
+    img.prov = image_prov(model_.elements[i].prov);
+    int32_t id = static_cast<int32_t>(model_.elements.size());
+    if (!define(elements_, NameRef{img.name, r.span}, id, "link")) continue;
+    element_map[static_cast<int32_t>(i)] = id;
+    record.elements.push_back({ir::ElementId(static_cast<int32_t>(i)), ir::ElementId(id)});
+    model_.elements.push_back(std::move(img));
+  }
+  for (size_t i = 0; i < n_surfaces; ++i) {
+    if (!starts_with(model_.surfaces[i].name, from)) continue;
+    ir::Surface img = model_.surfaces[i];
+    img.name = map_key(img.name);
+    img.center = reflect_point(img.center, r.point, r.normal);
+    img.axis = reflect_dir(img.axis, r.normal);
+    img.prov = image_prov(model_.surfaces[i].prov);
+    int32_t id = static_cast<int32_t>(model_.surfaces.size());
+    if (!define(surfaces_, NameRef{img.name, r.span}, id, "surface")) continue;
+    surface_map[static_cast<int32_t>(i)] = id;
+    model_.surfaces.push_back(std::move(img));
+  }
+  if (node_map.empty() && element_map.empty() && surface_map.empty()) {
+    diags_
+        .emit(Code::cannot_mirror, r.source.span,
+              "`" + r.source.key + "` is not an instance: there is nothing to mirror",
+              "no nodes, links or surfaces named `" + from + "...`")
+        .help("MIRROR reflects an instance of a submodel");
+    return;
+  }
+  // Copy the source's references for the image, swapping the prefix.
+  size_t n_pending = pending_.size();
+  for (size_t k = 0; k < n_pending; ++k) {
+    Pending p = pending_[k];
+    const std::unordered_map<int32_t, int32_t>* owners =
+        (p.slot == Pending::element_path || p.slot == Pending::wrap_surface)     ? &element_map
+        : (p.slot == Pending::insertion_bone || p.slot == Pending::node_contact) ? &node_map
+        : p.slot == Pending::surface_anchor                                      ? &surface_map
+                                                                                 : nullptr;
+    if (!owners) continue;
+    auto it = owners->find(p.owner);
+    if (it == owners->end()) continue;
+    p.owner = it->second;
+    if (starts_with(p.ref.key, from)) {
+      p.ref.key = map_key(p.ref.key);
+    } else if (p.slot == Pending::element_path || p.slot == Pending::surface_anchor) {
+      // A connection to a node outside the instance maps to itself: it must be on the plane.
+      auto outside = nodes_.find(p.ref.key);
+      if (outside != nodes_.end()) {
+        const auto& pos = model_.nodes[static_cast<size_t>(outside->second.id)].position;
+        ir::Vec3 rel{pos[0] - r.point[0], pos[1] - r.point[1], pos[2] - r.point[2]};
+        double off = std::abs(dot(rel, r.normal));
+        if (off > 1e-9 * (1 + std::sqrt(dot(pos, pos)))) {
+          diags_
+              .emit(Code::cannot_mirror, r.span,
+                    "cannot mirror `" + r.source.key + "`: it is connected to `" + p.ref.key +
+                        "`, which is off the mirror plane",
+                    "mirrored here")
+              .label(p.ref.span, "connected here")
+              .note("the image would need the reflection of `" + p.ref.key +
+                    "`; pass a node on the plane through the port, or mirror the port's node too");
+          return;
+        }
+      }
+    }
+    pending_.push_back(std::move(p));
+  }
+  record.prov = provenance(r.span);
+  model_.mirrors.push_back(std::move(record));
+}
+
+}  // namespace sinew::frontend
