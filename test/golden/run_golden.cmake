@@ -5,18 +5,27 @@
 #   FILE.sarif   the same with --diagnostics-format sarif (stderr), if the sidecar exists
 #   FILE.ir      `sinew ir FILE` stdout, if the sidecar exists
 #   FILE.out     `sinew run FILE --format table` stdout, then a line `% exit: N`, if it exists
-# A first line `% args: ...` adds options to every command. The fail_ rule: a file named
+# Option lines: see below. The fail_ rule: a file named
 # fail_*.sinew must make check report an error (exit 1 or 2); any other must not (exit 0).
 # With the environment variable SINEW_BLESS=1 the sidecars are rewritten (.stderr is created).
 cmake_minimum_required(VERSION 3.25)
 set(bless "$ENV{SINEW_BLESS}")
 set(failures "")
 
-file(STRINGS "${FILE}" first_line LIMIT_COUNT 1)
+# `% args: ...` on the first line adds options to every command; `% run-args: ...` on one of
+# the first two lines adds options to `sinew run` only (e.g. --solver, which check lacks).
+file(STRINGS "${FILE}" head_lines LIMIT_COUNT 2)
 set(extra_args "")
+set(run_args "")
+list(GET head_lines 0 first_line)
 if(first_line MATCHES "^% args:(.*)$")
   separate_arguments(extra_args UNIX_COMMAND "${CMAKE_MATCH_1}")
 endif()
+foreach(line IN LISTS head_lines)
+  if(line MATCHES "^% run-args:(.*)$")
+    separate_arguments(run_args UNIX_COMMAND "${CMAKE_MATCH_1}")
+  endif()
+endforeach()
 
 # Runs sinew and compares (or blesses) one captured stream with one sidecar.
 function(golden sidecar stream)
@@ -68,7 +77,7 @@ if(EXISTS "${FILE}.ir")
   golden("${FILE}.ir" stdout ir ${FILE} --color=never)
 endif()
 if(EXISTS "${FILE}.out")
-  golden("${FILE}.out" stdout+exit run ${FILE} --format table --color=never)
+  golden("${FILE}.out" stdout+exit run ${FILE} --format table --color=never ${run_args})
 endif()
 
 if(failures)
