@@ -37,11 +37,14 @@ struct ElementResult {
   double length = 0;       ///< mm, current path length (wrapped)
   double rest_length = 0;  ///< mm, L0 in this case (after length actuators)
   bool slack = false;
+  double radius = 0;  ///< mm, cross-section radius now (constant-volume laws change it)
 };
 
 struct NodeResult {
-  ir::Vec3 position{};               ///< mm
-  std::optional<ir::Vec3> reaction;  ///< N, force from the ground (grounded/insertion only)
+  ir::Vec3 position{};  ///< mm
+  std::optional<ir::Vec3>
+      reaction;                     ///< N, support force (grounded, held, insertion, hinge, slider)
+  std::optional<ir::Vec3> contact;  ///< N, force the surfaces apply (nodes with contacts)
 };
 
 /// One wrapped segment (element `element`, segment `segment`) over `surface`.
