@@ -41,10 +41,24 @@ void fill_nodes(const ir::Model& ir_model, const Model& model, const Workspace& 
   }
 }
 
-void fill_elements(const Model& model, const Workspace& ws, CaseResult& out) {
+void fill_contacts(const Model& model, const Workspace& ws, CaseResult& out) {
+  for (size_t c = 0; c < model.contacts.size(); ++c) {
+    auto& slot = out.nodes[static_cast<size_t>(model.contacts[c].node)].contact;
+    const Vector3d f = ws.contact_force[c] * ws.contact_normal[c];
+    const ir::Vec3 before = slot.value_or(ir::Vec3{});
+    slot = to_vec(f + Vector3d(before[0], before[1], before[2]));
+  }
+}
+
+void fill_elements(const ir::Model& ir_model, const Model& model, const Workspace& ws,
+                   CaseResult& out) {
   out.elements.resize(model.elements());
   for (size_t e = 0; e < model.elements(); ++e) {
     ElementResult& r = out.elements[e];
+    const double r0 = ir_model.elements[e].radius;
+    r.radius = model.laws[e].constant_volume && ws.length[e] > 0
+                   ? r0 * std::sqrt(model.laws[e].rest_length / ws.length[e])
+                   : r0;
     r.tension = clean(ws.tension[e]);
     r.length = clean(ws.length[e]);
     r.rest_length = model.laws[e].rest_length;
@@ -92,7 +106,8 @@ CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which
     ws = &newton->workspace();
   }
   fill_nodes(ir_model, model, *ws, out);
-  fill_elements(model, *ws, out);
+  fill_contacts(model, *ws, out);
+  fill_elements(ir_model, model, *ws, out);
   fill_surfaces(model, *ws, out);
   return out;
 }

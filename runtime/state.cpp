@@ -89,6 +89,10 @@ void element_forces(const Model& model, Workspace& ws) {
 void contact_forces(const Model& model, Workspace& ws) {
   for (size_t c = 0; c < model.contacts.size(); ++c) {
     const Contact& ct = model.contacts[c];
+    const size_t node = static_cast<size_t>(ct.node);
+    ws.contact_active[c] = 0;
+    ws.contact_force[c] = 0;
+    if (!model.is_primary[node] || model.dof_count[node] == 0) continue;  // documented limit
     const size_t s = static_cast<size_t>(ct.surface);
     Vector3d n;
     const double gap = surface_gap(model, ws.x, s, ws.x.col(col(ct.node)),

@@ -262,6 +262,8 @@ TEST_CASE("contact: a node pressed on a sphere, the sphere pushes back", "[runti
     CHECK(r.nodes[2].position[2] == Approx(-1).margin(1e-6));
     CHECK(r.elements[0].tension == Approx(t).margin(kind == SolverKind::newton ? 1e-6 : 0.25));
     CHECK(r.surfaces[0].reaction[2] == Approx(10 - 2 * t / l).margin(tol(kind)));
+    REQUIRE(r.nodes[2].contact);
+    CHECK((*r.nodes[2].contact)[2] == Approx(r.surfaces[0].reaction[2]));
   }
 }
 
@@ -279,6 +281,8 @@ TEST_CASE("contact released when the load pulls away", "[runtime][mechanics]") {
   REQUIRE(r.report.converged());
   CHECK(r.nodes[2].position[2] > 0);
   CHECK(r.surfaces[0].reaction[2] == 0.0);
+  REQUIRE(r.nodes[2].contact);
+  CHECK(test::norm(*r.nodes[2].contact) == 0.0);
 }
 
 TEST_CASE("forces mode holds the bones and reports joint reactions", "[runtime][mechanics]") {
