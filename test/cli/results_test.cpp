@@ -12,10 +12,12 @@ namespace {
 
 // Two grounded ends, one free junction, two tendons; results as a solver would give them.
 ir::Model two_strands(support::SourceManager& sm) {
-  support::FileId f = sm.add("v.sinew", "A = JOINT 0 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1\nC = JOINT 20 0 0 1 /GROUNDED\n");
+  support::FileId f = sm.add(
+      "v.sinew", "A = JOINT 0 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1\nC = JOINT 20 0 0 1 /GROUNDED\n");
   ir::Model m;
   m.source = "v.sinew";
-  m.provenance = {{support::Span{f, 0, 1}, {}}, {support::Span{f, 28, 29}, {}}, {support::Span{f, 47, 48}, {}}};
+  m.provenance = {
+      {support::Span{f, 0, 1}, {}}, {support::Span{f, 28, 29}, {}}, {support::Span{f, 47, 48}, {}}};
   m.nodes = {{"A", ir::NodeKind::grounded, {0, 0, 0}, 1, {}, {}, 0, {}, ir::ProvId(0)},
              {"B", ir::NodeKind::free, {10, 0, 0}, 1, {}, {}, 0, {}, ir::ProvId(1)},
              {"C", ir::NodeKind::grounded, {20, 0, 0}, 1, {}, {}, 0, {}, ir::ProvId(2)}};
@@ -36,7 +38,9 @@ runtime::CaseResult solved(std::string name) {
   r.report.iterations = 7;
   r.report.residual = 3.1e-11;
   r.elements = {{5.41, 12.3, 12.0, false}, {0.0, 9.5, 10.0, true}};
-  r.nodes = {{{0, 0, 0}, ir::Vec3{-1.5, 0, 0}}, {{10, -2.25, 0}, std::nullopt}, {{20, 0, 0}, ir::Vec3{1.5, 0, -0.0001}}};
+  r.nodes = {{{0, 0, 0}, ir::Vec3{-1.5, 0, 0}},
+             {{10, -2.25, 0}, std::nullopt},
+             {{20, 0, 0}, ir::Vec3{1.5, 0, -0.0001}}};
   return r;
 }
 
@@ -67,7 +71,9 @@ TEST_CASE("result JSON has exactly CLI.md's keys", "[cli][results]") {
   CHECK(c["elements"][0] == json::parse(R"({"name": "AB", "kind": "tendon", "tension_N": 5.41,
       "length_mm": 12.3, "rest_length_mm": 12.0, "slack": false})"));
   CHECK(c["elements"][1]["slack"] == true);
-  CHECK(c["nodes"][1] == json::parse(R"({"name": "B", "kind": "free", "position_mm": [10, -2.25, 0], "reaction_N": null})"));
+  CHECK(c["nodes"][1] ==
+        json::parse(
+            R"({"name": "B", "kind": "free", "position_mm": [10, -2.25, 0], "reaction_N": null})"));
   CHECK(c["nodes"][0]["reaction_N"] == json::array({-1.5, 0, 0}));
 }
 
@@ -80,8 +86,11 @@ TEST_CASE("an unconverged case is not printed as if solved", "[cli][results]") {
   CHECK(j["cases"][0]["elements"].empty());
   CHECK(j["cases"][0]["worst_node"] == "B");
   std::string table = cli::render_table(m, {unsolved("II")});
-  CHECK(table == "case `II` (relax): NOT solved (max_iterations) after 200000 iterations, residual 3.25 N at node `B`; no results\n");
-  CHECK(cli::render_csv(m, {unsolved("II")}) == "case,solver,element,kind,tension_N,length_mm,rest_length_mm,slack\n");
+  CHECK(table ==
+        "case `II` (relax): NOT solved (max_iterations) after 200000 iterations, residual 3.25 N "
+        "at node `B`; no results\n");
+  CHECK(cli::render_csv(m, {unsolved("II")}) ==
+        "case,solver,element,kind,tension_N,length_mm,rest_length_mm,slack\n");
 }
 
 TEST_CASE("the table is aligned with units in the headers", "[cli][results]") {

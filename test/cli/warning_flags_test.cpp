@@ -22,7 +22,8 @@ const support::CodeInfo& some_warning() {
 TEST_CASE("-W flags become a severity policy", "[cli][warnings]") {
   cli::Session session;
   const auto& w = some_warning();
-  auto policy = cli::parse_warning_flags({"error", "no-" + std::string(w.code), "error=" + std::string(w.name)}, session);
+  auto policy = cli::parse_warning_flags(
+      {"error", "no-" + std::string(w.code), "error=" + std::string(w.name)}, session);
   REQUIRE(policy);
   CHECK(policy->warnings_as_errors);
   REQUIRE(policy->overrides.size() == 2);

@@ -32,7 +32,8 @@ std::optional<nlohmann::json> sidecar(const std::string& file) {
   return nlohmann::json::parse(in);
 }
 
-runtime::CaseResult solve(const ir::Model& m, std::optional<ir::CaseId> which, runtime::SolverKind kind) {
+runtime::CaseResult solve(const ir::Model& m, std::optional<ir::CaseId> which,
+                          runtime::SolverKind kind) {
   runtime::SolverOptions options;
   options.solver = kind;
   return runtime::solve_case(m, which, options);
@@ -93,7 +94,8 @@ TEST_CASE("every example compiles, verifies, solves and matches its sidecar", "[
       } else if (model->cases.empty()) {
         solve_both(*model, std::nullopt);
       } else {
-        for (size_t i = 0; i < model->cases.size(); ++i) solve_both(*model, ir::CaseId(static_cast<int32_t>(i)));
+        for (size_t i = 0; i < model->cases.size(); ++i)
+          solve_both(*model, ir::CaseId(static_cast<int32_t>(i)));
       }
     }
   }
@@ -107,7 +109,8 @@ TEST_CASE("the legacy sidecars agree with hand statics", "[examples]") {
   double y = c.at("free_node_position_mm").at("C")[1];
   double l = std::sqrt(900 + y * y);
   double f = c.at("tension_N").at("CM");
-  CHECK(c.at("tension_N").at("AC").get<double>() == Approx(f / (2 * std::abs(y) / l)).epsilon(1e-3));
+  CHECK(c.at("tension_N").at("AC").get<double>() ==
+        Approx(f / (2 * std::abs(y) / l)).epsilon(1e-3));
   // and each tension is EA (l - L0) / L0 with EA = 1000 N/mm^2 * pi 0.5^2 mm^2.
   double ea = 1000 * M_PI * 0.25;
   CHECK(c.at("tension_N").at("AC").get<double>() == Approx(ea * (l - 49.9) / 49.9).epsilon(1e-3));
