@@ -48,7 +48,11 @@ std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Exp
                            ? "cannot find file `" + what.text + "` to import"
                            : "there is no stdlib module `" + what.text + "`",
                        "not found");
-  for (const auto& c : candidates) b.note("looked for `" + c.string() + "`");
+  if (what.kind == syntax::ExprKind::name) {
+    b.note("stdlib modules are the `.sinew` files of the stdlib folder, e.g. `import materials`");
+  } else {
+    for (const auto& c : candidates) b.note("looked for `" + c.string() + "`");
+  }
   (void)s;
   return std::nullopt;
 }

@@ -121,7 +121,7 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
     diags_
         .emit(Code::cannot_mirror, r.source.span,
               "`" + r.source.key + "` is not an instance: there is nothing to mirror",
-              "no nodes, links or surfaces named `" + from + "...`")
+              "no nodes, links or surfaces named `" + from + "*`")
         .help("MIRROR reflects an instance of a submodel");
     return;
   }

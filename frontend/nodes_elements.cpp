@@ -156,7 +156,7 @@ void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
   auto a = node_ref(*pos[0]->value, "a joint");
   auto b = node_ref(*pos[1]->value, "a joint");
   auto L = eval_.scalar(*pos[2]->value, dims::length, "mm", "a rest length");
-  auto K = eval_.scalar(*pos[3]->value, dims::modulus, "Pa", "a modulus");
+  auto K = eval_.scalar(*pos[3]->value, dims::modulus, "Pa", "K (the modulus)");
   auto R = eval_.scalar(*pos[4]->value, dims::length, "mm", "a radius");
   ok = a && b && L && K && R;
   if (L) ok = positive(diags_, *pos[2]->value, *L, "a rest length") && ok;
