@@ -1,8 +1,8 @@
 # Warnings for sinew's own targets; dependencies are SYSTEM includes so theirs stay quiet.
 function(sinew_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
-  # GCC 12 reports std::optional<std::array> payloads as maybe-uninitialized at -O2 (a known
-  # false positive, GCC PR 105593 and relatives); the ASan/debug builds keep real checks.
+  # GCC 12 at -O2 reports the payload of an engaged std::optional<std::array> as
+  # maybe-uninitialized (a false positive of its flow analysis); ASan/UBSan runs stay the check.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   endif()
