@@ -66,7 +66,7 @@ struct NodeBalance {
 };
 
 struct Problem {
-  std::vector<ir::Vec3> x;               ///< per node, mm (the parameter blocks of free nodes)
+  std::vector<ir::Vec3> x;                   ///< per node, mm (the parameter blocks of free nodes)
   std::vector<const NodeBalance*> balances;  ///< per free node, owned by the ceres problem
 };
 
@@ -158,7 +158,8 @@ void register_all() {
         ->Unit(benchmark::kMicrosecond)
         ->MinTime(0.2);
   };
-  for (Example& example : compiled_examples()) add("example/" + example.name, std::move(example.model));
+  for (Example& example : compiled_examples())
+    add("example/" + example.name, std::move(example.model));
   for (Family family : {Family::chain, Family::mesh, Family::tree})
     for (size_t nodes : {100u, 1'000u, 10'000u, 100'000u})
       add(fmt::format("{}/{}", to_string(family), nodes), generated(family, nodes));

@@ -35,9 +35,9 @@ const Source& netlist() {
 
 void report(benchmark::State& state, size_t statements, size_t bytes, size_t peak, bool ok) {
   state.counters["statements"] = static_cast<double>(statements);
-  state.counters["statements_per_s"] = benchmark::Counter(
-      static_cast<double>(statements) * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate);
+  state.counters["statements_per_s"] =
+      benchmark::Counter(static_cast<double>(statements) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
   state.counters["peak_heap_B"] = static_cast<double>(peak);
   state.counters["ok"] = ok ? 1 : 0;
   state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
@@ -83,10 +83,26 @@ void BM_CompileLoops(benchmark::State& state) {
   measure(state, loop_model(n), 2 * n + 2, full_compile);
 }
 
-BENCHMARK(BM_ParseLegacy)->Name("compile/parse/legacy_50MB")->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CompileLegacy)->Name("compile/full/legacy_50MB")->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ParseLoops)->Name("compile/parse/loops")->Arg(kLoopElements)->Iterations(3)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CompileLoops)->Name("compile/full/loops")->Arg(10'000)->Arg(100'000)->Arg(kLoopElements)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseLegacy)
+    ->Name("compile/parse/legacy_50MB")
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompileLegacy)
+    ->Name("compile/full/legacy_50MB")
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseLoops)
+    ->Name("compile/parse/loops")
+    ->Arg(kLoopElements)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompileLoops)
+    ->Name("compile/full/loops")
+    ->Arg(10'000)
+    ->Arg(100'000)
+    ->Arg(kLoopElements)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sinew::bench

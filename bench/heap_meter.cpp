@@ -53,6 +53,8 @@ namespace sinew::bench {
 
 size_t heap_live_bytes() { return live.load(std::memory_order_relaxed); }
 size_t heap_peak_bytes() { return peak.load(std::memory_order_relaxed); }
-void reset_heap_peak() { peak.store(live.load(std::memory_order_relaxed), std::memory_order_relaxed); }
+void reset_heap_peak() {
+  peak.store(live.load(std::memory_order_relaxed), std::memory_order_relaxed);
+}
 
 }  // namespace sinew::bench

@@ -1,9 +1,10 @@
 #include "bench/models.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 
 #include "frontend/compile.hpp"
 #include "ir/verify.hpp"
@@ -79,11 +80,13 @@ std::string legacy_netlist(size_t bytes, size_t& statements) {
   for (size_t j = 0; j < side; ++j)
     for (size_t i = 0; i < side; ++i) {
       if (i + 1 < side) {
-        text += fmt::format("H{}_{} = TENDON J{}_{} J{}_{} 9.90 1e+009 0.50\n", i, j, i, j, i + 1, j);
+        text +=
+            fmt::format("H{}_{} = TENDON J{}_{} J{}_{} 9.90 1e+009 0.50\n", i, j, i, j, i + 1, j);
         ++statements;
       }
       if (j + 1 < side) {
-        text += fmt::format("V{}_{} = TENDON J{}_{} J{}_{} 9.90 1e+009 0.50\n", i, j, i, j, i, j + 1);
+        text +=
+            fmt::format("V{}_{} = TENDON J{}_{} J{}_{} 9.90 1e+009 0.50\n", i, j, i, j, i, j + 1);
         ++statements;
       }
     }

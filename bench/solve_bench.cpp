@@ -3,7 +3,6 @@
 // converged (1/0) and peak heap (bytes) of one solve. Ratios are computed by bench/report
 // from one run of this binary, never asserted here.
 #include <benchmark/benchmark.h>
-
 #include <fmt/format.h>
 
 #include <memory>
@@ -34,7 +33,6 @@ void solve(benchmark::State& state, std::shared_ptr<const ir::Model> model,
     const size_t before = heap_live_bytes();
     result = runtime::solve_case(*model, first_case(*model), options);
     peak = std::max(peak, heap_peak_bytes() - before);
-    benchmark::DoNotOptimize(result.report.residual);
   }
   state.counters["nodes"] = static_cast<double>(model->nodes.size());
   state.counters["iterations"] = result.report.iterations;

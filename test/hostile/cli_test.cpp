@@ -56,7 +56,9 @@ Outcome sinew(const std::string& args) {
   return o;
 }
 
-bool has_code(const std::string& text) { return std::regex_search(text, std::regex("[EW][0-9]{4}")); }
+bool has_code(const std::string& text) {
+  return std::regex_search(text, std::regex("[EW][0-9]{4}"));
+}
 bool has_non_finite(const std::string& text) {
   return std::regex_search(text, std::regex("\\b(nan|-?inf|infinity)\\b", std::regex::icase));
 }
@@ -107,9 +109,13 @@ TEST_CASE("sinew run with extreme moduli never prints a NaN", "[hostile][cli]") 
                                  "B = JOINT 30 0 0 1 /GROUNDED\n"
                                  "C = JOINT 0 -40 0 1\n"
                                  "M = JOINT 0 -100 0 1 /GROUNDED\n"
-                                 "AC = TENDON A C 49.9 " + k + " 0.5\n"
-                                 "BC = TENDON B C 49.9 " + k + " 0.5\n"
-                                 "CM = MUSCLE C M 55 1e9 0.5\n");
+                                 "AC = TENDON A C 49.9 " +
+                                     k +
+                                     " 0.5\n"
+                                     "BC = TENDON B C 49.9 " +
+                                     k +
+                                     " 0.5\n"
+                                     "CM = MUSCLE C M 55 1e9 0.5\n");
     const Outcome o = sinew("run '" + model.string() + "' --format json");
     INFO("K = " << k << ": exit " << o.exit << "\n" << o.err << o.out);
     CHECK(o.exit < 128);

@@ -20,8 +20,12 @@ std::string v_model(const std::string& modulus_pa) {
          "B = JOINT 30 0 0 1 /GROUNDED\n"
          "C = JOINT 0 -40 0 1\n"
          "M = JOINT 0 -100000 0 1 /GROUNDED\n"
-         "AC = TENDON A C 50 " + modulus_pa + " 0.5\n"
-         "BC = TENDON B C 50 " + modulus_pa + " 0.5\n"
+         "AC = TENDON A C 50 " +
+         modulus_pa +
+         " 0.5\n"
+         "BC = TENDON B C 50 " +
+         modulus_pa +
+         " 0.5\n"
          "CM = MUSCLE C M 99960 1e9 0.5 law=force_source(10 N)\n";
 }
 
@@ -77,8 +81,7 @@ TEST_CASE("coincident nodes joined by a strand reach the statics answer", "[host
   CHECK(o.newton.front().report.converged());
 }
 
-TEST_CASE("a huge modulus (1e30 Pa) gives the inextensible statics or a diagnostic",
-          "[hostile]") {
+TEST_CASE("a huge modulus (1e30 Pa) gives the inextensible statics or a diagnostic", "[hostile]") {
   Outcome o;
   run_text(o, v_model("1e30"));
   INFO(o.text());
@@ -156,12 +159,69 @@ TEST_CASE("NaN and infinite values from --set are diagnostics", "[hostile]") {
 }
 
 TEST_CASE("non-finite arithmetic in the source is a diagnostic", "[hostile]") {
-  for (const std::string expr : {"1e308 * 10", "0 / 0", "1 / 0", "sqrt(-1)", "log(0)",
-                                 "exp(1000)", "acos(2)"}) {
+  for (const std::string expr :
+       {"1e308 * 10", "0 / 0", "1 / 0", "sqrt(-1)", "log(0)", "exp(1000)", "acos(2)"}) {
     Outcome o;
     run_text(o, "let x = " + expr + "\nA = JOINT x 0 0 1 /GROUNDED\n");
     INFO(expr << "\n" << o.text());
     CHECK(o.diags.has_errors());
     CHECK(o.errors_have_spans());
+  }
+}
+
+namespace {
+
+/// Independent statics: the net force (N) on node `n` from the tensions the solver reported,
+/// along each two-node element's current direction. An element that carries tension at zero
+/// length has no direction: it cannot be part of an equilibrium, so that is reported as
+/// unbalanced (infinite).
+double net_force(const sinew::ir::Model& m, const sinew::runtime::CaseResult& r, size_t n) {
+  sinew::ir::Vec3 f{};
+  for (size_t e = 0; e < m.elements.size(); ++e) {
+    const auto& path = m.elements[e].path;
+    if (path.size() != 2 || (path[0].index() != n && path[1].index() != n)) continue;
+    const size_t other = path[0].index() == n ? path[1].index() : path[0].index();
+    sinew::ir::Vec3 d{};
+    double len = 0;
+    for (size_t k = 0; k < 3; ++k) {
+      d[k] = r.nodes[other].position[k] - r.nodes[n].position[k];
+      len += d[k] * d[k];
+    }
+    len = std::sqrt(len);
+    if (std::abs(r.elements[e].tension) > 0 && len < 1e-9) return INFINITY;
+    for (size_t k = 0; k < 3; ++k) f[k] += r.elements[e].tension * d[k] / len;
+  }
+  return std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+}
+
+}  // namespace
+
+// KNOWN FAILURE (newton, 2026-12-14): with tendons of EA ~ 8e-37 N the force-source muscle
+// drags C onto its grounded origin M; newton then reports "converged", residual ~3e-33 N,
+// with the muscle at length 0 still carrying 10 N. A 10 N pull of no direction is not an
+// equilibrium: the honest outcomes are a diagnostic (mechanism / no equilibrium) or a balance.
+TEST_CASE("tiny modulus: a converged answer balances the free node by independent statics",
+          "[hostile][!shouldfail]") {
+  Outcome o;
+  run_text(o, v_model("1e-30"));
+  REQUIRE(o.model);
+  const auto& r = o.newton.front();
+  INFO(r.report.detail);
+  REQUIRE(r.report.converged());
+  CHECK(net_force(*o.model, r, 2) <= 0.25);
+}
+
+TEST_CASE("coincident nodes: the converged answer balances B by independent statics", "[hostile]") {
+  Outcome o;
+  run_text(o,
+           "A = JOINT 0 0 0 1 /GROUNDED\n"
+           "B = JOINT 0 0 0 1\n"
+           "C = JOINT 20 0 0 1 /GROUNDED\n"
+           "AB = TENDON A B 5 1e9 0.5\n"
+           "BC = TENDON B C 10 1e9 0.5\n");
+  REQUIRE(o.model);
+  for (const auto* results : {&o.newton, &o.relax}) {
+    const auto& r = results->front();
+    if (r.report.converged()) CHECK(net_force(*o.model, r, 1) <= 0.25);
   }
 }
