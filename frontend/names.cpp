@@ -100,10 +100,10 @@ bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t ma
   bool ok = true;
   auto pos = positional(s);
   if (pos.size() < min_positional || pos.size() > max_positional) {
-    std::string expected =
-        min_positional == max_positional
-            ? std::to_string(min_positional)
-            : std::to_string(min_positional) + " to " + std::to_string(max_positional);
+    std::string expected = min_positional == max_positional ? std::to_string(min_positional)
+                           : min_positional == 0 ? "at most " + std::to_string(max_positional)
+                                                 : std::to_string(min_positional) + " to " +
+                                                       std::to_string(max_positional);
     support::Span where = s.head_span;
     if (pos.size() > max_positional) where = pos[max_positional]->span;
     if (pos.size() > max_positional) where.end = pos.back()->span.end;
