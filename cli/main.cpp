@@ -5,6 +5,7 @@
 
 #include "cli/batch_command.hpp"  // batch, merge
 #include "cli/commands.hpp"
+#include "cli/extensor_commands.hpp"
 
 namespace {
 
@@ -39,6 +40,7 @@ int dispatch(int argc, char** argv) {
   MergeArgs merge;
   CLI::App* batch_cmd = add_batch(app, batch);
   CLI::App* merge_cmd = add_merge(app, merge);
+  ExtensorCommands extensor(app);  // compare, svg
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -51,6 +53,7 @@ int dispatch(int argc, char** argv) {
   if (help_cmd->parsed()) return run_help(app, help);
   if (batch_cmd->parsed()) return run_batch(batch);
   if (merge_cmd->parsed()) return run_merge(merge);
+  if (extensor.parsed()) return extensor.run();
   return kUsage;
 }
 
