@@ -8,6 +8,7 @@
 // equilibrium; the message says so.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ir/lint/dofs.hpp"
@@ -40,9 +41,14 @@ class MechanismCheck {
     for (size_t r = 0; r < d_.rows.size(); ++r)
       for (const auto& [col, v] : d_.rows[r]) col_rows_[col].push_back(r);
     part_held_.assign(static_cast<size_t>(parts_.count), false);
-    for (size_t i = 0; i < m_.nodes.size(); ++i)
-      if (cx.held(ir::NodeId(static_cast<int32_t>(i))))
-        part_held_[static_cast<size_t>(parts_.part_of[i])] = true;
+    part_nodes_.resize(static_cast<size_t>(parts_.count));
+    node_modes_.resize(m_.nodes.size());
+    local_of_.assign(d_.cols, SIZE_MAX);
+    for (size_t i = 0; i < m_.nodes.size(); ++i) {
+      auto part = static_cast<size_t>(parts_.part_of[i]);
+      part_nodes_[part].push_back(i);
+      if (cx.held(ir::NodeId(static_cast<int32_t>(i)))) part_held_[part] = true;
+    }
   }
 
   void run() {
@@ -81,9 +87,7 @@ class MechanismCheck {
     std::vector<ir::Vec3> free_dirs;
     for (size_t j = rank; j < basis.size(); ++j) {
       free_dirs.push_back(world(d_.basis[i], basis[j], 0));
-      Vector global(d_.cols, 0.0);
-      for (size_t q = 0; q < k; ++q) global[c0 + q] = basis[j][q];
-      local_modes_.push_back(std::move(global));
+      node_modes_[i].push_back(basis[j]);
     }
     if (free_dirs.empty()) return;
     const ir::Node& n = m_.nodes[i];
@@ -100,68 +104,69 @@ class MechanismCheck {
   // Motions of a whole grounded part beyond the single-node ones already reported.
   void check_part(int32_t p) {
     if (!part_held_[static_cast<size_t>(p)]) return;
+    const std::vector<size_t>& nodes = part_nodes_[static_cast<size_t>(p)];
     std::vector<size_t> cols;
-    for (size_t i = 0; i < m_.nodes.size(); ++i)
-      if (parts_.part_of[i] == p && checked(i))
+    for (size_t i : nodes)
+      if (checked(i))
         for (size_t k = 0; k < d_.basis[i].size(); ++k) cols.push_back(d_.first_col[i] + k);
     if (cols.empty() || cols.size() > kMaxPartCols) return;
-    std::vector<size_t> local_of(d_.cols, SIZE_MAX);
-    for (size_t j = 0; j < cols.size(); ++j) local_of[cols[j]] = j;
-    std::vector<bool> row_used(d_.rows.size(), false);
+    for (size_t j = 0; j < cols.size(); ++j) local_of_[cols[j]] = j;
+    std::vector<size_t> rows;
+    for (size_t c : cols) rows.insert(rows.end(), col_rows_[c].begin(), col_rows_[c].end());
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
     std::vector<Vector> dense;
-    for (size_t c : cols)
-      for (size_t r : col_rows_[c]) {
-        if (row_used[r]) continue;
-        row_used[r] = true;
-        Vector v(cols.size(), 0.0);
-        for (const auto& [col, val] : d_.rows[r])
-          if (local_of[col] != SIZE_MAX) v[local_of[col]] = val;
-        dense.push_back(std::move(v));
-      }
-    std::vector<Vector> known;  // single-node modes of this part, in local columns
-    for (const Vector& g : local_modes_) {
+    for (size_t r : rows) {
       Vector v(cols.size(), 0.0);
-      bool here = false;
-      for (size_t j = 0; j < cols.size(); ++j) {
-        v[j] = g[cols[j]];
-        here = here || v[j] != 0;
-      }
-      if (here) known.push_back(std::move(v));
+      for (const auto& [col, val] : d_.rows[r])
+        if (local_of_[col] != SIZE_MAX) v[local_of_[col]] = val;
+      dense.push_back(std::move(v));
     }
+    std::vector<Vector> known;  // single-node modes of this part, in local columns
+    for (size_t i : nodes)
+      for (const Vector& coef : node_modes_[i]) {
+        Vector v(cols.size(), 0.0);
+        for (size_t q = 0; q < coef.size(); ++q) v[local_of_[d_.first_col[i] + q]] = coef[q];
+        known.push_back(std::move(v));
+      }
     std::vector<Vector> basis;
     extend_basis(basis, known, 1e-9);
     size_t before = basis.size();
     extend_basis(basis, null_space(std::move(dense), cols.size(), 1e-9), 1e-6);
     size_t extra = basis.size() - before;
     for (size_t j = before; j < basis.size() && j < before + kMaxReportsPerPart; ++j)
-      report_mode(cols, basis[j], extra);
+      report_mode(nodes, basis[j], extra);
+    for (size_t c : cols) local_of_[c] = SIZE_MAX;
   }
 
-  void report_mode(const std::vector<size_t>& cols, const Vector& mode, size_t total) {
-    Vector full(d_.cols, 0.0);
-    for (size_t j = 0; j < cols.size(); ++j) full[cols[j]] = mode[j];
-    size_t best = 0, moving = 0;
-    double best_len = -1, max_len = 0;
-    std::vector<double> len(m_.nodes.size(), 0.0);
-    for (size_t i = 0; i < m_.nodes.size(); ++i) {
-      ir::Vec3 w = world(d_.basis[i], full, d_.first_col[i]);
-      len[i] = distance(w, {0, 0, 0});
-      max_len = std::max(max_len, len[i]);
-      if (len[i] > best_len) best_len = len[i], best = i;
+  // Reports one mode (over the part's local columns) at the node that moves most.
+  void report_mode(const std::vector<size_t>& nodes, const Vector& mode, size_t total) {
+    size_t best = nodes[0], moving = 0;
+    double best_len = -1;
+    ir::Vec3 best_dir{};
+    std::vector<double> len;
+    for (size_t i : nodes) {
+      ir::Vec3 w{0, 0, 0};
+      for (size_t k = 0; k < d_.basis[i].size(); ++k) {
+        size_t col = local_of_[d_.first_col[i] + k];
+        if (col == SIZE_MAX) continue;
+        for (size_t c = 0; c < 3; ++c) w[c] += mode[col] * d_.basis[i][k][c];
+      }
+      len.push_back(distance(w, {0, 0, 0}));
+      if (len.back() > best_len) best_len = len.back(), best = i, best_dir = w;
     }
-    for (double l : len) moving += l > 1e-3 * max_len ? 1 : 0;
-    ir::Vec3 dir = world(d_.basis[best], full, d_.first_col[best]);
-    for (double& c : dir) c /= best_len;
+    for (double l : len) moving += l > 1e-3 * best_len ? 1 : 0;
+    for (double& c : best_dir) c /= best_len;
     report(best,
            fmt::format("node {} is part of a mechanism: it can move along {} together with {} "
                        "other node{} without stretching any element",
-                       quoted(m_.nodes[best].name, best), format_dir(dir), moving - 1,
+                       quoted(m_.nodes[best].name, best), format_dir(best_dir), moving - 1,
                        moving == 2 ? "" : "s"),
            "moves in the mechanism",
-           total > kMaxReportsPerPart ? fmt::format("this part has {} such independent motions; "
-                                                    "the first {} are reported",
-                                                    total, kMaxReportsPerPart)
-                                      : std::string());
+           total > kMaxReportsPerPart
+               ? fmt::format("this part has {} such independent motions; the first {} are reported",
+                             total, kMaxReportsPerPart)
+               : std::string());
   }
 
   void report(size_t node, std::string message, std::string label, std::string extra = {}) {
@@ -183,7 +188,9 @@ class MechanismCheck {
   Parts parts_;
   std::vector<std::vector<size_t>> col_rows_;
   std::vector<bool> part_held_;
-  std::vector<Vector> local_modes_;  ///< single-node mechanisms found, as global vectors
+  std::vector<std::vector<size_t>> part_nodes_;
+  std::vector<std::vector<Vector>> node_modes_;  ///< per node: its single-node mechanisms
+  std::vector<size_t> local_of_;  ///< global column -> column within the part being checked
 };
 
 }  // namespace
