@@ -1,0 +1,88 @@
+// The SVG pictures: well-formed, labelled, coloured by tension.
+#include <catch2/catch.hpp>
+
+#include "cli/svg_picture.hpp"
+
+using namespace sinew;
+
+namespace {
+size_t count(const std::string& s, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("tension colours run from pale to dark red") {
+  CHECK(cli::svg::tension_colour(0, 10) == "#ffe08a");
+  CHECK(cli::svg::tension_colour(10, 10) == "#8b0000");
+  CHECK(cli::svg::tension_colour(50, 10) == "#8b0000");  // clamped
+  CHECK(cli::svg::tension_colour(5, 10) == "#f07828");
+}
+
+TEST_CASE("a network picture draws bones, strands with their tensions, and nodes") {
+  ir::Model m;
+  for (auto [name, x, kind] :
+       {std::tuple{"P", 0.0, ir::NodeKind::grounded}, std::tuple{"Q", 40.0, ir::NodeKind::grounded},
+        std::tuple{"N", 20.0, ir::NodeKind::free}}) {
+    ir::Node n;
+    n.name = name;
+    n.position = {x, 0, x == 20.0 ? 5.0 : 0.0};
+    n.kind = kind;
+    m.nodes.push_back(n);
+  }
+  auto element = [&](std::string name, int a, int b, ir::ElementKind k) {
+    ir::Element e;
+    e.name = std::move(name);
+    e.kind = k;
+    e.path = {ir::NodeId(a), ir::NodeId(b)};
+    e.radius = k == ir::ElementKind::bone ? 4 : 0.5;
+    m.elements.push_back(e);
+  };
+  element("BONE1", 0, 1, ir::ElementKind::bone);
+  element("PN", 0, 2, ir::ElementKind::tendon);
+  element("NQ", 2, 1, ir::ElementKind::tendon);
+  runtime::CaseResult r;
+  r.name = "I";
+  for (const auto& n : m.nodes) {
+    runtime::NodeResult nr;
+    nr.position = n.position;
+    r.nodes.push_back(nr);
+  }
+  for (auto [t, slack] : {std::pair{0.0, false}, std::pair{12.5, false}, std::pair{0.0, true}}) {
+    runtime::ElementResult er;
+    er.tension = t;
+    er.slack = slack;
+    r.elements.push_back(er);
+  }
+  std::string svg = cli::svg::render_network(m, r, "test <network>");
+  CHECK(svg.rfind("<svg", 0) == 0);
+  CHECK(count(svg, "</svg>") == 1);
+  CHECK(svg.find("test &lt;network&gt;") != std::string::npos);
+  CHECK(svg.find(">PN 12.5</text>") != std::string::npos);
+  CHECK(svg.find(">NQ 0.0</text>") != std::string::npos);
+  CHECK(count(svg, "stroke-dasharray=\"4 3\"") >= 2);  // NQ is slack (both views)
+  CHECK(svg.find("#8b0000") != std::string::npos);     // PN is the largest tension
+  CHECK(svg.find("BONE1") == std::string::npos);       // bones are not labelled
+  CHECK(count(svg, "class=\"node\"") == 6);            // 3 nodes x 2 views
+}
+
+TEST_CASE("the chart has a panel per case and bars for both models and the paper") {
+  cli::compare::Table t;
+  cli::compare::Row a;
+  a.case_name = "I";
+  a.element = "CD";
+  a.model1 = 30;
+  a.model2 = 28;
+  a.paper1 = 32.2;
+  a.paper2 = 29.2;
+  cli::compare::Row b = a;
+  b.case_name = "II";
+  b.paper2.reset();
+  t.rows = {a, b};
+  t.cases = {{"I", {}, {}, {}, {}, 1}, {"II", {}, {}, {}, {}, 1}};
+  std::string svg = cli::svg::render_chart(t, "chart");
+  CHECK(count(svg, ">Case ") == 2);
+  CHECK(count(svg, "<rect x=") == 4 + 4 + 3);  // legend 4, case I 4 bars, case II 3 bars
+  CHECK(count(svg, "</svg>") == 1);
+}
