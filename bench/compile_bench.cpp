@@ -1,7 +1,8 @@
 // Parse and compile throughput: a generated legacy netlist of about 50 MB, and a full-language
-// model that generates 10^6 tendons through loops. Counters: statements (source lines for the
-// netlist, generated statements for the loop model) and statements per second; bytes per
-// second for the parse. One iteration each: a single run takes seconds.
+// model that generates 10^4..10^6 tendons through loops (compile only: its source is 11 lines).
+// Counters: statements (source lines for the netlist, generated statements for the loop model) and
+// statements per second; bytes per second for the parse. One iteration each: a single run takes
+// seconds.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -56,6 +57,7 @@ void measure(benchmark::State& state, const std::string& text, size_t statements
     ok = run(file, sm, diags);
     peak = std::max(peak, heap_peak_bytes() - before);
   }
+  if (!ok) state.SkipWithError("the source did not compile cleanly");
   report(state, statements, text.size(), peak, ok);
 }
 
@@ -74,10 +76,6 @@ void BM_ParseLegacy(benchmark::State& state) {
 void BM_CompileLegacy(benchmark::State& state) {
   measure(state, netlist().text, netlist().statements, full_compile);
 }
-void BM_ParseLoops(benchmark::State& state) {
-  const auto n = static_cast<size_t>(state.range(0));
-  measure(state, loop_model(n), 2 * n + 2, parse_only);
-}
 void BM_CompileLoops(benchmark::State& state) {
   const auto n = static_cast<size_t>(state.range(0));
   measure(state, loop_model(n), 2 * n + 2, full_compile);
@@ -91,11 +89,7 @@ BENCHMARK(BM_CompileLegacy)
     ->Name("compile/full/legacy_50MB")
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ParseLoops)
-    ->Name("compile/parse/loops")
-    ->Arg(kLoopElements)
-    ->Iterations(3)
-    ->Unit(benchmark::kMillisecond);
+->Name("compile/parse/loops")->Arg(kLoopElements)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CompileLoops)
     ->Name("compile/full/loops")
     ->Arg(10'000)

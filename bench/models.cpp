@@ -100,11 +100,11 @@ std::string loop_model(size_t elements) {
       "let L = 10 mm\n"
       "J[0] = JOINT 0 0 0 0.5 /GROUNDED\n"
       "for i in 1..n - 1 {{\n"
-      "  J[i] = JOINT i * L 0 0 0.5\n"
+      "  J[i] = JOINT (i * L) 0 0 0.5\n"
       "}}\n"
-      "J[n] = JOINT n * L 0 0 0.5 /GROUNDED\n"
+      "J[n] = JOINT (n * L) 0 0 0.5 /GROUNDED\n"
       "for i in 1..n {{\n"
-      "  S[i] = TENDON J[i - 1] J[i] 0.99 * L 1 GPa 0.5 mm\n"
+      "  S[i] = TENDON J[i - 1] J[i] (0.99 * L) 1 GPa 0.5 mm\n"
       "}}\n",
       elements);
 }
