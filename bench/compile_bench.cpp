@@ -89,7 +89,6 @@ BENCHMARK(BM_CompileLegacy)
     ->Name("compile/full/legacy_50MB")
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
-->Name("compile/parse/loops")->Arg(kLoopElements)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CompileLoops)
     ->Name("compile/full/loops")
     ->Arg(10'000)
