@@ -61,8 +61,8 @@ std::string render_chart(const compare::Table& t, std::string_view title) {
     max_rows = std::max(max_rows, n);
   }
   const double top_v = nice_ceiling(max_v);
-  const double group_w = 64, left = 60, panel_h = 220, gap = 70, top = 70;
-  const double width = left + static_cast<double>(max_rows) * group_w + 40;
+  const double group_w = 64, left = 60, panel_h = 220, gap = 70, top = 95;
+  const double width = std::max(660.0, left + static_cast<double>(max_rows) * group_w + 40);
   const double height = top + static_cast<double>(cases.size()) * (panel_h + gap) + 10;
   std::string out = fmt::format(
       R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{0:.0f}" height="{1:.0f}" viewBox="0 0 {0:.0f} {1:.0f}">)~"
@@ -83,7 +83,7 @@ std::string render_chart(const compare::Table& t, std::string_view title) {
                      "\n",
                      left, title);
   for (size_t k = 0; k < 4; ++k) {  // legend
-    double x = left + 150 * static_cast<double>(k);
+    double x = left + 145 * static_cast<double>(k);
     bar(out, x, 50, 14, 12, kSeries[k]);
     out += fmt::format(R"~(<text x="{:.1f}" y="48" class="a">{}</text>)~"
                        "\n",

@@ -181,6 +181,7 @@ void draw_strands(std::string& out, const ir::Model& m, const runtime::CaseResul
     // Label at the middle of the strand's polyline.
     size_t mid = pts.size() / 2;
     V3 at = pts.size() % 2 ? pts[mid] : scale(add(pts[mid - 1], pts[mid]), 0.5);
+    if (p.view == View::lateral && at[1] < -1e-6) continue;  // the radial side is labelled
     P2 q = p.map(at);
     out += fmt::format(R"~(<text x="{:.2f}" y="{:.2f}" class="label">{} {:.1f}</text>)~"
                        "\n",
