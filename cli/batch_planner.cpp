@@ -143,7 +143,9 @@ void check_names(const ir::Model& m, const std::string& file, const Request& req
   auto params = names_of(m.params);
   for (size_t i = 0; i < axes.size(); ++i)
     if (std::find(params.begin(), params.end(), axes[i].name) == params.end()) {
-      unknown(s, req.params[i].span, file, axes[i].name, "param", params);
+      support::Span name = req.params[i].span;  // the caret goes under the name only
+      name.end = std::min(name.end, name.begin + static_cast<uint32_t>(req.params[i].value.find('=')));
+      unknown(s, name, file, axes[i].name, "param", params);
       ok = false;
     }
   auto cases = names_of(m.cases);

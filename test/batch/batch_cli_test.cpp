@@ -248,3 +248,15 @@ TEST_CASE("mistakes in the batch itself stop it before any run, exit 2", "[batch
   CHECK(resume.exit == 2);
   CHECK(unit.out.empty());
 }
+
+TEST_CASE("a case with no equilibrium is one row with its status and S700x message", "[batch][cli]") {
+  // Ligaments 40 mm long are slack: the rhombus's side nodes can move freely (a mechanism).
+  auto r = sinew("batch " + kModel + " --param ligament_L=29.9mm,40mm -o " + path("mech.csv"));
+  CHECK(r.exit == 3);
+  auto ls = lines(slurp(path("mech.csv")));
+  REQUIRE(ls.size() == 2u + 7u + 1u);
+  CHECK(has(ls[2], ",converged,"));
+  CHECK(ls[9].rfind("1," + kModel + ",40,default,,,,,false,", 0) == 0);
+  CHECK(has(ls[9], ",mechanism,S7002 "));
+  CHECK(has(r.err, "run 1 (file=" + kModel + ", ligament_L_mm=40) failed"));
+}
