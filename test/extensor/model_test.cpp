@@ -26,15 +26,15 @@ std::vector<cli::compare::ReferenceRow> paper() {
   return *rows;
 }
 
-// Compiles the model with `sets` (NAME=VALUE params), fails the test on any diagnostic error.
-ir::Model compile(const std::vector<std::string>& sets) {
+// Compiles the model with `variants` (NAME=VALUE), fails the test on any diagnostic error.
+ir::Model compile(const std::vector<std::string>& variants) {
   support::SourceManager sm;
   support::DiagnosticEngine diags(sm);
   frontend::CompileOptions options;
-  for (const auto& s : sets) {
+  for (const auto& s : variants) {
     auto eq = s.find('=');
-    support::FileId id = sm.add("<set>", s);
-    options.sets.push_back(
+    support::FileId id = sm.add("<variant>", s);
+    options.variants.push_back(
         {s.substr(0, eq), s.substr(eq + 1), support::Span{id, 0, static_cast<uint32_t>(s.size())}});
   }
   auto model = frontend::compile_file(kModel, sm, diags, options);
@@ -44,20 +44,20 @@ ir::Model compile(const std::vector<std::string>& sets) {
   return std::move(*model);
 }
 
-ModelRun solve(const std::vector<std::string>& sets, runtime::SolverKind solver) {
+ModelRun solve(const std::vector<std::string>& variants, runtime::SolverKind solver) {
   runtime::SolverOptions o;
   o.solver = solver;
-  return cli::compare::solve_reference_cases(compile(sets), paper(), o, "0");
+  return cli::compare::solve_reference_cases(compile(variants), paper(), o, "0");
 }
 
-const std::vector<std::string> kModel1 = {"garcia_elias=0"};
-const std::vector<std::string> kModel2 = {"garcia_elias=1"};
+const std::vector<std::string> kModel1 = {"topology=winslow"};
+const std::vector<std::string> kModel2 = {"topology=garcia_elias", "layout=m2a"};
 
 }  // namespace
 
 TEST_CASE("every case reaches equilibrium with relax; newton agrees where it converges") {
   for (const auto& sets :
-       {kModel1, kModel2, std::vector<std::string>{"garcia_elias=1", "layout_b=1"}}) {
+       {kModel1, kModel2, std::vector<std::string>{"topology=garcia_elias", "layout=m2b"}}) {
     ModelRun newton = solve(sets, runtime::SolverKind::newton);
     ModelRun relax = solve(sets, runtime::SolverKind::relax);
     REQUIRE(newton.results.size() == 3);
