@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 
 #include "cli/session.hpp"
@@ -187,6 +188,19 @@ std::vector<std::string_view> lines_of(std::string_view text, bool& torn) {
   return lines;
 }
 
+// The run number at the start of a torn last line (`12,...` or `{"run":12,...`), if it is
+// whole; SIZE_MAX when it cannot be read (then the last run is dropped to be safe).
+size_t torn_run(std::string_view text, Format format) {
+  std::string_view line = text.substr(text.rfind('\n') + 1);
+  std::string_view prefix = format == Format::csv ? "" : "{\"run\":";
+  if (!line.starts_with(prefix)) return SIZE_MAX;
+  line.remove_prefix(prefix.size());
+  size_t run = 0;
+  auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), run);
+  if (ec != std::errc() || end == line.data() + line.size() || *end != ',') return SIZE_MAX;
+  return run;
+}
+
 }  // namespace
 
 std::string_view format_name(Format f) { return f == Format::csv ? "csv" : "jsonl"; }
@@ -253,7 +267,10 @@ std::optional<Table> read_table(const std::string& text, std::string& why) {
     t.groups.back().failed = t.groups.back().failed || failed;
   }
   // A torn write may have cut the last run short: drop that run; it will be run again.
-  if (t.torn && !t.groups.empty()) t.groups.pop_back();
+  if (t.torn && !t.groups.empty()) {
+    size_t run = torn_run(text, t.format);
+    if (run == SIZE_MAX || run == t.groups.back().run) t.groups.pop_back();
+  }
   t.complete_bytes = t.header.size();
   for (const auto& g : t.groups) t.complete_bytes += g.text.size();
   return t;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -190,7 +191,7 @@ TEST_CASE("shards merged are the unsharded table; a missing or doubled shard is 
 }
 
 TEST_CASE("sampled values are reproducible by seed, for any --jobs", "[batch][cli]") {
-  std::string s = "batch " + kModel + " --sample 6 --param muscle_L=uniform(44mm,46mm) ";
+  std::string s = "batch " + kModel + " --sample 6 --param 'muscle_L=uniform(44mm,46mm)' ";
   REQUIRE(sinew(s + "--seed 7 -j 1 -o " + path("a.csv")).exit == 0);
   REQUIRE(sinew(s + "--seed 7 -j 2 -o " + path("b.csv")).exit == 0);
   REQUIRE(sinew(s + "--seed 8 -j 2 -o " + path("c.csv")).exit == 0);
@@ -235,7 +236,7 @@ TEST_CASE("mistakes in the batch itself stop it before any run, exit 2", "[batch
   CHECK(name.exit == 2);
   CHECK(has(name.err, "E0005"));
   CHECK(has(name.err, "did you mean `tendon_L`?"));
-  auto noseed = sinew("batch " + kModel + " --param muscle_L=normal(45mm,1mm)");
+  auto noseed = sinew("batch " + kModel + " --param 'muscle_L=normal(45mm,1mm)'");
   CHECK(noseed.exit == 2);
   CHECK(has(noseed.err, "--sample"));
   auto shard = sinew("batch " + kModel + " --shard 3/3");

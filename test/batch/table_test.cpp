@@ -103,6 +103,7 @@ TEST_CASE("a table reads back run by run, in both formats", "[batch][table]") {
 TEST_CASE("a torn last line drops its whole run", "[batch][table]") {
   std::string whole = table(Format::csv, {0, 1});
   std::string prefix = table(Format::csv, {0});
+  // Cut inside run 1's last row: run 1 is dropped, run 0 kept.
   std::string torn = whole.substr(0, whole.size() - 5);
   std::string why;
   auto t = read_table(torn, why);
@@ -110,6 +111,15 @@ TEST_CASE("a torn last line drops its whole run", "[batch][table]") {
   CHECK(t->torn);
   REQUIRE(t->groups.size() == 1);
   CHECK(t->complete_bytes == prefix.size());
+  // Cut inside the first row of a run not yet there: every whole run is kept.
+  auto next = read_table(whole + "2,m.s", why);
+  REQUIRE(next);
+  CHECK(next->groups.size() == 2);
+  CHECK(next->complete_bytes == whole.size());
+  // A torn line whose run cannot be read: the last whole run is dropped, to be safe.
+  auto unknown = read_table(whole + "2", why);
+  REQUIRE(unknown);
+  CHECK(unknown->groups.size() == 1);
 }
 
 TEST_CASE("what is not a batch table is refused with a reason", "[batch][table]") {
