@@ -134,7 +134,7 @@ TEST_CASE("--resume keeps the finished runs and computes only the others", "[bat
   CHECK(has(r.err, "5 of 5 runs"));
   CHECK(has(r.err, "3 already there"));
   std::string expected = whole;
-  expected.replace(0, marked.size(), marked);
+  expected.replace(0, partial.size(), marked);
   CHECK(slurp(path("resume.csv")) == expected);
   // Everything done: nothing runs, even with the model now broken.
   fs::create_directories(scratch() / "m");
