@@ -2,7 +2,6 @@
 // the rest on a thread pool and append each run's rows in run order as soon as the runs
 // before it are done, so an interrupted batch keeps every run it wrote.
 #include <fmt/format.h>
-
 #include <signal.h>
 
 #include <csignal>
@@ -42,7 +41,9 @@ Text command_line(Session& s, const std::string& option, const std::string& valu
   return {value, span};
 }
 
-bool given(const BatchArgs& a, const std::string& option) { return a.app && a.app->count(option) > 0; }
+bool given(const BatchArgs& a, const std::string& option) {
+  return a.app && a.app->count(option) > 0;
+}
 
 // The command line and the spec file as one request; command-line scalars win over the spec's.
 std::optional<Request> build_request(BatchArgs& a, Session& s) {
@@ -84,8 +85,11 @@ void report_failure(Session& s, const Plan& plan, const RunKey& key, const RunOu
                     Counts& counts) {
   if (counts.failed > kReportedFailures) return;
   if (counts.failed == kReportedFailures) {
-    s.diags().emit_global(support::Code::batch_run_failed, "more runs failed").note(
-        "only the first 20 are reported here; the table's `status` and `message` columns have every one");
+    s.diags()
+        .emit_global(support::Code::batch_run_failed, "more runs failed")
+        .note(
+            "only the first 20 are reported here; the table's `status` and `message` columns have "
+            "every one");
     return;
   }
   s.diags().emit_global(support::Code::batch_run_failed,
@@ -94,7 +98,8 @@ void report_failure(Session& s, const Plan& plan, const RunKey& key, const RunOu
 
 int execute(BatchArgs& a, const Plan& plan, Session& s) {
   std::optional<Shard> shard = Shard{};
-  if (!a.shard.empty()) shard = parse_shard(a.shard, command_line(s, "--shard", a.shard).span, s.diags());
+  if (!a.shard.empty())
+    shard = parse_shard(a.shard, command_line(s, "--shard", a.shard).span, s.diags());
   if (!shard) return kUsage;
   Format format = a.format == "jsonl" ? Format::jsonl : Format::csv;
   TableWriter out(plan, format, *shard);
@@ -109,8 +114,10 @@ int execute(BatchArgs& a, const Plan& plan, Session& s) {
   Progress progress(todo.size(), !a.no_progress);
   catch_interrupts();
   bool write_ok = true;
-  std::function<RunOutcome(size_t)> work = [&](size_t i) { return execute_run(plan, run_key(plan, todo[i])); };
-  std::function<void(size_t, RunOutcome&&)> sink = [&](size_t i, RunOutcome&& o) {
+  std::function<RunOutcome(size_t)> work = [&](size_t i) {
+    return execute_run(plan, run_key(plan, todo[i]));
+  };
+  std::function<void(size_t, RunOutcome &&)> sink = [&](size_t i, RunOutcome&& o) {
     RunKey key = run_key(plan, todo[i]);
     write_ok = out.append(render_run(plan, key, o.rows, format), s) && write_ok;
     if (o.failed) {
@@ -126,7 +133,8 @@ int execute(BatchArgs& a, const Plan& plan, Session& s) {
   std::signal(SIGTERM, SIG_DFL);
   if (!out.close(s) || !write_ok) return kUsage;
   std::string where = out.to_stdout() ? "stdout" : "`" + a.output + "`";
-  std::string line = fmt::format("batch: {} of {} runs written to {}", counts.done, todo.size(), where);
+  std::string line =
+      fmt::format("batch: {} of {} runs written to {}", counts.done, todo.size(), where);
   if (counts.failed) line += fmt::format(", {} failed", counts.failed);
   if (counts.skipped) line += fmt::format("; {} already there (resumed)", counts.skipped);
   if (g_interrupted.load()) line += "; interrupted: run again with --resume to finish";

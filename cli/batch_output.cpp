@@ -14,7 +14,8 @@ namespace sinew::cli::batch {
 namespace {
 
 void unwritable(Session& s, const std::string& path, const std::string& why) {
-  s.diags().emit_global(support::Code::output_unwritable, fmt::format("cannot write `{}`: {}", path, why));
+  s.diags().emit_global(support::Code::output_unwritable,
+                        fmt::format("cannot write `{}`: {}", path, why));
 }
 
 bool write_all(int fd, std::string_view text) {
@@ -33,22 +34,25 @@ TableWriter::~TableWriter() {
   if (fd_ > 1) ::close(fd_);
 }
 
-bool TableWriter::resume_from(const std::string& text, std::set<size_t>& done,
-                              size_t& done_failed, Session& s) {
+bool TableWriter::resume_from(const std::string& text, std::set<size_t>& done, size_t& done_failed,
+                              Session& s) {
   std::string why;
   auto table = read_table(text, why);
   auto mismatch = [&](const std::string& reason) {
     s.diags()
         .emit_global(support::Code::resume_mismatch,
                      fmt::format("cannot resume `{}`: {}", path_, reason))
-        .help("give the same files, params, variants, cases, solver, format and shard as the "
-              "batch that wrote it, or another -o");
+        .help(
+            "give the same files, params, variants, cases, solver, format and shard as the "
+            "batch that wrote it, or another -o");
     return false;
   };
   if (!table) return mismatch(why);
   if (table->format != format_)
-    return mismatch(fmt::format("it is a {} table, not {}", format_name(table->format), format_name(format_)));
-  if (table->plan_hash != plan_hash(plan_)) return mismatch("it was written by a different batch plan");
+    return mismatch(
+        fmt::format("it is a {} table, not {}", format_name(table->format), format_name(format_)));
+  if (table->plan_hash != plan_hash(plan_))
+    return mismatch("it was written by a different batch plan");
   if (table->shard.index != shard_.index || table->shard.count != shard_.count)
     return mismatch(fmt::format("it holds shard {}/{}, not {}/{}", table->shard.index,
                                 table->shard.count, shard_.index, shard_.count));
@@ -72,7 +76,8 @@ bool TableWriter::open(const std::string& path, bool resume, std::set<size_t>& d
   if (path.empty() || path == "-") {
     if (resume) {
       s.diags()
-          .emit_global(support::Code::bad_option_value, "`--resume` needs the table's file, `-o FILE`")
+          .emit_global(support::Code::bad_option_value,
+                       "`--resume` needs the table's file, `-o FILE`")
           .note("a table written to stdout cannot be read back");
       return false;
     }

@@ -67,7 +67,8 @@ struct Reporter {
   }
 };
 
-const char* kForms = "write a list `n=1,2,3`, a range `L=10mm:20mm:5` or a distribution `x=uniform(1,2)`";
+const char* kForms =
+    "write a list `n=1,2,3`, a range `L=10mm:20mm:5` or a distribution `x=uniform(1,2)`";
 
 // Parses `items`, each a quantity in the same unit as `unit` (set by the first one).
 std::optional<std::vector<double>> quantities(const std::vector<std::string_view>& items,
@@ -83,9 +84,9 @@ std::optional<std::vector<double>> quantities(const std::vector<std::string_view
     }
     if (i == 0) unit = q->unit;
     if (q->unit != unit) {
-      r.error(item, fmt::format("`{}` is in `{}` but the first value is in `{}`", item,
-                                q->unit.empty() ? "no unit" : q->unit,
-                                unit.empty() ? "no unit" : unit),
+      r.error(item,
+              fmt::format("`{}` is in `{}` but the first value is in `{}`", item,
+                          q->unit.empty() ? "no unit" : q->unit, unit.empty() ? "no unit" : unit),
               "another unit", "write every value of one parameter in the same unit");
       return std::nullopt;
     }
@@ -107,8 +108,10 @@ std::optional<ParamAxis> parse_range(std::string_view values, ParamAxis axis, Re
   auto [end, ec] = std::from_chars(count_text.data(), count_text.data() + count_text.size(), count);
   if (ec != std::errc() || end != count_text.data() + count_text.size() || count == 0 ||
       count > kMaxRangeValues) {
-    r.error(parts[2], fmt::format("the count of a range must be a whole number from 1 to {}", kMaxRangeValues),
-            "not a count", "`L=10mm:20mm:5` gives 10, 12.5, 15, 17.5 and 20 mm");
+    r.error(
+        parts[2],
+        fmt::format("the count of a range must be a whole number from 1 to {}", kMaxRangeValues),
+        "not a count", "`L=10mm:20mm:5` gives 10, 12.5, 15, 17.5 and 20 mm");
     return std::nullopt;
   }
   double from = (*ends)[0], to = (*ends)[1];

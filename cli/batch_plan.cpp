@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "cli/session.hpp"
 
@@ -24,7 +24,8 @@ uint64_t mix(uint64_t x) {
 
 // A uniform number in [0, 1) from (seed, axis, sample, k): 53 random bits.
 double unit_uniform(uint64_t seed, size_t axis, size_t sample, uint64_t k) {
-  uint64_t h = mix(mix(mix(seed) ^ static_cast<uint64_t>(axis)) ^ (static_cast<uint64_t>(sample) * 2 + k));
+  uint64_t h =
+      mix(mix(mix(seed) ^ static_cast<uint64_t>(axis)) ^ (static_cast<uint64_t>(sample) * 2 + k));
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
@@ -137,7 +138,8 @@ std::string plan_json(const Plan& plan) {
   j["files"] = Json::array();
   for (const auto& f : plan.files) {
     Json jf{{"path", f.path}, {"variants", Json::array()}};
-    for (const auto& v : f.variants) jf["variants"].push_back({{"name", v.name}, {"choices", v.choices}});
+    for (const auto& v : f.variants)
+      jf["variants"].push_back({{"name", v.name}, {"choices", v.choices}});
     j["files"].push_back(jf);
   }
   j["params"] = Json::array();
@@ -169,8 +171,8 @@ std::optional<Plan> plan_from_json(const std::string& text) {
     for (const auto& jf : j.at("files")) {
       FilePlan f{jf.at("path").get<std::string>(), {}};
       for (const auto& jv : jf.at("variants"))
-        f.variants.push_back({jv.at("name").get<std::string>(),
-                              jv.at("choices").get<std::vector<std::string>>()});
+        f.variants.push_back(
+            {jv.at("name").get<std::string>(), jv.at("choices").get<std::vector<std::string>>()});
       plan.files.push_back(std::move(f));
     }
     for (const auto& jp : j.at("params")) {

@@ -23,7 +23,7 @@ struct ParamAxis {
   std::string unit;            ///< "mm", "N", ... or "" for a bare number
   std::vector<double> values;  ///< list and range axes
   Dist dist = Dist::none;
-  double a = 0, b = 0;         ///< uniform: [a, b); normal: mean a, standard deviation b
+  double a = 0, b = 0;  ///< uniform: [a, b); normal: mean a, standard deviation b
   bool sampled() const { return dist != Dist::none; }
   /// The table column: `L_mm`, or `n` for a bare number.
   std::string column() const { return unit.empty() ? name : name + "_" + unit; }
@@ -42,13 +42,13 @@ struct FilePlan {
 struct Plan {
   std::vector<FilePlan> files;
   std::vector<ParamAxis> params;
-  size_t samples = 0;              ///< points drawn from the sampled axes; 0 when none
+  size_t samples = 0;  ///< points drawn from the sampled axes; 0 when none
   uint64_t seed = 0;
   std::vector<std::string> cases;  ///< cases to solve; empty: every case of the model
   std::vector<std::string> sets;   ///< fixed `--set NAME=VALUE` texts given to every run
   std::string solver = "newton";
-  double threshold = 0.25;         ///< N (relax)
-  double under_relaxation = 0.5;   ///< relax
+  double threshold = 0.25;        ///< N (relax)
+  double under_relaxation = 0.5;  ///< relax
   int max_iterations = 0;
 
   size_t param_points() const;
@@ -63,7 +63,7 @@ struct RunKey {
   size_t run = 0;
   size_t file = 0;
   std::vector<std::pair<std::string, std::string>> variants;  ///< (variant, choice)
-  std::vector<double> params;                                  ///< in each axis's unit
+  std::vector<double> params;                                 ///< in each axis's unit
 };
 
 /// Precondition: run < plan.total().

@@ -16,7 +16,8 @@ using support::Code;
 // A --variant selection: every variant of every file, or one variant's choices (or all).
 struct Selection {
   bool every_variant = false;
-  std::map<std::string, std::pair<std::vector<std::string>, support::Span>> named;  // empty list: all
+  std::map<std::string, std::pair<std::vector<std::string>, support::Span>>
+      named;  // empty list: all
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -144,7 +145,8 @@ void check_names(const ir::Model& m, const std::string& file, const Request& req
   for (size_t i = 0; i < axes.size(); ++i)
     if (std::find(params.begin(), params.end(), axes[i].name) == params.end()) {
       support::Span name = req.params[i].span;  // the caret goes under the name only
-      name.end = std::min(name.end, name.begin + static_cast<uint32_t>(req.params[i].value.find('=')));
+      name.end =
+          std::min(name.end, name.begin + static_cast<uint32_t>(req.params[i].value.find('=')));
       unknown(s, name, file, axes[i].name, "param", params);
       ok = false;
     }
@@ -219,8 +221,9 @@ std::optional<Plan> make_plan(const Request& req, Session& s) {
     total += n;
   }
   if (total > static_cast<double>(kMaxRuns)) {
-    s.diags().emit_global(Code::bad_batch_param,
-                          fmt::format("the batch has {:.3g} runs; at most {} are allowed", total, kMaxRuns));
+    s.diags().emit_global(
+        Code::bad_batch_param,
+        fmt::format("the batch has {:.3g} runs; at most {} are allowed", total, kMaxRuns));
     return std::nullopt;
   }
   return plan;

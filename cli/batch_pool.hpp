@@ -5,9 +5,9 @@
 #pragma once
 #include <algorithm>
 #include <atomic>
-#include <cstddef>
 #include <chrono>
 #include <condition_variable>
+#include <cstddef>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -46,7 +46,8 @@ size_t run_ordered(size_t count, unsigned jobs, const std::function<T(size_t)>& 
     }
   };
   std::vector<std::thread> threads;
-  unsigned n = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(count, 1))));
+  unsigned n =
+      std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(count, 1))));
   for (unsigned t = 0; t < n; ++t) threads.emplace_back(worker);
   size_t flushed = 0;
   for (;;) {

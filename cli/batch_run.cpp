@@ -77,7 +77,8 @@ std::vector<std::pair<std::string, std::optional<ir::CaseId>>> cases_of(const ir
     return out;
   }
   for (const auto& name : plan.cases) {
-    auto it = std::find_if(m.cases.begin(), m.cases.end(), [&](const auto& c) { return c.name == name; });
+    auto it =
+        std::find_if(m.cases.begin(), m.cases.end(), [&](const auto& c) { return c.name == name; });
     if (it != m.cases.end())
       out.emplace_back(name, ir::CaseId(static_cast<int32_t>(it - m.cases.begin())));
     else
@@ -163,7 +164,8 @@ RunOutcome execute_run(const Plan& plan, const RunKey& key) {
     session.diags().clear();  // warnings of a compile that succeeded are not the run's failure
     solve_cases(plan, *model, session, out);
   } catch (const std::exception& e) {
-    out.rows.assign(1, failure_row("", "internal_error", fmt::format("E0009 internal error: {}", e.what())));
+    out.rows.assign(
+        1, failure_row("", "internal_error", fmt::format("E0009 internal error: {}", e.what())));
     fail(out, out.rows.back().message);
   }
   return out;

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <type_traits>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 namespace sinew::cli::batch {
 namespace {
@@ -14,8 +14,9 @@ using Json = nlohmann::ordered_json;
 using support::Code;
 
 const std::vector<std::string> kKeys = {
-    "files", "params", "variants", "sets", "cases", "sample", "seed", "solver", "threshold_N",
-    "under_relaxation", "max_iterations", "format", "output", "jobs", "shard"};
+    "files",          "params", "variants", "sets",        "cases",
+    "sample",         "seed",   "solver",   "threshold_N", "under_relaxation",
+    "max_iterations", "format", "output",   "jobs",        "shard"};
 
 struct Reader {
   Session& session;
@@ -35,7 +36,9 @@ struct Reader {
     session.diags().emit(Code::bad_batch_spec, at(key), std::move(message), std::move(label));
     ok = false;
   }
-  Text text_of(const std::string& key, std::string value) const { return {std::move(value), at(key)}; }
+  Text text_of(const std::string& key, std::string value) const {
+    return {std::move(value), at(key)};
+  }
 };
 
 // A JSON scalar as option text: strings as they are, numbers in shortest form.
@@ -57,13 +60,16 @@ void read_files(const Json& j, Reader& r, Request& req) {
 }
 
 void read_params(const Json& j, Reader& r, Request& req) {
-  if (!j.is_object()) return r.error("params", "`params` must be an object NAME: VALUES", "not an object");
+  if (!j.is_object())
+    return r.error("params", "`params` must be an object NAME: VALUES", "not an object");
   for (const auto& [name, v] : j.items()) {
     std::string values;
     if (v.is_array()) {
       for (const auto& item : v) {
         auto t = scalar_text(item);
-        if (!t) return r.error(name, fmt::format("`{}` lists a value that is not a number or string", name));
+        if (!t)
+          return r.error(name,
+                         fmt::format("`{}` lists a value that is not a number or string", name));
         values += (values.empty() ? "" : ",") + *t;
       }
     } else if (auto t = scalar_text(v)) {
@@ -80,14 +86,16 @@ void read_variants(const Json& j, Reader& r, Request& req) {
     req.variants.push_back(r.text_of("variants", "all"));
     return;
   }
-  if (!j.is_object()) return r.error("variants", "`variants` must be \"all\" or an object NAME: CHOICES");
+  if (!j.is_object())
+    return r.error("variants", "`variants` must be \"all\" or an object NAME: CHOICES");
   for (const auto& [name, v] : j.items()) {
     std::string choices;
     if (v.is_string()) {
       choices = v.get<std::string>();
     } else if (v.is_array()) {
       for (const auto& c : v) {
-        if (!c.is_string()) return r.error(name, fmt::format("the choices of `{}` must be strings", name));
+        if (!c.is_string())
+          return r.error(name, fmt::format("the choices of `{}` must be strings", name));
         choices += (choices.empty() ? "" : ",") + c.get<std::string>();
       }
     } else {
@@ -98,7 +106,8 @@ void read_variants(const Json& j, Reader& r, Request& req) {
 }
 
 void read_sets(const Json& j, Reader& r, Request& req) {
-  if (!j.is_object()) return r.error("sets", "`sets` must be an object NAME: VALUE", "not an object");
+  if (!j.is_object())
+    return r.error("sets", "`sets` must be an object NAME: VALUE", "not an object");
   for (const auto& [name, v] : j.items()) {
     auto t = scalar_text(v);
     if (!t) return r.error(name, fmt::format("`{}` must be a number or a string", name));
@@ -108,10 +117,12 @@ void read_sets(const Json& j, Reader& r, Request& req) {
 
 template <class T>
 std::optional<T> number(const Json& j, const std::string& key, Reader& r) {
-  bool fits = std::is_integral_v<T> ? j.is_number_unsigned() || (j.is_number_integer() && j.get<long long>() >= 0)
-                                    : j.is_number();
+  bool fits = std::is_integral_v<T>
+                  ? j.is_number_unsigned() || (j.is_number_integer() && j.get<long long>() >= 0)
+                  : j.is_number();
   if (!fits) {
-    r.error(key, fmt::format("`{}` must be a {}number", key, std::is_integral_v<T> ? "non-negative whole " : ""));
+    r.error(key, fmt::format("`{}` must be a {}number", key,
+                             std::is_integral_v<T> ? "non-negative whole " : ""));
     return std::nullopt;
   }
   return j.get<T>();
@@ -180,19 +191,22 @@ bool read_spec(const std::string& path, Session& session, Request& req, SpecSett
     j = Json::parse(r.text);
   } catch (const nlohmann::json::parse_error& e) {
     auto at = static_cast<uint32_t>(std::min<size_t>(e.byte ? e.byte - 1 : 0, r.text.size()));
-    session.diags().emit(Code::bad_batch_spec, {file, at, at + 1}, "the batch spec is not valid JSON",
-                         "here");
+    session.diags().emit(Code::bad_batch_spec, {file, at, at + 1},
+                         "the batch spec is not valid JSON", "here");
     return false;
   }
   if (!j.is_object()) {
-    session.diags().emit(Code::bad_batch_spec, {file, 0, 1}, "the batch spec must be a JSON object");
+    session.diags().emit(Code::bad_batch_spec, {file, 0, 1},
+                         "the batch spec must be a JSON object");
     return false;
   }
   for (const auto& [key, value] : j.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       auto d = session.diags().emit(Code::bad_batch_spec, r.at(key),
-                                    fmt::format("unknown key `{}` in the batch spec", key), "unknown key");
-      if (auto guess = support::closest_name(key, kKeys)) d.help(fmt::format("did you mean `{}`?", *guess));
+                                    fmt::format("unknown key `{}` in the batch spec", key),
+                                    "unknown key");
+      if (auto guess = support::closest_name(key, kKeys))
+        d.help(fmt::format("did you mean `{}`?", *guess));
       r.ok = false;
       continue;
     }

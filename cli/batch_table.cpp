@@ -64,11 +64,11 @@ std::string csv_row(const Plan& plan, const RunKey& key, const Row& r) {
   std::string line = fmt::format("{},{}", key.run, csv_text(plan.files[key.file].path));
   for (const auto& cell : variant_cells(plan, key)) line += "," + csv_text(cell);
   for (double v : key.params) line += "," + csv_num(v);
-  line += fmt::format(",{},{},{},{},{},{},{},{},{},{}\n", csv_text(r.case_name), csv_text(r.element),
-                      r.kind, csv_num(r.tension), r.slack ? (*r.slack ? "true" : "false") : "",
-                      r.converged ? "true" : "false", csv_num(r.residual),
-                      r.iterations ? std::to_string(*r.iterations) : "", r.status,
-                      csv_text(r.message));
+  line +=
+      fmt::format(",{},{},{},{},{},{},{},{},{},{}\n", csv_text(r.case_name), csv_text(r.element),
+                  r.kind, csv_num(r.tension), r.slack ? (*r.slack ? "true" : "false") : "",
+                  r.converged ? "true" : "false", csv_num(r.residual),
+                  r.iterations ? std::to_string(*r.iterations) : "", r.status, csv_text(r.message));
   return line;
 }
 
@@ -80,7 +80,8 @@ std::string jsonl_row(const Plan& plan, const RunKey& key, const Row& r) {
   for (size_t i = 0; i < names.size(); ++i)
     variants[names[i]] = cells[i].empty() ? Json(nullptr) : Json(cells[i]);
   Json params = Json::object();
-  for (size_t i = 0; i < key.params.size(); ++i) params[plan.params[i].column()] = json_num(key.params[i]);
+  for (size_t i = 0; i < key.params.size(); ++i)
+    params[plan.params[i].column()] = json_num(key.params[i]);
   j["variants"] = variants;
   j["params"] = params;
   j["case"] = r.case_name.empty() ? Json(nullptr) : Json(r.case_name);
@@ -223,7 +224,8 @@ std::string header_text(const Plan& plan, Format format, const Shard& shard) {
 std::string render_run(const Plan& plan, const RunKey& key, const std::vector<Row>& rows,
                        Format format) {
   std::string out;
-  for (const auto& r : rows) out += format == Format::csv ? csv_row(plan, key, r) : jsonl_row(plan, key, r);
+  for (const auto& r : rows)
+    out += format == Format::csv ? csv_row(plan, key, r) : jsonl_row(plan, key, r);
   return out;
 }
 
@@ -251,7 +253,8 @@ std::optional<Table> read_table(const std::string& text, std::string& why) {
   size_t status_column = 0;
   if (t.format == Format::csv) {
     auto cols = csv_fields(lines[1].substr(0, lines[1].size() - 1));
-    status_column = static_cast<size_t>(std::find(cols.begin(), cols.end(), "status") - cols.begin());
+    status_column =
+        static_cast<size_t>(std::find(cols.begin(), cols.end(), "status") - cols.begin());
   }
   for (size_t i = 0; i < body; ++i) t.header += lines[i];
   for (size_t i = body; i < lines.size(); ++i) {

@@ -19,15 +19,15 @@ std::string_view format_name(Format f);
 /// One row. A converged case has one row per reported element; a case that did not converge
 /// and a run that did not compile have one row with no element and a message.
 struct Row {
-  std::string case_name;                ///< empty when the run did not compile
-  std::string element, kind;            ///< empty on a failure row
-  std::optional<double> tension;        ///< N, + tension, - compression, 0 slack
+  std::string case_name;          ///< empty when the run did not compile
+  std::string element, kind;      ///< empty on a failure row
+  std::optional<double> tension;  ///< N, + tension, - compression, 0 slack
   std::optional<bool> slack;
   bool converged = false;
-  std::optional<double> residual;       ///< N, the case's largest residual force
+  std::optional<double> residual;  ///< N, the case's largest residual force
   std::optional<int> iterations;
-  std::string status;                   ///< converged, max_iterations, ..., compile_error
-  std::string message;                  ///< the diagnostic of a failure, one line
+  std::string status;   ///< converged, max_iterations, ..., compile_error
+  std::string message;  ///< the diagnostic of a failure, one line
 };
 
 /// The header line(s) of a table: the plan, its hash, the total number of runs, the shard.
@@ -49,10 +49,10 @@ struct Table {
   size_t total_runs = 0;
   Shard shard;
   Plan plan;
-  std::string header;              ///< the header line(s) as written
+  std::string header;  ///< the header line(s) as written
   std::vector<RunGroup> groups;
-  size_t complete_bytes = 0;       ///< length of the header and the complete groups
-  bool torn = false;               ///< the last line had no newline (an interrupted write)
+  size_t complete_bytes = 0;  ///< length of the header and the complete groups
+  bool torn = false;          ///< the last line had no newline (an interrupted write)
 };
 
 /// Parses `text` (a whole table file). On failure returns nullopt and says why in `why`.

@@ -40,20 +40,25 @@ std::optional<Table> load(const std::string& path, Session& s) {
   return table;
 }
 
-bool same_batch(const Table& a, const std::string& a_path, const Table& b, const std::string& b_path,
-                Session& s) {
+bool same_batch(const Table& a, const std::string& a_path, const Table& b,
+                const std::string& b_path, Session& s) {
   std::string why;
-  if (a.format != b.format) why = fmt::format("{} vs {}", format_name(a.format), format_name(b.format));
-  else if (a.plan_hash != b.plan_hash) why = fmt::format("plan {} vs {}", a.plan_hash, b.plan_hash);
-  else if (a.total_runs != b.total_runs) why = fmt::format("{} vs {} runs", a.total_runs, b.total_runs);
+  if (a.format != b.format)
+    why = fmt::format("{} vs {}", format_name(a.format), format_name(b.format));
+  else if (a.plan_hash != b.plan_hash)
+    why = fmt::format("plan {} vs {}", a.plan_hash, b.plan_hash);
+  else if (a.total_runs != b.total_runs)
+    why = fmt::format("{} vs {} runs", a.total_runs, b.total_runs);
   else if (a.shard.count != b.shard.count)
     why = fmt::format("{} vs {} shards", a.shard.count, b.shard.count);
   if (why.empty()) return true;
   s.diags()
-      .emit_global(support::Code::merge_mismatch,
-                   fmt::format("`{}` and `{}` are not shards of one batch ({})", a_path, b_path, why))
-      .note("shards of one batch are written with the same files, params, variants, cases and "
-            "solver, and the same --format");
+      .emit_global(
+          support::Code::merge_mismatch,
+          fmt::format("`{}` and `{}` are not shards of one batch ({})", a_path, b_path, why))
+      .note(
+          "shards of one batch are written with the same files, params, variants, cases and "
+          "solver, and the same --format");
   return false;
 }
 
@@ -71,7 +76,8 @@ void list_runs(support::DiagnosticBuilder& d, const Plan& plan, const std::vecto
 CLI::App* add_merge(CLI::App& app, MergeArgs& args) {
   CLI::App* sub = app.add_subcommand(
       "merge", "join the tables of a sharded batch, checking that no run is missing or doubled");
-  sub->add_option("OUT", args.output, "the merged table (written whole or not at all; - for stdout)")
+  sub->add_option("OUT", args.output,
+                  "the merged table (written whole or not at all; - for stdout)")
       ->required();
   sub->add_option("SHARD", args.shards, "the shards' tables")->required();
   return sub;
@@ -95,7 +101,8 @@ int run_merge(const MergeArgs& args) {
         auto [it, fresh] = runs.try_emplace(g.run, t, &g);
         if (fresh) continue;
         doubled.push_back(g.run);
-        doubled_where[g.run] = fmt::format(" in `{}` and `{}`", args.shards[it->second.first], args.shards[t]);
+        doubled_where[g.run] =
+            fmt::format(" in `{}` and `{}`", args.shards[it->second.first], args.shards[t]);
       }
     for (size_t r = 0; r < ref.total_runs; ++r)
       if (!runs.count(r)) missing.push_back(r);
@@ -105,14 +112,16 @@ int run_merge(const MergeArgs& args) {
         doubled_where[r] = " beyond the batch's last run";
       }
     if (!doubled.empty()) {
-      auto d = s.diags().emit_global(support::Code::merge_duplicate_run,
-                                     fmt::format("{} runs are in more than one table", doubled.size()));
+      auto d =
+          s.diags().emit_global(support::Code::merge_duplicate_run,
+                                fmt::format("{} runs are in more than one table", doubled.size()));
       list_runs(d, ref.plan, doubled, ref.shard, [&](size_t r) { return doubled_where[r]; });
     }
     if (!missing.empty()) {
-      auto d = s.diags().emit_global(
-          support::Code::merge_missing_run,
-          fmt::format("{} of the batch's {} runs are in none of the tables", missing.size(), ref.total_runs));
+      auto d =
+          s.diags().emit_global(support::Code::merge_missing_run,
+                                fmt::format("{} of the batch's {} runs are in none of the tables",
+                                            missing.size(), ref.total_runs));
       list_runs(d, ref.plan, missing, ref.shard, [](size_t) { return std::string(); });
       d.help("run the missing shards (or resume them) and merge again");
     }

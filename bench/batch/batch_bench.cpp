@@ -37,8 +37,10 @@ void run_batch(benchmark::State& state, const fs::path& model) {
   auto jobs = static_cast<unsigned>(state.range(0));
   size_t failed = 0, bytes = 0;
   for (auto _ : state) {
-    std::function<RunOutcome(size_t)> work = [&](size_t i) { return execute_run(plan, run_key(plan, i)); };
-    std::function<void(size_t, RunOutcome&&)> sink = [&](size_t i, RunOutcome&& o) {
+    std::function<RunOutcome(size_t)> work = [&](size_t i) {
+      return execute_run(plan, run_key(plan, i));
+    };
+    std::function<void(size_t, RunOutcome &&)> sink = [&](size_t i, RunOutcome&& o) {
       failed += o.failed;
       bytes += render_run(plan, run_key(plan, i), o.rows, Format::csv).size();
     };

@@ -55,7 +55,9 @@ Outcome sinew(const std::string& args) {
   return o;
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -74,8 +76,10 @@ const std::string kSweep = kModel + " --param tendon_L=43mm:46mm:4 --param muscl
 
 TEST_CASE("the table is the same for --jobs 1 and 2, in csv and jsonl", "[batch][cli]") {
   for (std::string format : {"csv", "jsonl"}) {
-    auto one = sinew("batch " + kSweep + " --format " + format + " -j 1 -o " + path("j1." + format));
-    auto two = sinew("batch " + kSweep + " --format " + format + " -j 2 -o " + path("j2." + format));
+    auto one =
+        sinew("batch " + kSweep + " --format " + format + " -j 1 -o " + path("j1." + format));
+    auto two =
+        sinew("batch " + kSweep + " --format " + format + " -j 2 -o " + path("j2." + format));
     INFO(one.err);
     REQUIRE(one.exit == 0);
     REQUIRE(two.exit == 0);
@@ -88,8 +92,9 @@ TEST_CASE("the table is the same for --jobs 1 and 2, in csv and jsonl", "[batch]
   }
   // The rows carry the run's values; the tension equals `sinew run` with the same --set.
   auto table = lines(slurp(path("j1.csv")));
-  CHECK(table[1] == "run,file,param.tendon_L_mm,param.muscle_L_mm,case,element,kind,tension_N,"
-                    "slack,converged,residual_N,iterations,status,message");
+  CHECK(table[1] ==
+        "run,file,param.tendon_L_mm,param.muscle_L_mm,case,element,kind,tension_N,"
+        "slack,converged,residual_N,iterations,status,message");
   CHECK(table[2].rfind("0," + kModel + ",43,44,default,PL,tendon,", 0) == 0);
   CHECK(table.back().rfind("7," + kModel + ",46,45,default,QM,muscle,", 0) == 0);
   auto run = sinew("run " + kModel + " --set tendon_L=46mm --set muscle_L=45mm --format json");
@@ -102,7 +107,8 @@ TEST_CASE("the table is the same for --jobs 1 and 2, in csv and jsonl", "[batch]
 }
 
 TEST_CASE("a run that fails is kept as a row with its diagnostic; exit 3", "[batch][cli]") {
-  auto r = sinew("batch " + kModel + " --param muscle_L=45mm,-1mm,46mm -j 2 -o " + path("fail.csv"));
+  auto r =
+      sinew("batch " + kModel + " --param muscle_L=45mm,-1mm,46mm -j 2 -o " + path("fail.csv"));
   CHECK(r.exit == 3);
   CHECK(has(r.err, "E0027"));
   CHECK(has(r.err, "run 1 (file=" + kModel + ", muscle_L_mm=-1)"));
@@ -159,14 +165,17 @@ TEST_CASE("--resume refuses a table of another batch", "[batch][cli]") {
   CHECK(has(fmt.err, "E0023"));
 }
 
-TEST_CASE("shards merged are the unsharded table; a missing or doubled shard is named", "[batch][cli]") {
+TEST_CASE("shards merged are the unsharded table; a missing or doubled shard is named",
+          "[batch][cli]") {
   for (std::string format : {"csv", "jsonl"}) {
     std::string f = " --format " + format;
     REQUIRE(sinew("batch " + kSweep + f + " -o " + path("all." + format)).exit == 0);
     std::string shards;
     for (int k = 0; k < 3; ++k) {
       std::string out = path("s" + std::to_string(k) + "." + format);
-      REQUIRE(sinew("batch " + kSweep + f + " --shard " + std::to_string(k) + "/3 -o " + out).exit == 0);
+      REQUIRE(
+          sinew("batch " + kSweep + f + " --shard " + std::to_string(k) + "/3 -o " + out).exit ==
+          0);
       shards += " " + out;
     }
     auto m = sinew("merge " + path("merged." + format) + shards);
@@ -178,13 +187,16 @@ TEST_CASE("shards merged are the unsharded table; a missing or doubled shard is 
   CHECK(missing.exit == 1);
   CHECK(has(missing.err, "E0025"));
   CHECK(has(missing.err, "3 of the batch's 8 runs are in none"));
-  CHECK(has(missing.err, "run 1 (file=" + kModel + ", tendon_L_mm=43, muscle_L_mm=45) (shard 1/3)"));
+  CHECK(
+      has(missing.err, "run 1 (file=" + kModel + ", tendon_L_mm=43, muscle_L_mm=45) (shard 1/3)"));
   CHECK_FALSE(fs::exists(path("m.csv")));
-  auto doubled = sinew("merge " + path("m.csv") + " " + path("s0.csv") + " " + path("s1.csv") + " " +
-                       path("s2.csv") + " " + path("s1.csv"));
+  auto doubled = sinew("merge " + path("m.csv") + " " + path("s0.csv") + " " + path("s1.csv") +
+                       " " + path("s2.csv") + " " + path("s1.csv"));
   CHECK(doubled.exit == 1);
   CHECK(has(doubled.err, "E0026"));
-  REQUIRE(sinew("batch " + kModel + " --param tendon_L=40mm --shard 0/3 -o " + path("x.csv")).exit == 0);
+  REQUIRE(
+      sinew("batch " + kModel + " --param tendon_L=40mm --shard 0/3 -o " + path("x.csv")).exit ==
+      0);
   auto other = sinew("merge " + path("m.csv") + " " + path("s0.csv") + " " + path("x.csv"));
   CHECK(other.exit == 1);
   CHECK(has(other.err, "E0024"));
@@ -210,12 +222,14 @@ TEST_CASE("sampled values are reproducible by seed, for any --jobs", "[batch][cl
   CHECK(values.size() == 6);
 }
 
-TEST_CASE("a JSON spec gives the same table as the same batch on the command line", "[batch][cli]") {
+TEST_CASE("a JSON spec gives the same table as the same batch on the command line",
+          "[batch][cli]") {
   auto spec = sinew("batch --spec examples/batch/sweep.json -o " + path("spec.csv"));
   INFO(spec.err);
   REQUIRE(spec.exit == 0);
-  auto cli = sinew("batch " + kModel + " --param tendon_L=43mm:46mm:4 --param muscle_L=44mm,45mm,46mm -o " +
-                   path("cli.csv"));
+  auto cli =
+      sinew("batch " + kModel +
+            " --param tendon_L=43mm:46mm:4 --param muscle_L=44mm,45mm,46mm -o " + path("cli.csv"));
   REQUIRE(cli.exit == 0);
   CHECK(slurp(path("spec.csv")) == slurp(path("cli.csv")));
   write(scratch() / "bad.json", "{\"files\": [\"x.sinew\"], \"parms\": {}}");
@@ -250,7 +264,8 @@ TEST_CASE("mistakes in the batch itself stop it before any run, exit 2", "[batch
   CHECK(unit.out.empty());
 }
 
-TEST_CASE("a case with no equilibrium is one row with its status and S700x message", "[batch][cli]") {
+TEST_CASE("a case with no equilibrium is one row with its status and S700x message",
+          "[batch][cli]") {
   // Ligaments 40 mm long are slack: the rhombus's side nodes can move freely (a mechanism).
   auto r = sinew("batch " + kModel + " --param ligament_L=29.9mm,40mm -o " + path("mech.csv"));
   CHECK(r.exit == 3);

@@ -17,7 +17,7 @@ std::vector<size_t> run(size_t count, unsigned jobs, const std::atomic<bool>* st
     std::this_thread::sleep_for(std::chrono::microseconds((count - i) % 7 * 200));
     return i * 10;
   };
-  std::function<void(size_t, size_t&&)> sink = [&](size_t i, size_t&& v) {
+  std::function<void(size_t, size_t &&)> sink = [&](size_t i, size_t&& v) {
     CHECK(v == i * 10);
     order.push_back(i);
   };
