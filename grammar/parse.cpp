@@ -6,7 +6,7 @@
 
 #include "grammar/encoding.hpp"
 #include "grammar/syntax.hpp"
-#include "grammar/tree.hpp"
+#include "grammar/internal/tree.hpp"
 
 namespace sinew::grammar {
 namespace {

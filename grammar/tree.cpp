@@ -1,6 +1,6 @@
 // Parse tree -> syntax tree. The parse tree's shape is fixed by rules.hpp and selector<>;
 // each function below handles one rule's node.
-#include "grammar/tree.hpp"
+#include "grammar/internal/tree.hpp"
 
 #include <algorithm>
 

@@ -1,11 +1,13 @@
 # Checks that each layer includes only the layers ARCHITECTURE.md allows, that PEGTL appears only
-# in grammar/*.cpp and Eigen only in runtime/ (and bench/, test/). Run: cmake -DROOT=<src> -P this.
+# in grammar/*.cpp and grammar/internal/ (private headers) and Eigen only in runtime/ (and bench/, test/). Run: cmake -DROOT=<src> -P this.
 set(allowed_support "support")
 set(allowed_grammar "support;grammar")
 set(allowed_ir "support;ir")
 set(allowed_frontend "support;grammar;ir;frontend")
 set(allowed_runtime "support;ir;runtime")
 set(layers support grammar ir frontend runtime)
+set(allowed_cli "support;grammar;ir;frontend;runtime;cli")
+list(APPEND layers cli)
 set(project_dirs support grammar ir frontend runtime cli stdlib)
 set(failures "")
 
@@ -23,8 +25,11 @@ foreach(layer ${layers})
           string(APPEND failures "${f}: ${layer}/ may not include ${dir}/ (${line})\n")
         endif()
       endif()
-      if(line MATCHES "tao/pegtl" AND (NOT layer STREQUAL "grammar" OR f MATCHES "\\.hp?p?$"))
+      if(line MATCHES "tao/pegtl" AND (NOT layer STREQUAL "grammar" OR (f MATCHES "\\.hp?p?$" AND NOT f MATCHES "/internal/")))
         string(APPEND failures "${f}: PEGTL outside grammar/*.cpp (${line})\n")
+      endif()
+      if(line MATCHES "grammar/internal/" AND NOT layer STREQUAL "grammar")
+        string(APPEND failures "${f}: grammar/internal/ is private to grammar/ (${line})\n")
       endif()
       if(line MATCHES "[<\"]Eigen/" AND NOT layer STREQUAL "runtime")
         string(APPEND failures "${f}: Eigen outside runtime/ (${line})\n")

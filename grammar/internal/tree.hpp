@@ -5,7 +5,7 @@
 #include <tao/pegtl/contrib/parse_tree.hpp>
 #include <vector>
 
-#include "grammar/rules.hpp"
+#include "grammar/internal/rules.hpp"
 #include "grammar/syntax.hpp"
 
 namespace sinew::grammar {
