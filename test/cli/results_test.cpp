@@ -37,10 +37,13 @@ runtime::CaseResult solved(std::string name) {
   r.name = std::move(name);
   r.report.iterations = 7;
   r.report.residual = 3.1e-11;
-  r.elements = {{5.41, 12.3, 12.0, false}, {0.0, 9.5, 10.0, true}};
-  r.nodes = {{{0, 0, 0}, ir::Vec3{-1.5, 0, 0}},
-             {{10, -2.25, 0}, std::nullopt},
-             {{20, 0, 0}, ir::Vec3{1.5, 0, -0.0001}}};
+  r.elements.resize(2);
+  r.elements[0].tension = 5.41, r.elements[0].length = 12.3, r.elements[0].rest_length = 12.0;
+  r.elements[1].length = 9.5, r.elements[1].rest_length = 10.0, r.elements[1].slack = true;
+  r.nodes.resize(3);
+  r.nodes[0].position = {0, 0, 0}, r.nodes[0].reaction = ir::Vec3{-1.5, 0, 0};
+  r.nodes[1].position = {10, -2.25, 0};
+  r.nodes[2].position = {20, 0, 0}, r.nodes[2].reaction = ir::Vec3{1.5, 0, -0.0001};
   return r;
 }
 

@@ -57,7 +57,7 @@ Outcome sinew(const std::string& args) {
 }
 
 bool has_code(const std::string& text) {
-  return std::regex_search(text, std::regex("[EW][0-9]{4}"));
+  return std::regex_search(text, std::regex("[EWS][0-9]{4}"));
 }
 bool has_non_finite(const std::string& text) {
   return std::regex_search(text, std::regex("\\b(nan|-?inf|infinity)\\b", std::regex::icase));
@@ -82,7 +82,7 @@ TEST_CASE("sinew run with a NaN or infinite --set is an error with a code", "[ho
     CHECK(has_code(o.err));
     CHECK_FALSE(has_non_finite(o.out));
   }
-  const Outcome ok = sinew("run '" + model.string() + "' --set len=45mm --format json");
+  const Outcome ok = sinew("run '" + model.string() + "' --set len=30mm --format json");
   INFO(ok.err);
   CHECK(ok.exit == 0);
   CHECK_FALSE(has_non_finite(ok.out));

@@ -76,7 +76,8 @@ TEST_CASE("a Newton iteration allocates nothing", "[runtime][newton][alloc]") {
   CHECK(during == 0);
   // The counter works: the report's detail string and the like do allocate.
   const long before = g_allocations.load();
-  auto* probe = new int(3);
-  delete probe;
+  // A direct call: a new-expression's allocation may be elided by the optimiser.
+  void* probe = ::operator new(16);
+  ::operator delete(probe);
   CHECK(g_allocations.load() == before + 1);
 }
