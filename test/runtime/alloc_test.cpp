@@ -12,6 +12,12 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+// The replacements below pair malloc with free; GCC, seeing an inlined `operator delete` call
+// free() on memory from `operator new`, warns of a mismatch that is not there.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 // Every replaceable form, so that each allocation and its release go through one pair
 // (malloc / free), also under AddressSanitizer.
 namespace {
