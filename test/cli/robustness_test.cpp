@@ -10,48 +10,17 @@
 #include <sstream>
 #include <string>
 
+#include "test/common/run_sinew.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int exit = -1;
-  std::string out, err;
-};
-
-fs::path scratch() {
-  static fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("sinew_robustness_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-// Runs `sinew ARGS` through the shell; a death by signal shows up as an exit code >= 128.
-Outcome sinew(const std::string& args) {
-  fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-  std::string cmd = std::string("'") + SINEW_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
-                    err.string() + "'";
-  int status = std::system(cmd.c_str());
-  Outcome o;
-  o.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  o.out = slurp(out);
-  o.err = slurp(err);
-  return o;
-}
+using sinew_test::Outcome;
+using sinew_test::scratch;
+using sinew_test::slurp;
+using sinew_test::write;
+Outcome sinew(const std::string& args) { return sinew_test::run(args); }
 
 bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

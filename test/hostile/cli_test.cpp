@@ -12,30 +12,15 @@
 #include <sstream>
 #include <string>
 
+#include "test/common/run_sinew.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int exit = -1;
-  std::string out, err;
-};
-
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("sinew_hostile_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using sinew_test::Outcome;
+using sinew_test::scratch;
+using sinew_test::slurp;
 
 fs::path write(const std::string& name, const std::string& text) {
   const fs::path p = scratch() / name;
@@ -43,18 +28,7 @@ fs::path write(const std::string& name, const std::string& text) {
   return p;
 }
 
-// Runs `sinew ARGS`; a death by signal shows up as exit code 128.
-Outcome sinew(const std::string& args) {
-  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-  const std::string cmd = std::string("'") + SINEW_BINARY + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Outcome o;
-  o.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  o.out = slurp(out);
-  o.err = slurp(err);
-  return o;
-}
+Outcome sinew(const std::string& args) { return sinew_test::run(args); }
 
 bool has_code(const std::string& text) {
   return std::regex_search(text, std::regex("[EWS][0-9]{4}"));
