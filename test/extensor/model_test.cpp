@@ -47,7 +47,7 @@ ir::Model compile(const std::vector<std::string>& variants) {
 ModelRun solve(const std::vector<std::string>& variants, runtime::SolverKind solver) {
   runtime::SolverOptions o;
   o.solver = solver;
-  return cli::compare::solve_reference_cases(compile(variants), paper(), o, "0");
+  return cli::compare::solve_reference_cases(compile(variants), paper(), o, "radial");
 }
 
 const std::vector<std::string> kModel1 = {"topology=winslow"};
