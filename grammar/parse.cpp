@@ -5,8 +5,8 @@
 #include <string>
 
 #include "grammar/encoding.hpp"
-#include "grammar/syntax.hpp"
 #include "grammar/internal/tree.hpp"
+#include "grammar/syntax.hpp"
 
 namespace sinew::grammar {
 namespace {
@@ -40,6 +40,7 @@ std::string join_expected(const std::vector<std::string_view>& expected) {
 struct Block {
   syntax::Stmt stmt;
   bool in_else = false;
+  bool chained = false;  ///< opened by `else if`: its `}` also closes the enclosing `if`
 };
 
 class Driver {
@@ -198,12 +199,21 @@ void Driver::close_block(const Node& n) {
     }
     top.in_else = true;
     top.stmt.has_else = true;
+    const Node& else_node = *n.children[0];
+    if (!else_node.children.empty()) {  // `else if`: a nested `if` in the else branch
+      open_block(conv.stmt(*else_node.children[0]));
+      blocks_.back().chained = true;
+    }
     return;
   }
-  top.stmt.close_span = Span{file_, close.begin, close.begin + 1};
-  syntax::Stmt s = std::move(top.stmt);
-  blocks_.pop_back();
-  add(std::move(s));
+  bool chained = true;
+  while (chained && !blocks_.empty()) {
+    chained = blocks_.back().chained;
+    blocks_.back().stmt.close_span = Span{file_, close.begin, close.begin + 1};
+    syntax::Stmt s = std::move(blocks_.back().stmt);
+    blocks_.pop_back();
+    add(std::move(s));
+  }
 }
 
 }  // namespace

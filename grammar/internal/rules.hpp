@@ -120,7 +120,8 @@ struct block_open : one<'{'> {};
 struct for_head : seq<kw_for, pad, stmt_name, pad, kw_in, pad, add_expr, pad,
                       TAO_PEGTL_STRING(".."), pad, add_expr, pad, block_open> {};
 struct if_head : seq<kw_if, pad, expr, pad, block_open> {};
-struct else_head : seq<kw_else, pad, block_open> {};
+/// `} else {` or `} else if cond {` (the nested `if` closes with the same `}`).
+struct else_head : seq<kw_else, pad, sor<block_open, if_head>> {};
 struct block_close : seq<one<'}'>, opt<pad, else_head>> {};
 struct case_head : seq<kw_case, pad, stmt_name, pad, block_open> {};
 struct port : ident {};

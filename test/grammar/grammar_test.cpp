@@ -101,6 +101,30 @@ TEST_CASE("blocks nest and close; else attaches to if") {
   CHECK(f.body[0].else_body.size() == 1);
 }
 
+TEST_CASE("else if nests an if in the else branch, closed by the same brace") {
+  Parsed p(
+      "if a {\n  let x = 1\n} else if b {\n  let y = 2\n} else if c {\n  let z = 3\n"
+      "} else {\n  let w = 4\n}\nlet after = 5\n");
+  REQUIRE(p.ok);
+  REQUIRE(p.file.stmts.size() == 2);  // the chain, then `after` at top level
+  const auto& outer = p.file.stmts[0];
+  CHECK(outer.kind == syntax::StmtKind::if_block);
+  CHECK(outer.body.size() == 1);
+  REQUIRE(outer.else_body.size() == 1);
+  const auto& second = outer.else_body[0];
+  CHECK(second.kind == syntax::StmtKind::if_block);
+  REQUIRE(second.else_body.size() == 1);
+  const auto& third = second.else_body[0];
+  CHECK(third.kind == syntax::StmtKind::if_block);
+  CHECK(third.body.size() == 1);
+  CHECK(third.else_body.size() == 1);
+  CHECK(p.file.stmts[1].kind == syntax::StmtKind::let);
+  Parsed unclosed("if a {\n} else if b {\n  let y = 2\n");
+  CHECK_FALSE(unclosed.ok);
+  Parsed on_loop("for i in 1..2 {\n} else if b {\n}\n");
+  CHECK_FALSE(on_loop.ok);
+}
+
 TEST_CASE("one-line blocks and ; separators") {
   Parsed p("for i in 1..2 { J[i] = JOINT 0 0 0 1; K[i] = JOINT 1 1 1 1 }\n");
   REQUIRE(p.ok);
