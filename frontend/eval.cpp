@@ -152,6 +152,7 @@ std::optional<Value> Evaluator::eval(const Expr& e) {
 std::optional<Value> Evaluator::eval_name(const Expr& e) {
   if (Binding* b = scopes_.find(e.text)) {
     b->used = true;
+    if (b->failed) return std::nullopt;  // reported at its definition; no cascade
     if (b->is_param && params_ && b->index < params_->size()) (*params_)[b->index].used = true;
     if (b->is_variant && variants_ && b->index < variants_->size())
       (*variants_)[b->index].used = true;

@@ -19,6 +19,7 @@ struct Binding {
   bool is_variant = false;
   size_t index = 0;  ///< into ir::Model::params / variants when is_param / is_variant
   bool used = false;
+  bool failed = false;  ///< its definition had an error (already reported): uses stay silent
 };
 
 /// Nested scopes of values (let, param, loop variables, submodel parameters).

@@ -105,14 +105,20 @@ void Lowerer::stmt(const Stmt& s) {
 
 void Lowerer::let_or_param(const Stmt& s) {
   auto v = eval_.eval(*s.value);
-  if (!v) return;
   Binding b;
-  b.value = *v;
   b.defined_at = s.name_span;
+  if (!v) {  // bound as failed, so later uses do not report it again
+    b.failed = true;
+    scopes_.bind(s.name, b);
+    return;
+  }
+  b.value = *v;
   if (s.kind == StmtKind::param) {
     if (v->kind != Value::Kind::scalar) {
       diags_.emit(Code::wrong_type, s.value->span, "a param must be a number with a unit",
                   describe(*v));
+      b.failed = true;
+      scopes_.bind(s.name, b);
       return;
     }
     // The unit the param is written in; a bare `--set` value is read in it.

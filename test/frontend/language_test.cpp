@@ -35,6 +35,12 @@ TEST_CASE("dimension errors are reported at the expression") {
   Compiled slot;
   compile_text(slot, "A = JOINT 0 0 0 1\nB = JOINT 1 0 0 1\nT = TENDON A B 5 N 1e9 0.5\n");
   CHECK(slot.has("E0301"));
+  Compiled cascade;  // a failed `let` is reported once, not again at each use
+  compile_text(cascade,
+               "let bad = 25 mm + 3 N\nlet twice = 2 * bad\nparam p = (1, 2, 3)\n"
+               "let q = p + 1\n");
+  INFO(cascade.text());
+  CHECK(cascade.codes() == std::vector<std::string>{"E0301", "E0304"});
 }
 
 TEST_CASE("functions, vectors and booleans") {
@@ -110,6 +116,19 @@ TEST_CASE("loops unroll with indexed names; the expansion limit names the loop")
   compile_text(big, "for outer in 1..20 {\n  for inner in 1..20 {\n    let x = 1\n  }\n}\n", opt);
   REQUIRE(big.has("E0320"));
   CHECK(big.text().find("loop `outer`") != std::string::npos);
+}
+
+TEST_CASE("else if picks the first true branch") {
+  for (int n : {1, 2, 3}) {
+    Compiled c;
+    compile_text(c, "let n = " + std::to_string(n) +
+                        "\nif n == 1 {\n  A = JOINT 1 0 0 1\n} else if n == 2 {\n"
+                        "  B = JOINT 2 0 0 1\n} else {\n  C = JOINT 3 0 0 1\n}\n");
+    INFO(c.text());
+    REQUIRE(c.model);
+    REQUIRE(c.model->nodes.size() == 1);
+    CHECK(c.model->nodes[0].name == std::string(1, static_cast<char>('A' + n - 1)));
+  }
 }
 
 TEST_CASE("an error inside a loop says which iteration") {
