@@ -17,10 +17,14 @@ struct Style {
 
 std::string_view color_of(Severity s) {
   switch (s) {
-    case Severity::error: return "1;31";
-    case Severity::warning: return "1;33";
-    case Severity::note: return "1;32";
-    case Severity::help: return "1;36";
+    case Severity::error:
+      return "1;31";
+    case Severity::warning:
+      return "1;33";
+    case Severity::note:
+      return "1;32";
+    case Severity::help:
+      return "1;36";
   }
   return "1";
 }
@@ -41,17 +45,28 @@ std::pair<std::string, uint32_t> display_line(std::string_view line, uint32_t co
     if (lead) ++cp;
     if (cp <= start) continue;
     if (cp > start + width) break;
-    if (c == '\t') out += ' ';
-    else if (c < 0x20 || c == 0x7f) out += '?';
-    else out += static_cast<char>(c);
+    if (c == '\t')
+      out += ' ';
+    else if (c < 0x20 || c == 0x7f)
+      out += '?';
+    else
+      out += static_cast<char>(c);
   }
   if (start > 0) out = "..." + out;
   if (start + width < total) out += "...";
   return {out, start > 0 ? start - 3 : 0};
 }
 
+/// The source line last shown, so that a further label on it adds only its underline.
+struct Shown {
+  FileId file{};
+  uint32_t line = 0;
+  uint32_t shift = 0;
+  bool valid = false;
+};
+
 void render_snippet(std::string& out, const Label& l, Severity sev, const SourceManager& sm,
-                    const TextOptions& opt, const Style& st, size_t gutter) {
+                    const TextOptions& opt, const Style& st, size_t gutter, Shown* last = nullptr) {
   const SourceFile& f = sm.file(l.span.file);
   LineCol a = f.line_col(l.span.begin);
   LineCol b = f.line_col(l.span.end);
@@ -63,8 +78,13 @@ void render_snippet(std::string& out, const Label& l, Severity sev, const Source
   auto [shown, shift] = display_line(line, lo, opt.max_line_width);
   std::string pad(gutter, ' ');
   std::string num = fmt::format("{:>{}}", a.line, gutter);
-  out += fmt::format("{} {}\n", st.wrap("1;34", pad), st.wrap("1;34", "|"));
-  out += fmt::format("{} {} {}\n", st.wrap("1;34", num), st.wrap("1;34", "|"), shown);
+  const bool same = last && last->valid && last->file == l.span.file && last->line == a.line &&
+                    last->shift == shift;
+  if (!same) {
+    out += fmt::format("{} {}\n", st.wrap("1;34", pad), st.wrap("1;34", "|"));
+    out += fmt::format("{} {} {}\n", st.wrap("1;34", num), st.wrap("1;34", "|"), shown);
+  }
+  if (last) *last = Shown{l.span.file, a.line, shift, true};
   uint32_t from = lo >= shift ? lo - shift : 0;
   uint32_t len = std::min<uint32_t>(hi - lo, static_cast<uint32_t>(opt.max_line_width));
   std::string marks(len, l.primary ? '^' : '-');
@@ -82,7 +102,8 @@ std::string location(const Span& s, const SourceManager& sm) {
 
 size_t gutter_width(const Diagnostic& d, const SourceManager& sm) {
   uint32_t max_line = 1;
-  for (const auto& l : d.labels) max_line = std::max(max_line, sm.file(l.span.file).line_col(l.span.begin).line);
+  for (const auto& l : d.labels)
+    max_line = std::max(max_line, sm.file(l.span.file).line_col(l.span.begin).line);
   for (const auto& c : d.children)
     if (c.span) max_line = std::max(max_line, sm.file(c.span->file).line_col(c.span->begin).line);
   return fmt::format("{}", max_line).size();
@@ -99,13 +120,17 @@ std::string render_text(const Diagnostic& d, const SourceManager& sm, const Text
   size_t gutter = gutter_width(d, sm);
   std::string pad(gutter, ' ');
   const Label* primary = d.primary();
-  if (primary) out += fmt::format("{}{} {}\n", pad, st.wrap("1;34", "-->"), location(primary->span, sm));
-  if (primary) render_snippet(out, *primary, d.severity, sm, opt, st, gutter);
+  if (primary)
+    out += fmt::format("{}{} {}\n", pad, st.wrap("1;34", "-->"), location(primary->span, sm));
+  Shown last;
+  if (primary) render_snippet(out, *primary, d.severity, sm, opt, st, gutter, &last);
   for (const auto& l : d.labels) {
     if (&l == primary) continue;
-    if (l.span.file != primary->span.file)
+    if (l.span.file != primary->span.file) {
       out += fmt::format("{}{} {}\n", pad, st.wrap("1;34", "::"), location(l.span, sm));
-    render_snippet(out, l, d.severity, sm, opt, st, gutter);
+      last.valid = false;
+    }
+    render_snippet(out, l, d.severity, sm, opt, st, gutter, &last);
   }
   if (primary && !d.children.empty()) out += fmt::format("{} {}\n", pad, st.wrap("1;34", "|"));
   for (const auto& c : d.children) {

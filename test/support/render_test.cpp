@@ -1,6 +1,6 @@
-#include <catch2/catch.hpp>
-
 #include "support/render.hpp"
+
+#include <catch2/catch.hpp>
 
 using namespace sinew::support;
 
@@ -58,4 +58,36 @@ TEST_CASE("SARIF rendering has one run, rules from the registry and code-point c
   CHECK(sarif.find("\"columnKind\": \"unicodeCodePoints\"") != std::string::npos);
   CHECK(sarif.find("\"ruleId\": \"E0201\"") != std::string::npos);
   CHECK(sarif.find("\"startColumn\": 17") != std::string::npos);
+}
+
+TEST_CASE("SARIF lists only the rules its results use; ruleIndex points into that list") {
+  Fixture fx;
+  fx.e.emit(Code::syntax_error, {fx.f, 0, 2}, "boom");
+  std::string sarif = render_sarif(fx.e.sorted(), fx.sm, "0.1.0");
+  CHECK(sarif.find("\"id\": \"E0100\"") != std::string::npos);
+  CHECK(sarif.find("\"id\": \"E0201\"") != std::string::npos);
+  CHECK(sarif.find("\"id\": \"E0001\"") == std::string::npos);  // not used here
+  CHECK(sarif.find("\"id\": \"E0100\"") < sarif.find("\"id\": \"E0201\""));
+  const size_t result = sarif.find("\"ruleId\": \"E0201\"");
+  REQUIRE(result != std::string::npos);
+  const size_t index = sarif.find("\"ruleIndex\":", result);
+  REQUIRE(index != std::string::npos);
+  CHECK(sarif.compare(index, 14, "\"ruleIndex\": 1") == 0);
+}
+
+TEST_CASE("labels on one source line share it: the line is shown once") {
+  SourceManager sm;
+  FileId f = sm.add("u.sinew", "let a = 25 mm + 3 N\n");
+  DiagnosticEngine e(sm);
+  e.emit(Code::unit_mismatch, {f, 8, 19}, "cannot add a force to a length", "incompatible")
+      .label({f, 8, 13}, "a length")
+      .label({f, 16, 19}, "a force");
+  CHECK(render_text(e.diagnostics()[0], sm) ==
+        "error[E0301]: cannot add a force to a length\n"
+        " --> u.sinew:1:9\n"
+        "  |\n"
+        "1 | let a = 25 mm + 3 N\n"
+        "  |         ^^^^^^^^^^^ incompatible\n"
+        "  |         ----- a length\n"
+        "  |                 --- a force\n");
 }
