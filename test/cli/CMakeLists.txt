@@ -11,3 +11,11 @@ if(TARGET sinew)
   target_compile_definitions(cli_robustness_tests PRIVATE SINEW_BINARY="$<TARGET_FILE:sinew>")
   add_dependencies(cli_robustness_tests sinew)
 endif()
+
+# docs/ci.md's pipeline step, run as a pipeline runs it (scripts/lint-models).
+if(TARGET sinew)
+  add_test(NAME cli_lint_models_step
+           COMMAND ${CMAKE_COMMAND} -DSINEW=$<TARGET_FILE:sinew> -DROOT=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/lint_models
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/lint_models_test.cmake)
+endif()
