@@ -26,17 +26,25 @@ std::vector<cli::compare::ReferenceRow> paper() {
   return *rows;
 }
 
-// Compiles the model with `variants` (NAME=VALUE), fails the test on any diagnostic error.
-ir::Model compile(const std::vector<std::string>& variants) {
+// NAME=VALUE texts as compile overrides.
+void add_overrides(const std::vector<std::string>& texts, support::SourceManager& sm,
+                   std::vector<frontend::Override>& out) {
+  for (const auto& s : texts) {
+    auto eq = s.find('=');
+    support::FileId id = sm.add("<override>", s);
+    out.push_back(
+        {s.substr(0, eq), s.substr(eq + 1), support::Span{id, 0, static_cast<uint32_t>(s.size())}});
+  }
+}
+
+// Compiles the model with `variants` and `sets` (NAME=VALUE), fails the test on any error.
+ir::Model compile(const std::vector<std::string>& variants,
+                  const std::vector<std::string>& sets = {}) {
   support::SourceManager sm;
   support::DiagnosticEngine diags(sm);
   frontend::CompileOptions options;
-  for (const auto& s : variants) {
-    auto eq = s.find('=');
-    support::FileId id = sm.add("<variant>", s);
-    options.variants.push_back(
-        {s.substr(0, eq), s.substr(eq + 1), support::Span{id, 0, static_cast<uint32_t>(s.size())}});
-  }
+  add_overrides(variants, sm, options.variants);
+  add_overrides(sets, sm, options.sets);
   auto model = frontend::compile_file(kModel, sm, diags, options);
   INFO("diagnostics: " << diags.diagnostics().size());
   REQUIRE(model);
@@ -52,12 +60,18 @@ ModelRun solve(const std::vector<std::string>& variants, runtime::SolverKind sol
 
 const std::vector<std::string> kModel1 = {"topology=winslow"};
 const std::vector<std::string> kModel2 = {"topology=garcia_elias", "layout=m2a"};
+const std::vector<std::string> kModel2b = {"topology=garcia_elias", "layout=m2b"};
+
+// Known limitation (docs/extensor.md): in Case III (EC only) newton reports the interosseous
+// junction G, held only by its passive interosseous tendon (Model 1) or by nothing but slack
+// strands (M2-a, where the interosseous pulls I), as a mechanism; relax leaves it in place.
+// M2-b converges. Listed so that the test flips when newton learns to hold such nodes.
+bool newton_fails_case3(const std::vector<std::string>& sets) { return sets != kModel2b; }
 
 }  // namespace
 
 TEST_CASE("every case reaches equilibrium with relax; newton agrees where it converges") {
-  for (const auto& sets :
-       {kModel1, kModel2, std::vector<std::string>{"topology=garcia_elias", "layout=m2b"}}) {
+  for (const auto& sets : {kModel1, kModel2, kModel2b}) {
     ModelRun newton = solve(sets, runtime::SolverKind::newton);
     ModelRun relax = solve(sets, runtime::SolverKind::relax);
     REQUIRE(newton.results.size() == 3);
@@ -67,11 +81,8 @@ TEST_CASE("every case reaches equilibrium with relax; newton agrees where it con
       INFO(sets.back() << " case " << newton.results[c].name);
       CHECK(relax.results[c].report.converged());
       CHECK(relax.results[c].report.residual < 0.25);
-      if (newton.results[c].name == "III") {
-        // EC alone: the interosseous junctions G hang on slack strands. newton reports them
-        // as mechanisms, or wanders and stops at its cap (M2-b; docs/extensor.md); relax
-        // leaves them where they start. Flips when newton learns to hold such nodes.
-        CHECK_FALSE(newton.results[c].report.converged());
+      if (newton.results[c].name == "III" && newton_fails_case3(sets)) {
+        CHECK(newton.results[c].report.status == runtime::Status::mechanism);
         continue;
       }
       CHECK(newton.results[c].report.converged());
@@ -96,10 +107,12 @@ TEST_CASE("the paper's findings on the default geometry (relax, M2-a)") {
   SECTION("Model 1, Case II: the central band AC is slack") {
     CHECK(*m1.tension("II", "AC") < 0.05);
   }
-  SECTION("Model 1, Case II: the offshoots AF do NOT carry the paper's 3.4 N (docs/extensor.md)") {
-    // A finding the model does not reproduce: A slides distally until AF is nearly slack too.
-    CHECK(f.m1_case2_ac_slack == false);
-    CHECK(*m1.tension("II", "AF") < 0.5);
+  SECTION("Model 1, Case II: AF carries load, but a fifth of the paper's 3.4 N") {
+    // The finding holds (AC < 0.05 N, AF > 0.5 N) only because the unloaded EC's tendon holds
+    // A; AF stays small since G sends most of DI through GC (docs/extensor.md).
+    CHECK(f.m1_case2_ac_slack == true);
+    CHECK(*m1.tension("II", "AF") < 1.5);
+    CHECK(*m1.tension("II", "GC") > *m1.tension("II", "GF") + *m1.tension("II", "FE"));
   }
   SECTION("Case I: BC of Model 2 carries several times AC of Model 1") {
     CHECK(f.case1_bc_over_ac == true);
@@ -107,5 +120,40 @@ TEST_CASE("the paper's findings on the default geometry (relax, M2-a)") {
   }
   SECTION("the topology effect is largest in Case I and smallest in Case III") {
     CHECK(f.effect_order == true);
+  }
+}
+
+TEST_CASE("the network starts unstressed: rest lengths are the wrapped start lengths") {
+  // With every input at 0 N the start is the equilibrium: a wrapped strand whose rest length
+  // missed its helix or its arc round a joint would start stretched (EA = 785 N: 0.1 mm on
+  // 30 mm is 2.6 N). Also with the robustness shifts applied.
+  for (const auto& sets : {kModel1, kModel2, kModel2b}) {
+    for (const auto& shifts : {std::vector<std::string>{},
+                               std::vector<std::string>{"shift_F=2mm", "shift_G=-2mm",
+                                                        "shift_B=2mm", "shift_I=-2mm"}}) {
+      ir::Model m = compile(sets, shifts);
+      ir::LoadCase rest;
+      rest.name = "rest";
+      for (const char* muscle : {"EC", "DI", "PI"}) {
+        auto id = m.find_element(muscle);
+        REQUIRE(id);
+        rest.muscles.push_back(ir::MuscleSetting{});
+        rest.muscles.back().element = *id;
+        rest.muscles.back().force = 0.0;
+      }
+      rest.prov = ir::ProvId(static_cast<int32_t>(m.provenance.size()));
+      m.provenance.emplace_back();
+      m.cases.push_back(rest);
+      runtime::SolverOptions o;
+      o.solver = runtime::SolverKind::relax;
+      runtime::CaseResult r =
+          runtime::solve_case(m, ir::CaseId(static_cast<int32_t>(m.cases.size() - 1)), o);
+      REQUIRE(r.report.converged());
+      for (size_t e = 0; e < m.elements.size(); ++e) {
+        INFO(sets.back() << " shifts " << shifts.size() << ", element " << m.elements[e].name);
+        if (m.elements[e].kind == ir::ElementKind::bone) continue;
+        CHECK(std::abs(r.elements[e].tension) < 0.01);
+      }
+    }
   }
 }
