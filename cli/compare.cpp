@@ -21,6 +21,10 @@ namespace {
 
 using compare::ReferenceRow;
 
+// A mirrored pair whose tensions differ by more than this (N, twice relax's 0.25 N residual
+// threshold) is noted: the equilibrium found is not symmetric.
+constexpr double kAsymmetryNote_N = 0.5;
+
 std::optional<std::vector<ReferenceRow>> load_reference(const std::string& path, Session& session) {
   support::LoadError error = support::LoadError::none;
   support::FileId id = session.sources().load(path, &error);
@@ -123,6 +127,13 @@ int print_table(const CompareArgs& args, const std::vector<ReferenceRow>& ref, S
   table.model2_label = label((*runs)[1], which[1]);
   report_missing((*runs)[0], 1, session);
   report_missing((*runs)[1], 2, session);
+  for (int k = 0; k < 2; ++k)
+    for (const auto& a : compare::asymmetries((*runs)[k]))
+      if (a.difference > kAsymmetryNote_N)
+        std::fprintf(stderr,
+                     "note: model %d, case %s: `%s` and its mirror image `%s` differ by %.2f N "
+                     "(the table reports one side)\n",
+                     k + 1, a.case_name.c_str(), a.element.c_str(), a.image.c_str(), a.difference);
   if ((*runs)[0].synthesized_cases || (*runs)[1].synthesized_cases)
     std::fprintf(stderr,
                  "note: cases the model does not define were made from the reference's "

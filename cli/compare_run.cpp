@@ -78,6 +78,25 @@ bool ModelRun::all_converged() const {
                      [](const auto& r) { return r.report.converged(); });
 }
 
+std::vector<Asymmetry> asymmetries(const ModelRun& run) {
+  std::vector<Asymmetry> out;
+  for (const auto& [case_name, index] : run.by_case) {
+    const runtime::CaseResult& r = run.results[index];
+    if (!r.report.converged()) continue;
+    std::optional<Asymmetry> worst;
+    for (const ir::Mirror& mirror : run.model.mirrors)
+      for (const auto& [a, b] : mirror.elements) {
+        if (a.index() >= r.elements.size() || b.index() >= r.elements.size()) continue;
+        double d = std::abs(r.elements[a.index()].tension - r.elements[b.index()].tension);
+        if (!worst || d > worst->difference)
+          worst = Asymmetry{case_name, run.model.elements[a.index()].name,
+                            run.model.elements[b.index()].name, d};
+      }
+    if (worst) out.push_back(*worst);
+  }
+  return out;
+}
+
 ModelRun solve_reference_cases(ir::Model model, const std::vector<ReferenceRow>& reference,
                                const runtime::SolverOptions& options, const std::string& side) {
   ModelRun run;

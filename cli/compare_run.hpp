@@ -39,6 +39,15 @@ struct ModelRun {
   bool all_converged() const;
 };
 
+/// The largest difference between an element and its MIRROR image in one solved case: the
+/// table reports one side, so it is only the network's answer if the other side agrees.
+struct Asymmetry {
+  std::string case_name, element, image;
+  double difference = 0;  ///< N, |T(element) - T(image)|
+};
+/// Per converged case of `run` with mirrored elements, the most asymmetric pair.
+std::vector<Asymmetry> asymmetries(const ModelRun& run);
+
 /// Solves `model` in every case named by `reference` (each case once).
 ModelRun solve_reference_cases(ir::Model model, const std::vector<ReferenceRow>& reference,
                                const runtime::SolverOptions& options, const std::string& side);

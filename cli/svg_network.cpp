@@ -159,6 +159,21 @@ void draw_bones(std::string& out, const ir::Model& m, const runtime::CaseResult&
   }
 }
 
+bool slack_result(const runtime::ElementResult& er) { return er.slack || er.tension <= 0; }
+
+// A slack strand beside a taut one between the same two nodes (a force-source muscle's passive
+// tendon) is drawn but not labelled, so that its "0.0" does not cover the muscle's label.
+bool beside_taut(const ir::Model& m, const runtime::CaseResult& r, size_t e) {
+  const ir::Element& el = m.elements[e];
+  if (!slack_result(r.elements.at(e))) return false;
+  for (size_t k = 0; k < m.elements.size(); ++k) {
+    const ir::Element& o = m.elements[k];
+    if (k == e || o.kind == ir::ElementKind::bone || slack_result(r.elements.at(k))) continue;
+    if (o.path.front() == el.path.front() && o.path.back() == el.path.back()) return true;
+  }
+  return false;
+}
+
 void draw_strands(std::string& out, const ir::Model& m, const runtime::CaseResult& r,
                   const Panel& p, double max_t) {
   for (size_t e = 0; e < m.elements.size(); ++e) {
@@ -171,7 +186,7 @@ void draw_strands(std::string& out, const ir::Model& m, const runtime::CaseResul
       P2 q = p.map(x);
       d += fmt::format("{}{:.2f},{:.2f}", d.empty() ? "M" : " L", q.x, q.y);
     }
-    bool slack = er.slack || er.tension <= 0;
+    bool slack = slack_result(er);
     std::string colour = slack ? "#9a9a9a" : tension_colour(er.tension, max_t);
     out += fmt::format(
         R"~(<path d="{}" fill="none" stroke="{}" stroke-width="{:.2f}"{}><title>{} {:.2f} N</title></path>)~"
@@ -182,6 +197,7 @@ void draw_strands(std::string& out, const ir::Model& m, const runtime::CaseResul
     size_t mid = pts.size() / 2;
     V3 at = pts.size() % 2 ? pts[mid] : scale(add(pts[mid - 1], pts[mid]), 0.5);
     if (p.view == View::lateral && at[1] < -1e-6) continue;  // the radial side is labelled
+    if (beside_taut(m, r, e)) continue;
     P2 q = p.map(at);
     out += fmt::format(R"~(<text x="{:.2f}" y="{:.2f}" class="label">{} {:.1f}</text>)~"
                        "\n",

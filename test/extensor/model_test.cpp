@@ -52,9 +52,11 @@ ir::Model compile(const std::vector<std::string>& variants,
   return std::move(*model);
 }
 
-ModelRun solve(const std::vector<std::string>& variants, runtime::SolverKind solver) {
+ModelRun solve(const std::vector<std::string>& variants, runtime::SolverKind solver,
+               double relax_threshold_N = 0.25) {
   runtime::SolverOptions o;
   o.solver = solver;
+  o.threshold = relax_threshold_N;
   return cli::compare::solve_reference_cases(compile(variants), paper(), o, "radial");
 }
 
@@ -62,10 +64,10 @@ const std::vector<std::string> kModel1 = {"topology=winslow"};
 const std::vector<std::string> kModel2 = {"topology=garcia_elias", "layout=m2a"};
 const std::vector<std::string> kModel2b = {"topology=garcia_elias", "layout=m2b"};
 
-// Known limitation (docs/extensor.md): in Case III (EC only) newton reports the interosseous
-// junction G, held only by its passive interosseous tendon (Model 1) or by nothing but slack
-// strands (M2-a, where the interosseous pulls I), as a mechanism; relax leaves it in place.
-// M2-b converges. Listed so that the test flips when newton learns to hold such nodes.
+// Known limitation (docs/extensor.md): in Case III (EC only) newton (as committed) reports the
+// interosseous junction G, held only by its passive interosseous tendon (Model 1) or by
+// nothing but slack strands (M2-a, where the interosseous pulls I), as a mechanism; relax
+// leaves it in place. M2-b converges.
 bool newton_fails_case3(const std::vector<std::string>& sets) { return sets != kModel2b; }
 
 }  // namespace
@@ -74,14 +76,22 @@ TEST_CASE("every case reaches equilibrium with relax; newton agrees where it con
   for (const auto& sets : {kModel1, kModel2, kModel2b}) {
     ModelRun newton = solve(sets, runtime::SolverKind::newton);
     ModelRun relax = solve(sets, runtime::SolverKind::relax);
+    // relax's 0.25 N residual allows tension errors of over 1 N here (EH in Case III: 8.5 N
+    // against 7.0 N), so the equilibria are compared at a 0.01 N residual.
+    ModelRun tight = solve(sets, runtime::SolverKind::relax, 0.01);
     REQUIRE(newton.results.size() == 3);
     REQUIRE(relax.results.size() == 3);
+    REQUIRE(tight.results.size() == 3);
     CHECK(newton.missing.empty());
     for (size_t c = 0; c < 3; ++c) {
       INFO(sets.back() << " case " << newton.results[c].name);
       CHECK(relax.results[c].report.converged());
       CHECK(relax.results[c].report.residual < 0.25);
-      if (newton.results[c].name == "III" && newton_fails_case3(sets)) {
+      CHECK(tight.results[c].report.converged());
+      if (newton.results[c].name == "III" && !newton.results[c].report.converged()) {
+        // Until newton holds nodes that carry no force (in progress elsewhere), the known
+        // failure; once it does, Case III must converge and agree as the others do.
+        CHECK(newton_fails_case3(sets));
         CHECK(newton.results[c].report.status == runtime::Status::mechanism);
         continue;
       }
@@ -89,9 +99,11 @@ TEST_CASE("every case reaches equilibrium with relax; newton agrees where it con
       CHECK(newton.results[c].report.residual < 1e-6);
       for (size_t e = 0; e < newton.model.elements.size(); ++e) {
         INFO("element " << newton.model.elements[e].name);
-        // Same equilibrium: tensions within a few times relax's 0.25 N residual threshold.
+        // Same equilibrium: within 2 N at relax's 0.25 N threshold, 0.2 N at 0.01 N.
         CHECK(std::abs(newton.results[c].elements[e].tension -
-                       relax.results[c].elements[e].tension) < 1.0);
+                       relax.results[c].elements[e].tension) < 2.0);
+        CHECK(std::abs(newton.results[c].elements[e].tension -
+                       tight.results[c].elements[e].tension) < 0.2);
       }
     }
   }
@@ -128,9 +140,9 @@ TEST_CASE("the network starts unstressed: rest lengths are the wrapped start len
   // missed its helix or its arc round a joint would start stretched (EA = 785 N: 0.1 mm on
   // 30 mm is 2.6 N). Also with the robustness shifts applied.
   for (const auto& sets : {kModel1, kModel2, kModel2b}) {
-    for (const auto& shifts : {std::vector<std::string>{},
-                               std::vector<std::string>{"shift_F=2mm", "shift_G=-2mm",
-                                                        "shift_B=2mm", "shift_I=-2mm"}}) {
+    for (const auto& shifts :
+         {std::vector<std::string>{},
+          std::vector<std::string>{"shift_F=2mm", "shift_G=-2mm", "shift_B=2mm", "shift_I=-2mm"}}) {
       ir::Model m = compile(sets, shifts);
       ir::LoadCase rest;
       rest.name = "rest";
@@ -154,6 +166,22 @@ TEST_CASE("the network starts unstressed: rest lengths are the wrapped start len
         if (m.elements[e].kind == ir::ElementKind::bone) continue;
         CHECK(std::abs(r.elements[e].tension) < 0.01);
       }
+    }
+  }
+}
+
+TEST_CASE("the ulnar side is the MIRROR image of the radial side, and so is the equilibrium") {
+  for (const auto& sets : {kModel1, kModel2, kModel2b}) {
+    ModelRun relax = solve(sets, runtime::SolverKind::relax);
+    REQUIRE(relax.model.mirrors.size() == 1);
+    CHECK(relax.model.mirrors[0].name == "ulnar");
+    CHECK(relax.model.mirrors[0].elements.size() >= 4);  // AF, GF, FE, GC (+ IG, BI or AG)
+    auto pairs = cli::compare::asymmetries(relax);
+    CHECK(pairs.size() == 3);  // every case converged and has mirrored elements
+    for (const auto& a : pairs) {
+      INFO(sets.back() << " case " << a.case_name << ": " << a.element << " / " << a.image);
+      // Same equilibrium on both sides within twice relax's 0.25 N residual threshold.
+      CHECK(a.difference < 0.5);
     }
   }
 }

@@ -42,6 +42,7 @@ TEST_CASE("a network picture draws bones, strands with their tensions, and nodes
   element("BONE1", 0, 1, ir::ElementKind::bone);
   element("PN", 0, 2, ir::ElementKind::tendon);
   element("NQ", 2, 1, ir::ElementKind::tendon);
+  element("PN_tendon", 0, 2, ir::ElementKind::tendon);  // slack, beside the taut PN
   runtime::CaseResult r;
   r.name = "I";
   for (const auto& n : m.nodes) {
@@ -49,7 +50,8 @@ TEST_CASE("a network picture draws bones, strands with their tensions, and nodes
     nr.position = n.position;
     r.nodes.push_back(nr);
   }
-  for (auto [t, slack] : {std::pair{0.0, false}, std::pair{12.5, false}, std::pair{0.0, true}}) {
+  for (auto [t, slack] : {std::pair{0.0, false}, std::pair{12.5, false}, std::pair{0.0, true},
+                          std::pair{0.0, true}}) {
     runtime::ElementResult er;
     er.tension = t;
     er.slack = slack;
@@ -61,10 +63,11 @@ TEST_CASE("a network picture draws bones, strands with their tensions, and nodes
   CHECK(svg.find("test &lt;network&gt;") != std::string::npos);
   CHECK(svg.find(">PN 12.5</text>") != std::string::npos);
   CHECK(svg.find(">NQ 0.0</text>") != std::string::npos);
-  CHECK(count(svg, "stroke-dasharray=\"4 3\"") >= 2);  // NQ is slack (both views)
-  CHECK(svg.find("#8b0000") != std::string::npos);     // PN is the largest tension
-  CHECK(svg.find("BONE1") == std::string::npos);       // bones are not labelled
-  CHECK(count(svg, "class=\"node\"") == 6);            // 3 nodes x 2 views
+  CHECK(count(svg, "stroke-dasharray=\"4 3\"") >= 4);  // NQ and PN_tendon: slack, both views
+  CHECK(svg.find(">PN_tendon 0.0</text>") == std::string::npos);  // beside PN: not labelled
+  CHECK(svg.find("#8b0000") != std::string::npos);                // PN is the largest tension
+  CHECK(svg.find("BONE1") == std::string::npos);                  // bones are not labelled
+  CHECK(count(svg, "class=\"node\"") == 6);                       // 3 nodes x 2 views
 }
 
 TEST_CASE("the chart has a panel per case and bars for both models and the paper") {
