@@ -27,12 +27,38 @@ void add_frames(support::DiagnosticBuilder& d, const ir::Model& m, ir::NodeId id
   for (const auto& f : m.prov(p).frames) d.note(f.what, f.span);
 }
 
+// S7004: the first unloaded node at its statement, the others counted and named (a few).
+void report_unloaded(const ir::Model& model, const runtime::CaseResult& result,
+                     support::DiagnosticEngine& diags) {
+  const auto& nodes = result.report.unloaded;
+  if (nodes.empty()) return;
+  const ir::NodeId first = nodes.front();
+  auto d = diags.emit(
+      support::Code::unloaded_node, node_span(model, first),
+      fmt::format("{} carries no force in case `{}`", node_label(model, first), result.name),
+      "position undetermined");
+  d.note(
+      "every element at it is slack or unstressed (0 N) and nothing loads it, so any nearby "
+      "position is an equilibrium too: it was held where the solve left it; the tensions are "
+      "exact");
+  if (nodes.size() > 1) {
+    std::string names;
+    for (size_t i = 1; i < nodes.size() && i < 6; ++i)
+      names += fmt::format("{}`{}`", i > 1 ? ", " : "", model.node(nodes[i]).name);
+    if (nodes.size() > 6) names += ", ...";
+    d.note(fmt::format("{} more node{} like it: {}", nodes.size() - 1, nodes.size() > 2 ? "s" : "",
+                       names));
+  }
+  d.help("load it, shorten its strands so they become taut, or ground it if its position matters");
+  add_frames(d, model, first);
+}
+
 }  // namespace
 
 void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
                      const runtime::SolverOptions& options, support::DiagnosticEngine& diags) {
   const runtime::SolveReport& r = result.report;
-  if (r.converged()) return;
+  if (r.converged()) return report_unloaded(model, result, diags);
   support::Span span = node_span(model, r.worst_node);
   std::string who = node_label(model, r.worst_node);
   std::string solver(solver_name(r.solver));

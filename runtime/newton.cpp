@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "runtime/solvers.hpp"
+#include "runtime/unloaded.hpp"
 
 namespace sinew::runtime {
 namespace {
@@ -50,7 +51,8 @@ struct NewtonSolver::Impl {
   bool done = false;
   Status status = Status::converged;
   Residual residual;
-  bool mechanism_checked = false;
+  Incidence incidence;            ///< for the unloaded-node test at equilibrium
+  std::vector<uint8_t> unloaded;  ///< per node: 1 when it carries no force (set at the end)
 
   Impl(const Model& m, const SolverOptions& o) : model(m), options(o) {
     if (o.max_iterations > 0) cap = o.max_iterations;
@@ -59,6 +61,8 @@ struct NewtonSolver::Impl {
     for (size_t e = 0; e < model.elements(); ++e)
       longest = std::max<size_t>(longest, model.path_begin[e + 1] - model.path_begin[e]);
     grad.assign(longest, Vector3d::Zero());
+    incidence = node_incidence(model);
+    unloaded.assign(model.nodes(), 0);
     build_pattern();
     evaluate(model, ws);
   }
@@ -255,18 +259,39 @@ struct NewtonSolver::Impl {
   }
 
   /// At equilibrium, a (near) zero pivot of the undamped model Hessian is a free direction.
-  /// A tiny shift keeps the factorization going past an exactly zero pivot.
+  /// Nodes that carry no force are held first (their rows are zero: any position near theirs
+  /// is an equilibrium with the same tensions) and listed in the report instead. A tiny shift
+  /// keeps the factorization going past an exactly zero pivot.
   void check_mechanism(SolveReport& report) {
     if (model.dof == 0) return;
     assemble();
     const double max_diag = std::max(diag0.maxCoeff(), 1e-300);
     for (size_t i = 0; i < diag.size(); ++i) *diag[i] = diag0[col(i)] + 1e-13 * max_diag;
+    hold_unloaded(report, max_diag);
     ldlt.factorize_in_place(hessian);
     const auto& d = ldlt.vectorD();
     Index k = 0;
     const double d_min = d.minCoeff(&k), d_max = std::max(d.cwiseAbs().maxCoeff(), 1e-300);
     if (ldlt.info() == Eigen::Success && d_min > 1e-9 * d_max) return;
-    // The null vector z solves L^T z = e_k (then H z = L D e_k ~ 0).
+    report_mechanism(report, k);
+    report.detail = fmt::format("the stiffness is singular at equilibrium (pivot {:.3g} of {:.3g})",
+                                d_min, d_max);
+  }
+
+  /// Marks the unloaded nodes (|T| <= tolerance in all their elements), lists them in the
+  /// report and pins their coordinates with a unit-relative stiffness.
+  void hold_unloaded(SolveReport& report, double max_diag) {
+    if (find_unloaded(model, incidence, ws, options.tolerance, unloaded) == 0) return;
+    for (size_t i = 0; i < model.nodes(); ++i) {
+      if (!unloaded[i]) continue;
+      report.unloaded.push_back(ir::NodeId(static_cast<int32_t>(i)));
+      for (uint8_t j = 0; j < model.dof_count[i]; ++j)
+        *diag[static_cast<size_t>(perm[static_cast<size_t>(model.dof_offset[i] + j)])] += max_diag;
+    }
+  }
+
+  /// The null vector z solves L^T z = e_k (then H z = L D e_k ~ 0): its largest node part.
+  void report_mechanism(SolveReport& report, Index k) {
     Eigen::VectorXd z = Eigen::VectorXd::Zero(model.dof);
     z[k] = 1;
     ldlt.matrixU().solveInPlace(z);
@@ -284,8 +309,6 @@ struct NewtonSolver::Impl {
       }
     }
     report.status = Status::mechanism;
-    report.detail = fmt::format("the stiffness is singular at equilibrium (pivot {:.3g} of {:.3g})",
-                                d_min, d_max);
   }
 
   SolveReport run() {

@@ -29,6 +29,9 @@ struct SolveReport {
   ir::NodeId worst_node;      ///< node with the largest residual (or the mechanism's node)
   ir::Vec3 free_direction{};  ///< mechanism: the direction the node can move freely in
   std::string detail;         ///< one line for a note ("stopped after 200000 iterations", ...)
+  /// newton, converged: nodes that carry no force (every element at them slack or at 0 N, no
+  /// load), so their position is undetermined; held where the solve left them, not mechanisms.
+  std::vector<ir::NodeId> unloaded;
   bool converged() const { return status == Status::converged; }
 };
 

@@ -45,24 +45,32 @@ runtime::CaseResult solve(const ir::Model& m, std::optional<ir::CaseId> which,
 // docs/physics.md; the examples are held to twice the threshold.
 constexpr double kAgreement_N = 0.5;
 
-// Known limitation (docs/physics.md): newton reports a node that hangs only on strands gone
-// slack as a mechanism, where relax leaves it in place. Listed here so the test flips, and is
-// updated, when the runtime learns to hold such nodes.
-bool known_newton_mechanism(const std::string& file, std::string_view case_name) {
-  return file == "examples/language/mirror.sinew" ||
-         file == "examples/language/mirror_legacy.sinew" ||
-         (file == "examples/extensor/finger.sinew" && case_name == "III");
+// Was: models where newton reported a mechanism that relax leaves in place (mirror*.sinew,
+// extensor case III). None since newton holds the nodes that carry no force (S7004,
+// docs/physics.md); a file listed here is expected to report Status::mechanism.
+bool known_newton_mechanism(const std::string& /*file*/, std::string_view /*case_name*/) {
+  return false;
+}
+
+// Where relax's 0.25 N node residual leaves tensions off by more than kAgreement_N: extensor
+// case III, whose G nodes hang on 0 N strands, converges slowly there (measured: EH off by
+// 1.44 N at 0.25 N, by 0.06 N at 0.01 N). relax is run to 0.01 N for these.
+double relax_threshold(const std::string& file, std::string_view case_name) {
+  return file == "examples/extensor/finger.sinew" && case_name == "III" ? 0.01 : 0.25;
 }
 
 // Both solvers on one case: converged, finite, agreeing within kAgreement_N (PHYSICS.md 7).
 std::vector<double> solve_both(const ir::Model& m, std::optional<ir::CaseId> which,
                                const std::string& file) {
+  std::string_view case_name = which ? std::string_view(m.cases[which->index()].name) : "default";
   runtime::CaseResult newton = solve(m, which, runtime::SolverKind::newton);
-  runtime::CaseResult relax = solve(m, which, runtime::SolverKind::relax);
+  runtime::SolverOptions relax_options;
+  relax_options.solver = runtime::SolverKind::relax;
+  relax_options.threshold = relax_threshold(file, case_name);
+  runtime::CaseResult relax = runtime::solve_case(m, which, relax_options);
   INFO("newton: " << runtime::to_string(newton.report.status) << " " << newton.report.detail);
   INFO("relax: " << runtime::to_string(relax.report.status) << " " << relax.report.detail);
   REQUIRE(relax.report.converged());
-  std::string_view case_name = which ? std::string_view(m.cases[which->index()].name) : "default";
   if (known_newton_mechanism(file, case_name)) {
     CHECK(newton.report.status == runtime::Status::mechanism);
     std::vector<double> tensions;

@@ -10,20 +10,59 @@ using runtime::SolverKind;
 using runtime::Status;
 using test::Builder;
 
-TEST_CASE("a node held only by a slack strand is a mechanism", "[runtime][newton]") {
+TEST_CASE("a node held only by a slack strand carries no force: held, listed, no mechanism",
+          "[runtime][newton]") {
+  Builder b;
+  auto a = b.ground("A", {0, 0, 0});
+  b.node("N", {10, 0, 0});
+  b.tendon("loose", {a, ir::NodeId(1)}, 785, 15);  // rest 15 mm over a 10 mm gap: slack
+  b.the_case();
+  const auto r = test::solve(b.m, SolverKind::newton);
+  REQUIRE(r.report.status == Status::converged);
+  REQUIRE(r.report.unloaded.size() == 1);
+  CHECK(r.report.unloaded[0].value == 1);
+  CHECK(r.elements[0].tension == 0);
+  CHECK(test::dist(r.nodes[1].position, {10, 0, 0}) == 0);  // held where it started
+}
+
+// Closed form: A grounded, N pulled by 10 N along +x through AN (EA 785 N, L0 10 mm), so
+// T = 10 N and N sits at x = 10 (1 + 10 / 785) mm; S hangs from N on NS (L0 15 mm over a
+// ~9.9 mm gap: slack), and S2 from S on another slack strand: a chain of unloaded nodes.
+TEST_CASE("a slack chain hanging from a loaded node: exact tensions, the chain held",
+          "[runtime][newton]") {
   Builder b;
   auto a = b.ground("A", {0, 0, 0});
   auto n = b.node("N", {10, 0, 0});
-  b.tendon("loose", {a, n}, 785, 15);  // rest 15 mm over a 10 mm gap: slack
-  b.the_case();
-  const auto r = test::solve(b.m, SolverKind::newton);
-  CHECK(r.report.status == Status::mechanism);
-  CHECK(r.report.worst_node.value == 1);
-  CHECK(test::norm(r.report.free_direction) == Approx(1));
-  CHECK_FALSE(r.report.detail.empty());
+  auto s = b.node("S", {20, 0, 0});
+  auto s2 = b.node("S2", {20, 5, 0});
+  b.tendon("AN", {a, n}, 785, 10);
+  b.tendon("NS", {n, s}, 785, 15);
+  b.tendon("SS2", {s, s2}, 785, 8);
+  b.load(n, {10, 0, 0});
+  for (auto kind : {SolverKind::newton, SolverKind::relax}) {
+    runtime::SolverOptions o;
+    o.threshold = 1e-6;
+    const auto r = test::solve(b.m, kind, o);
+    CAPTURE(runtime::to_string(kind));
+    REQUIRE(r.report.converged());
+    CHECK(r.elements[0].tension == Approx(10).epsilon(1e-6));
+    CHECK(r.nodes[1].position[0] == Approx(10 * (1 + 10.0 / 785)).epsilon(1e-6));
+    CHECK(r.elements[1].tension == 0);
+    CHECK(r.elements[2].tension == 0);
+    CHECK(test::dist(r.nodes[2].position, {20, 0, 0}) == 0);
+    CHECK(test::dist(r.nodes[3].position, {20, 5, 0}) == 0);
+    if (kind == SolverKind::newton) {
+      REQUIRE(r.report.unloaded.size() == 2);  // N has a taut strand: determined
+      CHECK(r.report.unloaded[0].value == 2);
+      CHECK(r.report.unloaded[1].value == 3);
+    }
+  }
 }
 
-TEST_CASE("a straight unloaded chain is a mechanism across its line", "[runtime][newton]") {
+TEST_CASE("a straight unstressed chain carries no force: its middle node is unloaded",
+          "[runtime][newton]") {
+  // Stiff along the line but free across it at 0 N: any small sideways position is an
+  // equilibrium to first order, and every tension (0 N) is exact.
   Builder b;
   auto a = b.ground("A", {0, 0, 0});
   auto m = b.node("M", {10, 0, 0});
@@ -32,9 +71,46 @@ TEST_CASE("a straight unloaded chain is a mechanism across its line", "[runtime]
   b.tendon("r", {m, c});
   b.the_case();
   const auto r = test::solve(b.m, SolverKind::newton);
+  REQUIRE(r.report.status == Status::converged);
+  REQUIRE(r.report.unloaded.size() == 1);
+  CHECK(r.report.unloaded[0].value == 1);
+}
+
+TEST_CASE("a loaded node free along its line is still a mechanism", "[runtime][newton]") {
+  // Two 5 N force sources pull N toward A and toward C: balanced wherever N is on the line,
+  // with nothing resisting a move along it (force sources have no stiffness). Loaded: S7002.
+  Builder b;
+  auto a = b.ground("A", {0, 0, 0});
+  auto n = b.node("N", {10, 0, 0});
+  auto c = b.ground("C", {20, 0, 0});
+  b.force_muscle("left", a, n, 5);
+  b.force_muscle("right", n, c, 5);
+  b.the_case();
+  const auto r = test::solve(b.m, SolverKind::newton);
   REQUIRE(r.report.status == Status::mechanism);
   CHECK(r.report.worst_node.value == 1);
-  CHECK(std::abs(r.report.free_direction[0]) < 1e-6);  // free across, stiff along the line
+  CHECK(std::abs(r.report.free_direction[0]) == Approx(1).margin(1e-6));  // along the line
+  CHECK(r.report.unloaded.empty());
+  CHECK_FALSE(r.report.detail.empty());
+}
+
+TEST_CASE("a mechanism next to an unloaded node is reported, the unloaded node listed",
+          "[runtime][newton]") {
+  // As above, plus a node S hanging from N on a slack strand: S is held, N still free.
+  Builder b;
+  auto a = b.ground("A", {0, 0, 0});
+  auto n = b.node("N", {10, 0, 0});
+  auto c = b.ground("C", {20, 0, 0});
+  auto s = b.node("S", {10, 5, 0});
+  b.force_muscle("left", a, n, 5);
+  b.force_muscle("right", n, c, 5);
+  b.tendon("hang", {n, s}, 785, 8);
+  b.the_case();
+  const auto r = test::solve(b.m, SolverKind::newton);
+  REQUIRE(r.report.status == Status::mechanism);
+  CHECK(r.report.worst_node.value == 1);
+  REQUIRE(r.report.unloaded.size() == 1);
+  CHECK(r.report.unloaded[0].value == 3);
 }
 
 TEST_CASE("a taut V-cable is not a mechanism", "[runtime][newton]") {
