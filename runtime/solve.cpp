@@ -1,5 +1,7 @@
 #include "runtime/solve.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "runtime/packed.hpp"
@@ -86,6 +88,28 @@ void fill_surfaces(const Model& model, const Workspace& ws, CaseResult& out) {
   }
 }
 
+/// A converged state where an element pulls through a zero-length segment is no equilibrium
+/// (the pull has no direction; e.g. a force source that dragged its node onto its anchor).
+void check_collapsed(const ir::Model& ir_model, const Model& model, const Workspace& ws,
+                     double min_tension, SolveReport& report) {
+  if (!report.converged()) return;
+  const int32_t p = collapsed_segment(model, ws, min_tension);
+  if (p < 0) return;
+  size_t e = 0;
+  while (model.path_begin[e + 1] <= static_cast<uint32_t>(p)) ++e;
+  const auto a = static_cast<size_t>(model.path_nodes[static_cast<size_t>(p)]);
+  const auto b = static_cast<size_t>(model.path_nodes[static_cast<size_t>(p) + 1]);
+  const size_t moving = model.dof_count[static_cast<size_t>(model.source[a][0])] > 0 ? a : b;
+  report.status = Status::diverged;
+  report.worst_node = ir::NodeId(static_cast<int32_t>(moving));
+  report.residual = std::abs(ws.tension[e]);
+  report.unloaded.clear();
+  report.detail = fmt::format(
+      "element `{}` pulls with {:.3g} N through a segment of zero length ({} on {}): a pull with "
+      "no direction, so this is no equilibrium; nothing in the model can balance the load",
+      ir_model.elements[e].name, ws.tension[e], ir_model.nodes[a].name, ir_model.nodes[b].name);
+}
+
 }  // namespace
 
 CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which,
@@ -105,6 +129,9 @@ CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which
     out.report = newton->run();
     ws = &newton->workspace();
   }
+  check_collapsed(ir_model, model, *ws,
+                  options.solver == SolverKind::relax ? options.threshold : options.tolerance,
+                  out.report);
   fill_nodes(ir_model, model, *ws, out);
   fill_contacts(model, *ws, out);
   fill_elements(ir_model, model, *ws, out);

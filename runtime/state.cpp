@@ -216,6 +216,15 @@ void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& 
   compute_positions(model, q, x);
 }
 
+int32_t collapsed_segment(const Model& model, const Workspace& ws, double min_tension) {
+  for (size_t e = 0; e < model.elements(); ++e) {
+    if (!(std::abs(ws.tension[e]) > min_tension)) continue;
+    for (uint32_t p = model.path_begin[e]; p + 1 < model.path_begin[e + 1]; ++p)
+      if (!ws.seg[p].wrapped && ws.seg[p].length == 0) return static_cast<int32_t>(p);
+  }
+  return -1;
+}
+
 Residual max_residual(const Model& model, const Workspace& ws) {
   Residual r;
   for (size_t i = 0; i < model.nodes(); ++i) {

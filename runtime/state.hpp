@@ -48,6 +48,11 @@ double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws);
 /// x = positions for q, then every contact node inside its surface moved back onto it.
 void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& x);
 
+/// The first path index p whose straight segment has zero length while its element pulls with
+/// |T| > min_tension (N), or -1. Such a pull has no direction: evaluate() applies no force for
+/// it, so a "balanced" state with one is not an equilibrium.
+int32_t collapsed_segment(const Model& model, const Workspace& ws, double min_tension);
+
 struct Residual {
   double value = 0;   ///< N: largest generalized force norm of any node
   int32_t node = -1;  ///< the node where it is

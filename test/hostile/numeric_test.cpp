@@ -196,19 +196,26 @@ double net_force(const sinew::ir::Model& m, const sinew::runtime::CaseResult& r,
 
 }  // namespace
 
-// KNOWN FAILURE (newton, 2026-12-14): with tendons of EA ~ 8e-37 N the force-source muscle
-// drags C onto its grounded origin M; newton then reports "converged", residual ~3e-33 N,
-// with the muscle at length 0 still carrying 10 N. A 10 N pull of no direction is not an
-// equilibrium: the honest outcomes are a diagnostic (mechanism / no equilibrium) or a balance.
-TEST_CASE("tiny modulus: a converged answer balances the free node by independent statics",
-          "[hostile][!shouldfail]") {
+// With tendons of EA ~ 8e-37 N the force-source muscle drags C onto its grounded origin M,
+// where the muscle's segment has zero length and its 10 N pull no direction. By statics there is
+// no equilibrium (the tendons would need strains of ~1e37), so "converged" would be a lie: newton
+// must report that it did not reach one, at C, with the unbalanced 10 N (it used to claim
+// "converged", residual 3e-33 N, until 2026-12-15).
+TEST_CASE("tiny modulus: a pull collapsed to zero length is no equilibrium", "[hostile]") {
   Outcome o;
   run_text(o, v_model("1e-30"));
   REQUIRE(o.model);
   const auto& r = o.newton.front();
-  INFO(r.report.detail);
-  REQUIRE(r.report.converged());
-  CHECK(net_force(*o.model, r, 2) <= 0.25);
+  INFO(sinew::runtime::to_string(r.report.status) << ": " << r.report.detail);
+  if (r.report.converged()) {  // only a balance by independent statics would be honest
+    CHECK(net_force(*o.model, r, 2) <= 0.25);
+    return;
+  }
+  CHECK(r.report.status == sinew::runtime::Status::diverged);
+  CHECK(r.report.worst_node.value == 2);  // C
+  CHECK(r.report.residual == Approx(10).epsilon(1e-6));
+  CHECK(r.report.detail.find("`CM`") != std::string::npos);
+  CHECK(r.report.detail.find("zero length") != std::string::npos);
 }
 
 TEST_CASE("coincident nodes: the converged answer balances B by independent statics", "[hostile]") {
