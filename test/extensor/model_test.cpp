@@ -185,3 +185,22 @@ TEST_CASE("the ulnar side is the MIRROR image of the radial side, and so is the 
     }
   }
 }
+
+TEST_CASE("a passive tendon is slack whenever its muscle pulls, and holds its node otherwise") {
+  for (const auto& sets : {kModel1, kModel2, kModel2b}) {
+    ModelRun relax = solve(sets, runtime::SolverKind::relax);
+    for (const auto& [muscle, tendon] : {std::pair{"EC", "EC_tendon"}, std::pair{"DI", "DI_tendon"},
+                                         std::pair{"PI", "PI_tendon"}}) {
+      for (const char* c : {"I", "II", "III"}) {
+        INFO(sets.back() << " case " << c << ": " << tendon);
+        auto t = relax.tension(c, tendon);
+        auto m = relax.tension(c, muscle);
+        REQUIRE(t);
+        REQUIRE(m);
+        if (*m > 0) CHECK(*t < 0.01);
+      }
+    }
+    // Model 1, Case II: the unloaded EC's tendon holds A, which AF pulls distally.
+    if (sets == kModel1) CHECK(*relax.tension("II", "EC_tendon") > 0.5);
+  }
+}
