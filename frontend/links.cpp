@@ -21,17 +21,21 @@ std::vector<const Expr*> items(const Expr& e) {
 }
 }  // namespace
 
-bool Lowerer::via_refs(const syntax::Arg& a, std::vector<NameRef>& path) {
+bool Lowerer::node_refs(const syntax::Arg& a, std::string_view what, std::vector<NameRef>& out) {
   bool ok = true;
   for (const Expr* e : items(*a.value)) {
-    auto ref = node_ref(*e, "a via point");
+    auto ref = node_ref(*e, what);
     if (ref) {
-      path.push_back(*ref);
+      out.push_back(*ref);
     } else {
       ok = false;
     }
   }
   return ok;
+}
+
+bool Lowerer::via_refs(const syntax::Arg& a, std::vector<NameRef>& path) {
+  return node_refs(a, "a via point", path);
 }
 
 void Lowerer::contact_refs(const syntax::Arg& a, int32_t node) {

@@ -50,6 +50,8 @@ struct Pending {
 struct MirrorRequest {
   NameRef image, source;
   ir::Vec3 normal{}, point{};  ///< unit normal; a point of the plane (mm)
+  /// `swap=(P, Q, ...)`: outside nodes paired as each other's images (P <-> Q, ...).
+  std::vector<NameRef> swaps;
   support::Span span;
   std::vector<support::Child> prov_frames;
 };
@@ -81,10 +83,14 @@ class Lowerer {
   void mirror(const syntax::Stmt& s, const NameRef& name);
   void surface(const syntax::Stmt& s, const NameRef& name, bool sphere);
   void apply_mirror(const MirrorRequest& r);
+  int swap_partner(const MirrorRequest& r, const std::string& key) const;
+  void record_swaps(const MirrorRequest& r, const std::vector<bool>& used, ir::Mirror& record);
   void import(const syntax::Stmt& s);
   std::optional<std::string> find_import(const syntax::Stmt& s, const syntax::Expr& what);
   void lower_stmts_of(const syntax::File& file);
   // links.cpp: the parts of a link statement beyond `Ja Jb L K R`
+  /// `x` or `(x, y, ...)`: names of nodes (resolved later), each described as `what`.
+  bool node_refs(const syntax::Arg& a, std::string_view what, std::vector<NameRef>& out);
   bool via_refs(const syntax::Arg& a, std::vector<NameRef>& path);
   void contact_refs(const syntax::Arg& a, int32_t node);
   void wrap_refs(const syntax::Arg& a, ir::Element& e, int32_t element);

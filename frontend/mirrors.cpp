@@ -1,8 +1,10 @@
-// `IMAGE = MIRROR INSTANCE normal=(nx, ny, nz) [point=(x, y, z)]`: a reflected copy of every
-// node, element and surface of an instance. Applied in finish(), when every statement has
-// been lowered, on the not-yet-resolved references (pending_), so the image's references are
-// the source's with the instance prefix swapped. A connection from the instance to a node
-// outside it must lie on the plane (it maps to itself); anything else cannot be mirrored.
+// `IMAGE = MIRROR INSTANCE normal=(nx, ny, nz) [point=(x, y, z)] [swap=(P, Q, ...)]`: a
+// reflected copy of every node, element and surface of an instance. Applied in finish(), when
+// every statement has been lowered, on the not-yet-resolved references (pending_), so the
+// image's references are the source's with the instance prefix swapped. A connection from the
+// instance to a node outside it maps to itself, so it must lie on the plane, unless `swap`
+// pairs it with its image (P <-> Q): then the image connects to the partner, and the pair is
+// recorded so that lint W1013 checks the partner really is the reflection.
 #include <cmath>
 
 #include "frontend/lower.hpp"
@@ -29,7 +31,9 @@ bool starts_with(const std::string& s, const std::string& prefix) {
 }  // namespace
 
 void Lowerer::mirror(const Stmt& s, const NameRef& name) {
-  if (!check_args(s, 1, 1, {"normal", "point"}, "IMAGE = MIRROR INSTANCE normal=(x, y, z)")) return;
+  if (!check_args(s, 1, 1, {"normal", "point", "swap"},
+                  "IMAGE = MIRROR INSTANCE normal=(x, y, z) [point=(x, y, z)] [swap=(P, Q)]"))
+    return;
   auto src = node_ref(*positional(s)[0]->value, "the mirrored instance");
   const syntax::Arg* normal = keyword(s, "normal");
   if (!src) return;
@@ -53,6 +57,17 @@ void Lowerer::mirror(const Stmt& s, const NameRef& name) {
     return;
   }
   MirrorRequest r;
+  if (const syntax::Arg* swap = keyword(s, "swap")) {
+    if (!node_refs(*swap, "a swapped node", r.swaps)) return;
+    if (r.swaps.size() % 2 != 0) {
+      diags_
+          .emit(Code::cannot_mirror, swap->value->span,
+                "`swap` pairs nodes with their images: it needs an even number of names",
+                std::to_string(r.swaps.size()) + " names")
+          .help("write each node next to its image: `swap=(P, P_image, Q, Q_image)`");
+      return;
+    }
+  }
   r.image = name;
   r.source = *src;
   r.normal = {(*n)[0] / len, (*n)[1] / len, (*n)[2] / len};
@@ -60,6 +75,32 @@ void Lowerer::mirror(const Stmt& s, const NameRef& name) {
   r.span = s.span;
   r.prov_frames = context_;
   mirrors_.push_back(std::move(r));
+}
+
+/// The index in r.swaps of the partner of `key`, or -1 when `key` is not swapped.
+int Lowerer::swap_partner(const MirrorRequest& r, const std::string& key) const {
+  for (size_t i = 0; i + 1 < r.swaps.size(); i += 2) {
+    if (r.swaps[i].key == key) return static_cast<int>(i + 1);
+    if (r.swaps[i + 1].key == key) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+/// Swapped pairs are mirrored pairs too (for W1013). A name that no connection used is
+/// reported here if unknown (a used one is reported where it is resolved).
+void Lowerer::record_swaps(const MirrorRequest& r, const std::vector<bool>& used,
+                           ir::Mirror& record) {
+  for (size_t i = 0; i + 1 < r.swaps.size(); i += 2) {
+    auto a = nodes_.find(r.swaps[i].key), b = nodes_.find(r.swaps[i + 1].key);
+    if (a != nodes_.end() && b != nodes_.end()) {
+      record.nodes.push_back({ir::NodeId(a->second.id), ir::NodeId(b->second.id)});
+      continue;
+    }
+    for (size_t k : {i, i + 1})
+      if (!used[k] && nodes_.find(r.swaps[k].key) == nodes_.end())
+        diags_.emit(Code::unknown_joint, r.swaps[k].span, "unknown joint `" + r.swaps[k].key + "`",
+                    "not defined");
+  }
 }
 
 void Lowerer::apply_mirror(const MirrorRequest& r) {
@@ -126,6 +167,7 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
     return;
   }
   // Copy the source's references for the image, swapping the prefix.
+  std::vector<bool> swap_used(r.swaps.size(), false);
   size_t n_pending = pending_.size();
   for (size_t k = 0; k < n_pending; ++k) {
     Pending p = pending_[k];
@@ -140,6 +182,9 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
     p.owner = it->second;
     if (starts_with(p.ref.key, from)) {
       p.ref.key = map_key(p.ref.key);
+    } else if (int partner = swap_partner(r, p.ref.key); partner >= 0) {
+      p.ref = r.swaps[static_cast<size_t>(partner)];
+      swap_used[static_cast<size_t>(partner)] = true;
     } else if (p.slot == Pending::element_path || p.slot == Pending::surface_anchor) {
       // A connection to a node outside the instance maps to itself: it must be on the plane.
       auto outside = nodes_.find(p.ref.key);
@@ -155,13 +200,16 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
                     "mirrored here")
               .label(p.ref.span, "connected here")
               .note("the image would need the reflection of `" + p.ref.key +
-                    "`; pass a node on the plane through the port, or mirror the port's node too");
+                    "`; pass a node on the plane through the port, or pair it with its image: "
+                    "`swap=(" +
+                    p.ref.key + ", IMAGE)`");
           return;
         }
       }
     }
     pending_.push_back(std::move(p));
   }
+  record_swaps(r, swap_used, record);
   record.prov = provenance(r.span);
   model_.mirrors.push_back(std::move(record));
 }

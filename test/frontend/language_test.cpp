@@ -208,6 +208,36 @@ TEST_CASE("mirror errors: not an instance; connected off the plane") {
   CHECK(b.has("E0340"));
 }
 
+TEST_CASE("mirror swap: an off-plane connection goes to the named image") {
+  const std::string side =
+      "submodel Side(A, O) {\n  K = JOINT 10 5 3 1\n  T = TENDON A K 5 1e9 0.5\n"
+      "  U = TENDON O K 2 1e9 0.5\n}\nM = JOINT 0 0 0 1 /GROUNDED\n"
+      "Or = JOINT 10 5 2 1 /GROUNDED\nOu = JOINT 10 5 -2 1 /GROUNDED\nradial = Side M Or\n";
+  Compiled c;
+  compile_text(c, side + "ulnar = MIRROR radial normal=(0, 0, 1) swap=(Or, Ou)\n");
+  INFO(c.text());
+  REQUIRE(c.model);
+  auto u = c.model->find_element("ulnar.U");
+  REQUIRE(u);
+  CHECK(c.model->node(c.model->element(*u).path[0]).name == "Ou");
+  CHECK(c.model->node(c.model->element(*u).path[1]).name == "ulnar.K");
+  auto t = c.model->find_element("ulnar.T");
+  REQUIRE(t);
+  CHECK(c.model->node(c.model->element(*t).path[0]).name == "M");  // on the plane: itself
+  REQUIRE(c.model->mirrors.size() == 1);
+  CHECK(c.model->mirrors[0].nodes.size() == 2);  // K and the swapped pair (for W1013)
+  Compiled odd;
+  compile_text(odd, side + "ulnar = MIRROR radial normal=(0, 0, 1) swap=(Or)\n");
+  CHECK(odd.has("E0340"));
+  Compiled unknown;
+  compile_text(unknown, side + "ulnar = MIRROR radial normal=(0, 0, 1) swap=(Or, Ox)\n");
+  CHECK(unknown.has("E0201"));
+  Compiled missing;
+  compile_text(missing, side + "ulnar = MIRROR radial normal=(0, 0, 1)\n");
+  CHECK(missing.has("E0340"));
+  CHECK(missing.text().find("swap=(Or, IMAGE)") != std::string::npos);
+}
+
 TEST_CASE("cases, reports and variants") {
   const char* text =
       "variant topology = winslow | garcia_elias\n"
