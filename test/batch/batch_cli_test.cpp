@@ -236,13 +236,19 @@ TEST_CASE("mistakes in the batch itself stop it before any run, exit 2", "[batch
 
 TEST_CASE("a case with no equilibrium is one row with its status and S700x message",
           "[batch][cli]") {
-  // Ligaments 40 mm long are slack: the rhombus's side nodes can move freely (a mechanism).
-  auto r = sinew("batch " + kModel + " --param ligament_L=29.9mm,40mm -o " + path("mech.csv"));
+  // A load F on a node that no element holds: with F = 0 it is merely undetermined (S7004,
+  // a warning: converged); with F = 1 N nothing can balance it, so there is no equilibrium.
+  const std::string model = path("unbalanced.sinew");
+  write(model,
+        "param F = 0 N\nA = JOINT 0 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1\n"
+        "T = TENDON A B 9 1e9 0.5\nO = JOINT 20 0 0 1\ncase pull {\n"
+        "  load O (F * (0, 1, 0))\n}\n");
+  auto r = sinew("batch " + model + " --param F=0N,1N -o " + path("mech.csv"));
   CHECK(r.exit == 3);
   auto ls = lines(slurp(path("mech.csv")));
-  REQUIRE(ls.size() == 2u + 7u + 1u);
+  REQUIRE(ls.size() == 2u + 1u + 1u);
   CHECK(has(ls[2], ",converged,"));
-  CHECK(ls[9].rfind("1," + kModel + ",40,default,,,,,false,", 0) == 0);
-  CHECK(has(ls[9], ",mechanism,S7002 "));
-  CHECK(has(r.err, "run 1 (file=" + kModel + ", ligament_L_mm=40) failed"));
+  CHECK(ls[3].rfind("1," + model + ",1,pull,,,,,false,", 0) == 0);
+  CHECK(has(ls[3], ",S7001 "));
+  CHECK(has(r.err, "run 1 (file=" + model + ", F_N=1) failed"));
 }
