@@ -131,6 +131,12 @@ LawValue law_eval(const PackedLaw& law, double l, Table table) {
 double law_energy(const PackedLaw& law, double l, Table table) {
   if (law.kind == LawKind::force_source) return law.force * l;
   const double l0 = law.rest_length;
+  if (!law.constant_volume && l0 > 0) {  // the common laws in closed form: EA d^2 / (2 L0)
+    const double d = l - l0;
+    if (law.kind == LawKind::linear) return 0.5 * law.ea * d * d / l0;
+    if (law.kind == LawKind::tension_linear || law.kind == LawKind::length_actuator)
+      return d > 0 ? 0.5 * law.ea * d * d / l0 : 0;
+  }
   std::array<double, 8> kinks{};
   const int n = breakpoints(law, table, kinks);
   std::sort(kinks.begin(), kinks.begin() + n);

@@ -38,14 +38,21 @@ struct NewtonSolver::Impl {
   const Model& model;
   SolverOptions options;
   Workspace ws;
-  Sparse hessian;  ///< dof x dof, upper triangle, rows/cols permuted by `perm`
+  Workspace trial;  ///< the line search's candidate state, swapped into ws when accepted
+  Sparse hessian;   ///< dof x dof, upper triangle, rows/cols permuted by `perm`
   Ldlt ldlt;
   std::vector<int> perm;       ///< dof -> row in `hessian` (fill-reducing ordering)
   std::vector<double*> diag;   ///< dof (permuted): pointers to the diagonal values
   Eigen::VectorXd diag0;       ///< permuted: undamped diagonal
   Eigen::VectorXd rhs, step;   ///< permuted rhs / dof-ordered Newton step, mm
   std::vector<Vector3d> grad;  ///< per path position: dl/dx of the current element
-  double mu = 0;               ///< LM damping factor (relative to diag(H))
+  /// Scatter slots: for element e and path positions (a, b), pair_slot[pair_base[e] + a * count
+  /// + b] is where that node block's entries start in `slots`, in add_node_block's order; each
+  /// is an index into the Hessian's values, or -1 (lower triangle).
+  std::vector<uint32_t> pair_base, pair_slot;
+  std::vector<int32_t> slots;
+  std::vector<uint8_t> identity;  ///< per node: basis is the identity (a free node)
+  double mu = 0;                  ///< LM damping factor (relative to diag(H))
   int iterations = 0;
   int cap = kNewtonDefaultCap;
   bool done = false;
@@ -57,6 +64,7 @@ struct NewtonSolver::Impl {
   Impl(const Model& m, const SolverOptions& o) : model(m), options(o) {
     if (o.max_iterations > 0) cap = o.max_iterations;
     init_workspace(model, ws);
+    init_workspace(model, trial);
     size_t longest = 2;
     for (size_t e = 0; e < model.elements(); ++e)
       longest = std::max<size_t>(longest, model.path_begin[e + 1] - model.path_begin[e]);
@@ -109,6 +117,57 @@ struct NewtonSolver::Impl {
     rhs = Eigen::VectorXd::Zero(n);
     step = Eigen::VectorXd::Zero(n);
     ldlt.analyzePattern(hessian);
+    build_slots();
+  }
+
+  /// Index of entry (r, c), r <= c, in the compressed upper Hessian's values.
+  int32_t value_index(int r, int c) const {
+    const int* inner = hessian.innerIndexPtr();
+    const int* first = inner + hessian.outerIndexPtr()[c];
+    const int* last = inner + hessian.outerIndexPtr()[c + 1];
+    const int* at = std::lower_bound(first, last, r);
+    return static_cast<int32_t>(at - inner);
+  }
+
+  void build_slots() {
+    identity.assign(model.nodes(), 0);
+    for (size_t i = 0; i < model.nodes(); ++i)
+      identity[i] = model.dof_count[i] == 3 && model.basis[i].isIdentity(0) ? 1 : 0;
+    pair_base.assign(model.elements() + 1, 0);
+    for (size_t e = 0; e < model.elements(); ++e) {
+      const uint32_t count = model.path_begin[e + 1] - model.path_begin[e];
+      pair_base[e + 1] = pair_base[e] + count * count;
+    }
+    pair_slot.assign(pair_base.back(), 0);
+    for (size_t e = 0; e < model.elements(); ++e) {
+      const uint32_t begin = model.path_begin[e], count = model.path_begin[e + 1] - begin;
+      for (uint32_t a = 0; a < count; ++a)
+        for (uint32_t b = 0; b < count; ++b) {
+          pair_slot[pair_base[e] + a * count + b] = static_cast<uint32_t>(slots.size());
+          for_each_entry(static_cast<size_t>(model.path_nodes[begin + a]),
+                         static_cast<size_t>(model.path_nodes[begin + b]), [&](int r, int c) {
+                           const int pr = perm[static_cast<size_t>(r)];
+                           const int pc = perm[static_cast<size_t>(c)];
+                           slots.push_back(pr <= pc ? value_index(pr, pc) : -1);
+                         });
+        }
+    }
+  }
+
+  /// Visits the (row dof, column dof) entries of node block (i, j) in add_node_block's order.
+  template <class Fn>
+  void for_each_entry(size_t i, size_t j, Fn&& fn) const {
+    for (size_t ki = 0; ki < 2; ++ki) {
+      const size_t pi = static_cast<size_t>(model.source[i][ki]);
+      if (model.weight[i][ki] == 0 || model.dof_offset[pi] < 0) continue;
+      for (size_t kj = 0; kj < 2; ++kj) {
+        const size_t pj = static_cast<size_t>(model.source[j][kj]);
+        if (model.weight[j][kj] == 0 || model.dof_offset[pj] < 0) continue;
+        for (uint8_t a = 0; a < model.dof_count[pi]; ++a)
+          for (uint8_t b = 0; b < model.dof_count[pj]; ++b)
+            fn(model.dof_offset[pi] + a, model.dof_offset[pj] + b);
+      }
+    }
   }
 
   // ---- assembly ---------------------------------------------------------------------------
@@ -135,6 +194,36 @@ struct NewtonSolver::Impl {
     }
   }
 
+  /// The same through the precomputed slots of element e's path positions (a, b): no search,
+  /// and no basis products for free nodes.
+  void add_pair_block(size_t e, size_t a, size_t b, const Matrix3d& m) {
+    const uint32_t begin = model.path_begin[e], count = model.path_begin[e + 1] - begin;
+    const size_t i = static_cast<size_t>(model.path_nodes[begin + a]);
+    const size_t j = static_cast<size_t>(model.path_nodes[begin + b]);
+    const int32_t* slot = slots.data() + pair_slot[pair_base[e] + a * count + b];
+    double* values = hessian.valuePtr();
+    if (identity[i] && identity[j]) {  // free nodes: weight 1, identity basis, 3 x 3 entries
+      for (Index r = 0; r < 3; ++r)
+        for (Index c = 0; c < 3; ++c, ++slot)
+          if (*slot >= 0) values[*slot] += m(r, c);
+      return;
+    }
+    for (size_t ki = 0; ki < 2; ++ki) {
+      const size_t pi = static_cast<size_t>(model.source[i][ki]);
+      const double wi = model.weight[i][ki];
+      if (wi == 0 || model.dof_offset[pi] < 0) continue;
+      for (size_t kj = 0; kj < 2; ++kj) {
+        const size_t pj = static_cast<size_t>(model.source[j][kj]);
+        const double wj = model.weight[j][kj];
+        if (wj == 0 || model.dof_offset[pj] < 0) continue;
+        const Matrix3d g = wi * wj * model.basis[pi].transpose() * m * model.basis[pj];
+        for (uint8_t r = 0; r < model.dof_count[pi]; ++r)
+          for (uint8_t c = 0; c < model.dof_count[pj]; ++c, ++slot)
+            if (*slot >= 0) values[*slot] += g(r, c);
+      }
+    }
+  }
+
   static Matrix3d projector(const Vector3d& u) { return Matrix3d::Identity() - u * u.transpose(); }
 
   void assemble_element(size_t e) {
@@ -146,25 +235,24 @@ struct NewtonSolver::Impl {
       grad[p + 1 - begin] -= ws.seg[p].dir_b;
     }
     const double k_mat = std::max(ws.tangent[e], 0.0);
-    const auto node = [&](size_t k) { return static_cast<size_t>(model.path_nodes[begin + k]); };
     if (k_mat > 0)
       for (size_t a = 0; a < count; ++a)
         for (size_t b = 0; b < count; ++b)
-          add_node_block(node(a), node(b), k_mat * grad[a] * grad[b].transpose());
+          add_pair_block(e, a, b, k_mat * grad[a] * grad[b].transpose());
     const double t = ws.tension[e];
     if (t <= 0) return;  // slack, or a strut in compression: geometric part dropped
     for (uint32_t p = begin; p + 1 < end; ++p) {
       const SegmentGeometry& g = ws.seg[p];
-      const size_t a = node(p - begin), b = node(p + 1 - begin);
+      const size_t a = p - begin, b = p + 1 - begin;  // path positions
       if (g.wrapped) {  // the tangent points treated as fixed: a curvature block per end
-        if (g.straight_a > 0) add_node_block(a, a, t / g.straight_a * projector(g.dir_a));
-        if (g.straight_b > 0) add_node_block(b, b, t / g.straight_b * projector(g.dir_b));
+        if (g.straight_a > 0) add_pair_block(e, a, a, t / g.straight_a * projector(g.dir_a));
+        if (g.straight_b > 0) add_pair_block(e, b, b, t / g.straight_b * projector(g.dir_b));
       } else if (g.length > 0) {
         const Matrix3d k = t / g.length * projector(g.dir_a);
-        add_node_block(a, a, k);
-        add_node_block(b, b, k);
-        add_node_block(a, b, -k);
-        add_node_block(b, a, -k);
+        add_pair_block(e, a, a, k);
+        add_pair_block(e, b, b, k);
+        add_pair_block(e, a, b, -k);
+        add_pair_block(e, b, a, -k);
       }
     }
   }
@@ -214,6 +302,8 @@ struct NewtonSolver::Impl {
   }
 
   /// Backtracking on the energy; returns the accepted step fraction (0 when none decreased it).
+  /// Each candidate is evaluated whole (forces too) in `trial`, so an accepted one is swapped
+  /// in without evaluating it again.
   double line_search() {
     const double e0 = ws.energy, slope = ws.gen_force.dot(step);
     double work = 1;
@@ -221,9 +311,10 @@ struct NewtonSolver::Impl {
     const double noise = 1e-12 * (std::abs(e0) + work);
     double alpha = 1;
     for (int k = 0; k < 40; ++k, alpha *= 0.5) {
-      ws.q_trial = ws.q + alpha * step;
-      project_contacts(model, ws.q_trial, ws.x_trial);
-      const double e = energy_at(model, ws.q_trial, ws);
+      trial.q = ws.q + alpha * step;
+      project_contacts(model, trial.q, trial.x, &ws.contact_active);
+      evaluate(model, trial);
+      const double e = trial.energy;
       if (e <= e0 - 1e-4 * alpha * slope || std::abs(e - e0) <= noise) return alpha;
     }
     return 0;
@@ -246,8 +337,8 @@ struct NewtonSolver::Impl {
       mu = std::max(mu * 10, 1e-6);
       return true;
     }
-    ws.q = ws.q_trial;
-    evaluate(model, ws);
+    swap_states(ws, trial);
+
     mu = alpha == 1 ? (mu < 1e-9 ? 0 : mu * 0.3) : std::max(mu * 4, 1e-6);
     return true;
   }

@@ -144,6 +144,23 @@ void init_workspace(const Model& model, Workspace& ws) {
   ws.contact_active.assign(model.contacts.size(), 0);
 }
 
+void swap_states(Workspace& a, Workspace& b) {
+  a.q.swap(b.q);
+  a.x.swap(b.x);
+  a.force.swap(b.force);
+  a.primary_force.swap(b.primary_force);
+  a.gen_force.swap(b.gen_force);
+  a.length.swap(b.length);
+  a.tension.swap(b.tension);
+  a.tangent.swap(b.tangent);
+  a.seg.swap(b.seg);
+  a.surface_force.swap(b.surface_force);
+  a.contact_normal.swap(b.contact_normal);
+  a.contact_force.swap(b.contact_force);
+  a.contact_active.swap(b.contact_active);
+  std::swap(a.energy, b.energy);
+}
+
 void compute_positions(const Model& model, const Eigen::VectorXd& q, Eigen::Matrix3Xd& x) {
   for (size_t i = 0; i < model.nodes(); ++i) {
     if (!model.is_primary[i]) continue;
@@ -198,16 +215,18 @@ double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws) {
   return energy;
 }
 
-void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& x) {
+void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& x,
+                      const std::vector<uint8_t>* hold) {
   compute_positions(model, q, x);
   if (model.contacts.empty()) return;
-  for (const Contact& ct : model.contacts) {
+  for (size_t c = 0; c < model.contacts.size(); ++c) {
+    const Contact& ct = model.contacts[c];
     const size_t i = static_cast<size_t>(ct.node);
     if (!model.is_primary[i] || model.dof_count[i] == 0) continue;
     Vector3d n;
     const double gap = surface_gap(model, x, static_cast<size_t>(ct.surface), x.col(col(i)),
                                    model.node_radius[i], n);
-    if (gap >= 0) continue;
+    if (gap >= 0 && !(hold && (*hold)[c])) continue;
     // Move out along the normal, as far as the node's kind allows (least squares in its basis).
     const int32_t off = model.dof_offset[i];
     for (uint8_t j = 0; j < model.dof_count[i]; ++j)

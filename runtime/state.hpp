@@ -31,6 +31,10 @@ struct Workspace {
 
 void init_workspace(const Model& model, Workspace& ws);
 
+/// Exchanges the evaluated state of a and b (coordinates, positions, forces, tensions,
+/// geometry, contacts, energy) without allocating.
+void swap_states(Workspace& a, Workspace& b);
+
 /// x = positions for coordinates q.
 void compute_positions(const Model& model, const Eigen::VectorXd& q, Eigen::Matrix3Xd& x);
 
@@ -45,8 +49,12 @@ void evaluate(const Model& model, Workspace& ws, bool with_energy = true);
 /// Total potential energy (N mm) at coordinates q, using ws.x_trial as scratch.
 double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws);
 
-/// x = positions for q, then every contact node inside its surface moved back onto it.
-void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& x);
+/// x = positions for q, then every contact node inside its surface moved back onto it. With
+/// `hold` (per contact, e.g. the active set before a Newton step), those contacts' nodes are
+/// also moved back onto the surface from outside: a step along the tangent plane of a curved
+/// surface leaves it by a second-order gap, which must not release the contact.
+void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& x,
+                      const std::vector<uint8_t>* hold = nullptr);
 
 /// The first path index p whose straight segment has zero length while its element pulls with
 /// |T| > min_tension (N), or -1. Such a pull has no direction: evaluate() applies no force for
