@@ -70,7 +70,13 @@ std::optional<std::string> find_lint_config(const std::string& model_path) {
   if (ec) return std::nullopt;
   for (int depth = 0; depth < 64 && !dir.empty(); ++depth) {
     fs::path candidate = dir / kLintConfigName;
-    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    if (fs::is_regular_file(candidate, ec)) {
+      // Named as the model was: relative to the working directory for a relative model path,
+      // so diagnostics (and goldens) do not depend on where the checkout lives.
+      if (fs::path(model_path).is_relative())
+        return candidate.lexically_proximate(fs::current_path(ec)).generic_string();
+      return candidate.string();
+    }
     if (dir == dir.parent_path()) break;
     dir = dir.parent_path();
   }
