@@ -3,12 +3,66 @@
 #include "grammar/internal/tree.hpp"
 
 #include <algorithm>
+#include <vector>
 
 namespace sinew::grammar {
 
 using syntax::Expr;
 using syntax::ExprKind;
 using syntax::ExprPtr;
+
+namespace {
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kRecycleNodes = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kRecycleNodes = false;
+#else
+constexpr bool kRecycleNodes = true;
+#endif
+#else
+constexpr bool kRecycleNodes = true;
+#endif
+
+/// Freed node blocks of this thread, returned to the heap when the thread ends.
+struct NodePool {
+  static constexpr size_t kMaxKept = 1 << 14;
+  std::vector<void*> free;
+  NodePool(const NodePool&) = delete;
+  NodePool& operator=(const NodePool&) = delete;
+  NodePool() { free.reserve(kMaxKept); }  // so push_back in delete never allocates
+  ~NodePool() {
+    for (void* p : free) ::operator delete(p);
+  }
+};
+NodePool& node_pool() {
+  thread_local NodePool pool;
+  return pool;
+}
+}  // namespace
+
+void* Node::operator new(std::size_t size) {
+  if (kRecycleNodes && size == sizeof(Node)) {
+    NodePool& pool = node_pool();
+    if (!pool.free.empty()) {
+      void* p = pool.free.back();
+      pool.free.pop_back();
+      return p;
+    }
+  }
+  return ::operator new(size);
+}
+
+void Node::operator delete(void* p, std::size_t size) noexcept {
+  if (kRecycleNodes && size == sizeof(Node)) {
+    NodePool& pool = node_pool();
+    if (pool.free.size() < NodePool::kMaxKept) {
+      pool.free.push_back(p);
+      return;
+    }
+  }
+  ::operator delete(p);
+}
 
 FailureTracker*& current_tracker() {
   thread_local FailureTracker* tracker = nullptr;

@@ -11,7 +11,15 @@
 namespace sinew::grammar {
 
 namespace pt = tao::pegtl::parse_tree;
-using Node = pt::node;
+
+/// A parse-tree node whose storage is recycled: PEGTL allocates a node when a kept rule
+/// starts and frees it when the rule fails, which made malloc/free most of the parse time.
+/// Each thread keeps its own free list (bounded); sanitizer builds use plain new/delete so
+/// that use-after-free in tree code stays visible.
+struct Node : pt::basic_node<Node> {
+  static void* operator new(std::size_t size);
+  static void operator delete(void* p, std::size_t size) noexcept;
+};
 
 // Rules kept as parse-tree nodes; everything else is folded away.
 template <class Rule>
