@@ -58,6 +58,9 @@ struct NewtonSolver::Impl {
   bool done = false;
   Status status = Status::converged;
   Residual residual;
+  /// Iterations use the exact curvature terms (cylinder wraps with moving tangent points,
+  /// contact softening), which may be indefinite; the mechanism check uses the PSD model.
+  bool exact = true;
   Incidence incidence;            ///< for the unloaded-node test at equilibrium
   std::vector<uint8_t> unloaded;  ///< per node: 1 when it carries no force (set at the end)
 
@@ -244,7 +247,13 @@ struct NewtonSolver::Impl {
     for (uint32_t p = begin; p + 1 < end; ++p) {
       const SegmentGeometry& g = ws.seg[p];
       const size_t a = p - begin, b = p + 1 - begin;  // path positions
-      if (g.wrapped) {  // the tangent points treated as fixed: a curvature block per end
+      Matrix3d aa, bb, ab;
+      if (exact && cylinder_length_hessian(g, aa, bb, ab)) {  // helix: exact, tangent points free
+        add_pair_block(e, a, a, t * aa);
+        add_pair_block(e, b, b, t * bb);
+        add_pair_block(e, a, b, t * ab);
+        add_pair_block(e, b, a, t * ab.transpose());
+      } else if (g.wrapped) {  // sphere: the tangent points treated as fixed, a block per end
         if (g.straight_a > 0) add_pair_block(e, a, a, t / g.straight_a * projector(g.dir_a));
         if (g.straight_b > 0) add_pair_block(e, b, b, t / g.straight_b * projector(g.dir_b));
       } else if (g.length > 0) {
@@ -263,7 +272,11 @@ struct NewtonSolver::Impl {
       if (!ws.contact_active[c]) continue;
       const size_t node = static_cast<size_t>(model.contacts[c].node);
       const Vector3d& n = ws.contact_normal[c];
-      add_node_block(node, node, penalty * n * n.transpose());
+      // The force N pressing the node on a convex surface softens the directions along it
+      // by N / d (the curvature of the constraint): without it the steps converge linearly.
+      Matrix3d k = penalty * n * n.transpose();
+      if (exact) k -= ws.contact_force[c] * contact_curvature(model, ws, c);
+      add_node_block(node, node, k);
     }
   }
 
@@ -355,6 +368,7 @@ struct NewtonSolver::Impl {
   /// keeps the factorization going past an exactly zero pivot.
   void check_mechanism(SolveReport& report) {
     if (model.dof == 0) return;
+    exact = false;
     assemble();
     const double max_diag = std::max(diag0.maxCoeff(), 1e-300);
     for (size_t i = 0; i < diag.size(); ++i) *diag[i] = diag0[col(i)] + 1e-13 * max_diag;

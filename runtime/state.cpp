@@ -235,6 +235,23 @@ void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& 
   compute_positions(model, q, x);
 }
 
+Eigen::Matrix3d contact_curvature(const Model& model, const Workspace& ws, size_t c) {
+  const Contact& ct = model.contacts[c];
+  const size_t s = static_cast<size_t>(ct.surface);
+  Vector3d center, axis;
+  surface_frame(model, ws.x, s, center, axis);
+  Vector3d d = ws.x.col(col(ct.node)) - center;
+  Eigen::Matrix3d p = Eigen::Matrix3d::Identity();
+  if (model.surfaces[s].kind == ir::SurfaceKind::cylinder) {
+    d -= d.dot(axis) * axis;
+    p -= axis * axis.transpose();
+  }
+  const double dist = d.norm();
+  if (dist <= 0) return Eigen::Matrix3d::Zero();
+  const Vector3d n = d / dist;
+  return (p - n * n.transpose()) / dist;
+}
+
 int32_t collapsed_segment(const Model& model, const Workspace& ws, double min_tension) {
   for (size_t e = 0; e < model.elements(); ++e) {
     if (!(std::abs(ws.tension[e]) > min_tension)) continue;

@@ -61,6 +61,11 @@ void project_contacts(const Model& model, Eigen::VectorXd& q, Eigen::Matrix3Xd& 
 /// it, so a "balanced" state with one is not an equilibrium.
 int32_t collapsed_segment(const Model& model, const Workspace& ws, double min_tension);
 
+/// Curvature of contact c's surface at its node (1/mm): the projector onto the directions in
+/// which the surface curves away (sphere: its tangent plane; cylinder: the cross-section's
+/// tangent) over the node's distance from the centre / axis.
+Eigen::Matrix3d contact_curvature(const Model& model, const Workspace& ws, size_t c);
+
 struct Residual {
   double value = 0;   ///< N: largest generalized force norm of any node
   int32_t node = -1;  ///< the node where it is

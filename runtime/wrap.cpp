@@ -97,7 +97,34 @@ SegmentGeometry cylinder_segment(const Vector3d& a, const Vector3d& b, const Vec
   };
   const Vector3d ta = c + on_circle(alpha_a) + (ha + h * sa / plane_length) * axis;
   const Vector3d tb = c + on_circle(theta - alpha_b) + (hb - h * sb / plane_length) * axis;
-  return wrapped(a, b, ta, tb, length, phi);
+  SegmentGeometry g = wrapped(a, b, ta, tb, length, phi);
+  g.axis = axis;
+  g.plane_length = plane_length;
+  g.plane_a = sa;
+  g.plane_b = sb;
+  return g;
+}
+
+// l = sqrt(L2^2 + h^2) with h = (b - a) . u and L2 = s_a + s_b + r phi in the cross-section,
+// where dL2/da = -w_a (unit, toward the tangent point), d2L2/da2 = (P - w_a w_a^T) / s_a
+// (P = I - u u^T) and d2L2/dadb = 0; then d2l = (grad L2 grad L2^T + grad h grad h^T +
+// L2 d2L2 - grad l grad l^T) / l.
+bool cylinder_length_hessian(const SegmentGeometry& g, Eigen::Matrix3d& aa, Eigen::Matrix3d& bb,
+                             Eigen::Matrix3d& ab) {
+  if (!g.wrapped || g.axis.squaredNorm() == 0 || g.length <= 0 || g.plane_a <= 0 || g.plane_b <= 0)
+    return false;
+  const Vector3d& u = g.axis;
+  const Vector3d wa = unit_or_zero(g.dir_a - g.dir_a.dot(u) * u);
+  const Vector3d wb = unit_or_zero(g.dir_b - g.dir_b.dot(u) * u);
+  const Eigen::Matrix3d p = Eigen::Matrix3d::Identity() - u * u.transpose();
+  const Eigen::Matrix3d uu = u * u.transpose();
+  const double inv = 1 / g.length;
+  aa = inv * (wa * wa.transpose() + uu + g.plane_length / g.plane_a * (p - wa * wa.transpose()) -
+              g.dir_a * g.dir_a.transpose());
+  bb = inv * (wb * wb.transpose() + uu + g.plane_length / g.plane_b * (p - wb * wb.transpose()) -
+              g.dir_b * g.dir_b.transpose());
+  ab = inv * (wa * wb.transpose() - uu - g.dir_a * g.dir_b.transpose());
+  return true;
 }
 
 }  // namespace sinew::runtime

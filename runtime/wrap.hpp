@@ -14,7 +14,16 @@ struct SegmentGeometry {
   bool wrapped = false;                   ///< true when the path touches the surface
   double angle = 0;                       ///< rad, wrap angle about the centre / axis
   Eigen::Vector3d tangent_a = Eigen::Vector3d::Zero(), tangent_b = Eigen::Vector3d::Zero();
+  // Cylinder wraps only (axis zero otherwise): the unrolled geometry, for the exact Hessian.
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();  ///< unit cylinder axis
+  double plane_length = 0;                         ///< mm, cross-section path length L2
+  double plane_a = 0, plane_b = 0;                 ///< mm, cross-section straight parts
 };
+
+/// Second derivatives of a cylinder-wrapped segment's length (1/mm), tangent points free:
+/// d2l/da2, d2l/db2, d2l/dadb. False (nothing set) for other segments.
+bool cylinder_length_hessian(const SegmentGeometry& g, Eigen::Matrix3d& aa, Eigen::Matrix3d& bb,
+                             Eigen::Matrix3d& ab);
 
 /// Straight segment; a zero-length segment pulls nowhere (dir zero).
 SegmentGeometry straight_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b);

@@ -142,6 +142,34 @@ TEST_CASE("wrapped length gradient is minus the end directions", "[runtime][wrap
   }
 }
 
+TEST_CASE("cylinder wrap length Hessian matches finite differences of the gradient",
+          "[runtime][wrap]") {
+  const Vector3d c(0, 2, 0), u = Vector3d(0.2, 0.1, 1).normalized();
+  const Vector3d a(-20, 0, 1), b(20, -1, -6);  // a helix: the ends differ along the axis
+  const SegmentGeometry g = cylinder_segment(a, b, c, u, 5, 0);
+  REQUIRE(g.wrapped);
+  Eigen::Matrix3d aa, bb, ab;
+  REQUIRE(cylinder_length_hessian(g, aa, bb, ab));
+  for (int i = 0; i < 3; ++i) {
+    const Vector3d h = 1e-5 * Vector3d::Unit(i);
+    // d(-dir_a)/da_i, d(-dir_b)/db_i and d(-dir_a)/db_i by central differences.
+    const Vector3d daa = -(cylinder_segment(a + h, b, c, u, 5, 0).dir_a -
+                           cylinder_segment(a - h, b, c, u, 5, 0).dir_a) /
+                         2e-5;
+    const Vector3d dbb = -(cylinder_segment(a, b + h, c, u, 5, 0).dir_b -
+                           cylinder_segment(a, b - h, c, u, 5, 0).dir_b) /
+                         2e-5;
+    const Vector3d dab = -(cylinder_segment(a, b + h, c, u, 5, 0).dir_a -
+                           cylinder_segment(a, b - h, c, u, 5, 0).dir_a) /
+                         2e-5;
+    for (int k = 0; k < 3; ++k) {
+      CHECK(aa(k, i) == Approx(daa[k]).margin(1e-6));
+      CHECK(bb(k, i) == Approx(dbb[k]).margin(1e-6));
+      CHECK(ab(k, i) == Approx(dab[k]).margin(1e-6));
+    }
+  }
+}
+
 TEST_CASE("ends inside the obstacle give the straight segment", "[runtime][wrap]") {
   const Vector3d c(0, 0, 0);
   const SegmentGeometry g = sphere_segment(Vector3d(1, 0, 0), Vector3d(20, 0, 0), c, 5);
