@@ -1,5 +1,6 @@
 // Rules about lengths, surfaces, stiffness and cases: W1004, W1005, W1007, W1008, W1014, W1015.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "test/lint/model_builder.hpp"
 
@@ -13,6 +14,21 @@ TEST_CASE("W1004: zero rest length") {
   auto r = b.lint();
   INFO(r.codes());
   CHECK(r.count(Code::lint_zero_rest_length) == 1);
+}
+
+TEST_CASE("W1004: a rest length under 1% of the start length is near zero; 2% is not") {
+  auto b = tripod();
+  const auto& e = b.m.elements[0];
+  const auto& p0 = b.m.node(e.path[0]).position;
+  const auto& p1 = b.m.node(e.path[1]).position;
+  const double start = std::hypot(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]);
+  REQUIRE(start > 0);
+  b.m.elements[0].rest_length = 0.009 * start;
+  auto near = b.lint();
+  INFO(near.codes());
+  CHECK(near.count(Code::lint_zero_rest_length) == 1);
+  b.m.elements[0].rest_length = 0.02 * start;
+  CHECK(b.lint().count(Code::lint_zero_rest_length) == 0);
 }
 
 TEST_CASE("W1004: a force-source muscle may have rest length zero") {
