@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cli/joints.hpp"
 #include "support/json_writer.hpp"
 
 namespace sinew::cli {
@@ -100,6 +101,17 @@ std::string node_table(const ir::Model& m, const runtime::CaseResult& c) {
   return t.str();
 }
 
+std::string joint_table(const ir::Model& m, const runtime::CaseResult& c) {
+  const std::vector<JointAngle> joints = joint_angles(m, c);
+  if (joints.empty()) return {};
+  Table t({"joint", "bones", "flexion (deg)", "start (deg)", "change (deg)"},
+          {false, false, true, true, true});
+  for (const auto& j : joints)
+    t.add({m.node(j.node).name, m.element(j.proximal).name + "-" + m.element(j.distal).name,
+           fixed(j.angle_deg), fixed(j.start_deg), fixed(j.angle_deg - j.start_deg)});
+  return '\n' + t.str();
+}
+
 void json_vec(support::JsonWriter& w, std::string_view key, const ir::Vec3& v) {
   w.key(key).begin_array().value(v[0]).value(v[1]).value(v[2]).end_array();
 }
@@ -131,6 +143,20 @@ void json_nodes(support::JsonWriter& w, const ir::Model& m, const runtime::CaseR
     else
       w.key("reaction_N").null();
     w.end_object();
+  }
+  w.end_array();
+}
+
+void json_joints(support::JsonWriter& w, const ir::Model& m, const runtime::CaseResult& c) {
+  w.key("joints").begin_array();
+  for (const auto& j : joint_angles(m, c)) {
+    w.begin_object().field("name", m.node(j.node).name);
+    w.key("bones").begin_array().value(m.element(j.proximal).name).value(m.element(j.distal).name);
+    w.end_array()
+        .field("flexion_deg", j.angle_deg)
+        .field("start_flexion_deg", j.start_deg)
+        .field("change_deg", j.angle_deg - j.start_deg)
+        .end_object();
   }
   w.end_array();
 }
@@ -169,6 +195,7 @@ void json_case(support::JsonWriter& w, const ir::Model& m, const runtime::CaseRe
   if (r.converged()) {
     json_elements(w, m, c);
     json_nodes(w, m, c);
+    json_joints(w, m, c);
     json_contact(w, m, c);
   } else {
     w.field("worst_node", node_name(m, r.worst_node));
@@ -212,7 +239,8 @@ std::string render_table(const ir::Model& model, const std::vector<runtime::Case
     if (i) out += '\n';
     out += case_heading(model, cases[i]);
     if (!cases[i].report.converged()) continue;
-    out += '\n' + element_table(model, cases[i]) + '\n' + node_table(model, cases[i]);
+    out += '\n' + element_table(model, cases[i]) + '\n' + node_table(model, cases[i]) +
+           joint_table(model, cases[i]);
   }
   return out;
 }

@@ -1,8 +1,10 @@
 #include "cli/results.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "cli/joints.hpp"
 #include "cli/solve_report.hpp"
 
 using namespace sinew;
@@ -157,4 +159,39 @@ TEST_CASE("a mechanism becomes S7002 naming the node and its free direction", "[
   CHECK(d.code == support::Code::mechanism);
   CHECK(d.message == "node `B` is a mechanism in case `default`");
   CHECK(d.children[0].message == "it can move along (0, 0, 1) with no force resisting");
+}
+
+TEST_CASE("joint angles: flexion where two bones meet, now and at the start") {
+  support::SourceManager sm;
+  ir::Model m = two_strands(sm);
+  for (auto& e : m.elements) e.kind = ir::ElementKind::bone;
+  runtime::CaseResult r = solved("I");
+  // The distal bone turned 30 deg about z at B: (10, 0, 0) -> (10 + 10 cos 30, 10 sin 30, 0).
+  const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
+  r.nodes[1].position = {10, 0, 0};
+  r.nodes[2].position = {10 + 10 * c30, 10 * s30, 0};
+  auto joints = cli::joint_angles(m, r);
+  REQUIRE(joints.size() == 1);
+  CHECK(m.node(joints[0].node).name == "B");
+  CHECK(joints[0].angle_deg == Approx(30));
+  CHECK(joints[0].start_deg == Approx(0).margin(1e-12));
+  json j = json::parse(cli::render_json(m, {r}));
+  const auto& row = j["cases"][0]["joints"][0];
+  CHECK(row["name"] == "B");
+  CHECK(row["bones"] == json::array({"AB", "BC"}));
+  CHECK(row["change_deg"].get<double>() == Approx(30));
+  CHECK(cli::render_table(m, {r}).find("flexion (deg)") != std::string::npos);
+  // A third bone at B: not a joint of a chain, so no angle.
+  ir::Element extra = m.elements[0];
+  extra.name = "BX";
+  extra.path = {ir::NodeId(1), ir::NodeId(2)};
+  m.elements.push_back(extra);
+  r.elements.resize(3);
+  auto none = cli::joint_angles(m, r);
+  CHECK(none.size() == 1);  // C now has two bones (BC, BX) and is the only joint
+  CHECK(m.node(none[0].node).name == "C");
+  // Tendons are never joints.
+  ir::Model strands = two_strands(sm);
+  CHECK(cli::joint_angles(strands, solved("I")).empty());
+  CHECK(json::parse(cli::render_json(strands, {solved("I")}))["cases"][0]["joints"].empty());
 }
