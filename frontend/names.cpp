@@ -98,8 +98,10 @@ const syntax::Arg* Lowerer::keyword(const syntax::Stmt& s, std::string_view key)
 bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t max_positional,
                          std::initializer_list<std::string_view> keys, std::string_view form) {
   bool ok = true;
-  auto pos = positional(s);
-  if (pos.size() < min_positional || pos.size() > max_positional) {
+  size_t count = 0;
+  for (const auto& a : s.args) count += !a.is_flag && a.key.empty();
+  if (count < min_positional || count > max_positional) {
+    const auto pos = positional(s);  // only on the error path
     std::string expected = min_positional == max_positional ? std::to_string(min_positional)
                            : min_positional == 0 ? "at most " + std::to_string(max_positional)
                                                  : std::to_string(min_positional) + " to " +
@@ -115,10 +117,10 @@ bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t ma
         .note(std::string("the form is `") + std::string(form) + "`");
     ok = false;
   }
-  std::vector<std::string> allowed(keys.begin(), keys.end());
   for (const auto& a : s.args) {
     if (a.is_flag || a.key.empty()) continue;
-    if (std::find(allowed.begin(), allowed.end(), a.key) != allowed.end()) continue;
+    if (std::find(keys.begin(), keys.end(), a.key) != keys.end()) continue;
+    const std::vector<std::string> allowed(keys.begin(), keys.end());  // only on the error path
     auto b = diags_.emit(Code::unknown_argument, a.key_span,
                          "`" + s.head + "` has no argument `" + a.key + "`", "unknown argument");
     if (auto close = support::closest_name(a.key, allowed))
