@@ -55,6 +55,11 @@ struct NewtonSolver::Impl {
   double mu = 0;                  ///< LM damping factor (relative to diag(H))
   int iterations = 0;
   int cap = kNewtonDefaultCap;
+  double best_residual = INFINITY;      ///< N: smallest residual so far
+  double progress_residual = INFINITY;  ///< N: the residual at the last halving
+  int best_iteration = 0;               ///< when the residual last halved
+  bool stalled = false;  ///< stopped: the residual did not halve in kStall iterations
+  static constexpr int kStall = 25;
   bool done = false;
   Status status = Status::converged;
   Residual residual;
@@ -333,6 +338,15 @@ struct NewtonSolver::Impl {
     return 0;
   }
 
+  /// N: what a residual can no longer resolve: 100x the tolerance, or 1e-11 of the largest
+  /// tension or load (sums of forces of that size round at ~1e-16 each, times many nodes).
+  double rounding_floor() const {
+    double scale = 0;
+    for (size_t e = 0; e < model.elements(); ++e) scale = std::max(scale, std::abs(ws.tension[e]));
+    scale = std::max(scale, model.load.cwiseAbs().maxCoeff());
+    return std::max(100 * options.tolerance, 1e-11 * scale);
+  }
+
   bool finite_state() const { return ws.q.allFinite() && ws.gen_force.allFinite(); }
 
   bool iterate() {
@@ -341,6 +355,15 @@ struct NewtonSolver::Impl {
     if (!finite_state() || !std::isfinite(residual.value)) return finish(Status::non_finite);
     if (residual.value < options.tolerance) return finish(Status::converged);
     if (iterations >= cap) return finish(Status::max_iterations);
+    best_residual = std::min(best_residual, residual.value);
+    if (residual.value < 0.5 * progress_residual) {  // progress: halved since the last mark
+      progress_residual = residual.value;
+      best_iteration = iterations;
+    } else if (iterations - best_iteration >= kStall && best_residual < rounding_floor()) {
+      // No progress at a residual that doubles barely resolve: stop early, not converged.
+      stalled = true;
+      return finish(Status::max_iterations);
+    }
     ++iterations;
     assemble();
     if (!factorize_damped()) return finish(Status::diverged);
@@ -430,8 +453,13 @@ struct NewtonSolver::Impl {
         check_mechanism(report);
         break;
       case Status::max_iterations:
-        report.detail = fmt::format("stopped after {} iterations, residual {:.3g} N", iterations,
-                                    residual.value);
+        report.detail = stalled
+                            ? fmt::format(
+                                  "stalled: the residual ({:.3g} N at best) did not halve in {} "
+                                  "iterations (rounding floor above the tolerance {:.3g} N)",
+                                  best_residual, kStall, options.tolerance)
+                            : fmt::format("stopped after {} iterations, residual {:.3g} N",
+                                          iterations, residual.value);
         break;
       case Status::diverged:
         report.detail = "the damped stiffness could not be factorized";

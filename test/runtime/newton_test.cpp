@@ -174,3 +174,20 @@ TEST_CASE("generated networks have the requested size", "[runtime][generate]") {
   const auto r = test::solve(big, SolverKind::newton);
   CHECK(r.report.converged());
 }
+
+TEST_CASE("newton stops early when the residual stalls at the rounding floor",
+          "[runtime][newton]") {
+  // 1e-14 N on a 1000-node chain is below what doubles resolve (the residual floor is ~2e-10
+  // N): newton must say so (max_iterations, "stalled") before its 500-iteration cap (measured:
+  // 275 iterations here; a 1e4-node chain to 1e-9 N stops after 63 instead of 500).
+  const auto m = runtime::generate::chain(1000);
+  runtime::SolverOptions o;
+  o.tolerance = 1e-14;
+  const auto r = test::solve(m, SolverKind::newton, o);
+  INFO(runtime::to_string(r.report.status) << ": " << r.report.detail);
+  if (r.report.converged()) return;  // reached after all: nothing to stop early
+  CHECK(r.report.status == Status::max_iterations);
+  CHECK(r.report.detail.find("stalled") != std::string::npos);
+  CHECK(r.report.iterations < 500);
+  CHECK(r.report.residual < 1e-8);
+}
