@@ -64,15 +64,9 @@ const std::vector<std::string> kModel1 = {"topology=winslow"};
 const std::vector<std::string> kModel2 = {"topology=garcia_elias", "layout=m2a"};
 const std::vector<std::string> kModel2b = {"topology=garcia_elias", "layout=m2b"};
 
-// Known limitation (docs/extensor.md): in Case III (EC only) newton (as committed) reports the
-// interosseous junction G, held only by its passive interosseous tendon (Model 1) or by
-// nothing but slack strands (M2-a, where the interosseous pulls I), as a mechanism; relax
-// leaves it in place. M2-b converges.
-bool newton_fails_case3(const std::vector<std::string>& sets) { return sets != kModel2b; }
-
 }  // namespace
 
-TEST_CASE("every case reaches equilibrium with relax; newton agrees where it converges") {
+TEST_CASE("every case reaches equilibrium with relax and newton, and the two agree") {
   for (const auto& sets : {kModel1, kModel2, kModel2b}) {
     ModelRun newton = solve(sets, runtime::SolverKind::newton);
     ModelRun relax = solve(sets, runtime::SolverKind::relax);
@@ -88,13 +82,6 @@ TEST_CASE("every case reaches equilibrium with relax; newton agrees where it con
       CHECK(relax.results[c].report.converged());
       CHECK(relax.results[c].report.residual < 0.25);
       CHECK(tight.results[c].report.converged());
-      if (newton.results[c].name == "III" && !newton.results[c].report.converged()) {
-        // Until newton holds nodes that carry no force (in progress elsewhere), the known
-        // failure; once it does, Case III must converge and agree as the others do.
-        CHECK(newton_fails_case3(sets));
-        CHECK(newton.results[c].report.status == runtime::Status::mechanism);
-        continue;
-      }
       CHECK(newton.results[c].report.converged());
       CHECK(newton.results[c].report.residual < 1e-6);
       for (size_t e = 0; e < newton.model.elements.size(); ++e) {
