@@ -35,10 +35,10 @@ frontend::CompileOptions run_overrides(const Plan& plan, const RunKey& key, Sess
   return options;
 }
 
-// The first error, as `E0206 file:line:col: message`, for the message column.
-std::string first_error(Session& session) {
+// The first diagnostic of `severity`, as `E0206 file:line:col: message`, for the message column.
+std::string first_error(Session& session, support::Severity severity = support::Severity::error) {
   for (const auto& d : session.diags().sorted()) {
-    if (d.severity != support::Severity::error || d.suppressed) continue;
+    if (d.severity != severity || d.suppressed) continue;
     std::string where;
     if (const support::Label* p = d.primary(); p && p->span.valid()) {
       const auto& file = session.sources().file(p->span.file);
@@ -130,7 +130,14 @@ void solve_cases(const Plan& plan, const ir::Model& model, Session& session, Run
     runtime::CaseResult c = runtime::solve_case(model, which, options);
     c.name = name;
     if (c.report.converged()) {
+      const size_t first_row = out.rows.size();
       add_case_rows(model, c, out);
+      if (!c.report.unloaded.empty()) {  // S7004: exact tensions, undetermined positions
+        report_unsolved(model, c, options, session.diags());
+        const std::string note = first_error(session, support::Severity::warning);
+        for (size_t i = first_row; i < out.rows.size(); ++i) out.rows[i].message = note;
+        session.diags().clear();
+      }
       continue;
     }
     size_t before = session.diags().diagnostics().size();

@@ -248,6 +248,8 @@ TEST_CASE("a case with no equilibrium is one row with its status and S700x messa
   auto ls = lines(slurp(path("mech.csv")));
   REQUIRE(ls.size() == 2u + 1u + 1u);
   CHECK(has(ls[2], ",converged,"));
+  CHECK(has(ls[2], ",S7004 "));  // with F = 0, O carries no force: converged, with the warning
+  CHECK(has(ls[2], "carries no force in case `pull`"));
   CHECK(ls[3].rfind("1," + model + ",1,pull,,,,,false,", 0) == 0);
   CHECK(has(ls[3], ",S7001 "));
   CHECK(has(r.err, "run 1 (file=" + model + ", F_N=1) failed"));
