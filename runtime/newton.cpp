@@ -11,6 +11,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "runtime/solvers.hpp"
 #include "runtime/unloaded.hpp"
@@ -418,12 +419,14 @@ struct NewtonSolver::Impl {
     }
   }
 
-  /// The null vector z solves L^T z = e_k (then H z = L D e_k ~ 0): its largest node part.
-  void report_mechanism(SolveReport& report, Index k) {
+  /// The null vector z solves L^T z = e_k (then H z = L D e_k ~ 0): its largest node part,
+  /// as (node, unit direction).
+  std::pair<int32_t, Vector3d> null_direction(Index k) {
     Eigen::VectorXd z = Eigen::VectorXd::Zero(model.dof);
     z[k] = 1;
     ldlt.matrixU().solveInPlace(z);
     double best = -1;
+    std::pair<int32_t, Vector3d> out{-1, Vector3d::Zero()};
     for (size_t i = 0; i < model.nodes(); ++i) {
       if (model.dof_offset[i] < 0) continue;
       Vector3d v = Vector3d::Zero();
@@ -431,12 +434,49 @@ struct NewtonSolver::Impl {
         v += z[perm[static_cast<size_t>(model.dof_offset[i] + j)]] * model.basis[i].col(j);
       if (v.norm() > best) {
         best = v.norm();
-        report.worst_node = ir::NodeId(static_cast<int32_t>(i));
-        const Vector3d u = v.normalized();
-        report.free_direction = {u.x(), u.y(), u.z()};
+        out = {static_cast<int32_t>(i), v.normalized()};
       }
     }
+    return out;
+  }
+
+  void report_mechanism(SolveReport& report, Index k) {
+    const auto [node, u] = null_direction(k);
+    if (node >= 0) report.worst_node = ir::NodeId(node);
+    report.free_direction = {u.x(), u.y(), u.z()};
     report.status = Status::mechanism;
+  }
+
+  /// Stopped at the cap: when the node with the largest residual has no stiffness along the
+  /// force on it (K being PSD, a zero u^T K u means nothing couples to u either), its load has
+  /// nothing to balance it; say so and give the direction.
+  void explain_cap(SolveReport& report) {
+    if (residual.node < 0) return;
+    const auto node = static_cast<size_t>(residual.node);
+    const int offset = model.dof_offset[node];
+    const uint8_t count = model.dof_count[node];
+    if (offset < 0 || count == 0) return;
+    assemble();
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    for (uint8_t a = 0; a < count; ++a) f[a] = ws.gen_force[offset + a];
+    if (f.squaredNorm() == 0) return;
+    double ufu = 0;
+    for (uint8_t a = 0; a < count; ++a)
+      for (uint8_t b = 0; b < count; ++b) {
+        const int ra = perm[static_cast<size_t>(offset + a)],
+                  rb = perm[static_cast<size_t>(offset + b)];
+        ufu += f[a] * f[b] * hessian.coeff(std::min(ra, rb), std::max(ra, rb));
+      }
+    const double max_diag = std::max(diag0.maxCoeff(), 1e-300);
+    if (ufu > 1e-12 * max_diag * f.squaredNorm()) return;
+    Vector3d u = Vector3d::Zero();
+    for (uint8_t a = 0; a < count; ++a) u += f[a] * model.basis[node].col(a);
+    u.normalize();
+    report.free_direction = {u.x(), u.y(), u.z()};
+    report.detail += fmt::format(
+        "; nothing holds that node along ({:.3g}, {:.3g}, {:.3g}), the direction of the force on "
+        "it: no equilibrium can balance it there",
+        u.x(), u.y(), u.z());
   }
 
   SolveReport run() {
@@ -460,6 +500,7 @@ struct NewtonSolver::Impl {
                                   best_residual, kStall, options.tolerance)
                             : fmt::format("stopped after {} iterations, residual {:.3g} N",
                                           iterations, residual.value);
+        if (!stalled) explain_cap(report);
         break;
       case Status::diverged:
         report.detail = "the damped stiffness could not be factorized";

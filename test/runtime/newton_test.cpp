@@ -94,6 +94,26 @@ TEST_CASE("a loaded node free along its line is still a mechanism", "[runtime][n
   CHECK_FALSE(r.report.detail.empty());
 }
 
+TEST_CASE("a load on a node nothing holds: no equilibrium, the direction named",
+          "[runtime][newton]") {
+  // O carries 1 N along y and touches no element: newton cannot balance it and stops at its
+  // cap; the report says the stiffness along the load is zero there.
+  Builder b;
+  auto a = b.ground("A", {0, 0, 0});
+  auto n = b.node("B", {10, 0, 0});
+  auto o = b.node("O", {20, 0, 0});
+  b.tendon("T", {a, n}, 785, 9);
+  b.load(o, {0, 1, 0});
+  runtime::SolverOptions opt;
+  opt.max_iterations = 50;
+  const auto r = test::solve(b.m, SolverKind::newton, opt);
+  REQUIRE(r.report.status == Status::max_iterations);
+  CHECK(r.report.worst_node.value == 2);
+  CHECK(r.report.residual == Approx(1));
+  CHECK(std::abs(r.report.free_direction[1]) == Approx(1).margin(1e-9));
+  CHECK(r.report.detail.find("nothing holds that node along (0, 1, 0)") != std::string::npos);
+}
+
 TEST_CASE("a mechanism next to an unloaded node is reported, the unloaded node listed",
           "[runtime][newton]") {
   // As above, plus a node S hanging from N on a slack strand: S is held, N still free.
