@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "runtime/solvers.hpp"
+#include "runtime/unloaded.hpp"
 
 namespace sinew::runtime {
 namespace {
@@ -34,6 +35,17 @@ void node_stiffness(const Model& model, const Workspace& ws, std::vector<double>
   for (size_t i = 0; i < model.nodes(); ++i)
     for (size_t k = 0; k < 2; ++k)
       primary[static_cast<size_t>(model.source[i][k])] += model.weight[i][k] * node[i];
+}
+
+/// As newton does (S7004): nodes whose elements all carry no tension at the end. relax moves
+/// nothing it has no stiffness for, so they are where they started; list them.
+void list_unloaded(const Model& model, const Workspace& ws, const SolverOptions& options,
+                   SolveReport& report) {
+  const Incidence incidence = node_incidence(model);
+  std::vector<uint8_t> unloaded(model.nodes(), 0);
+  if (find_unloaded(model, incidence, ws, options.tolerance, unloaded) == 0) return;
+  for (size_t i = 0; i < model.nodes(); ++i)
+    if (unloaded[i]) report.unloaded.push_back(ir::NodeId(static_cast<int32_t>(i)));
 }
 
 }  // namespace
@@ -71,6 +83,7 @@ SolveReport relax(const Model& model, Workspace& ws, const SolverOptions& option
   report.iterations = it;
   report.residual = std::isfinite(r.value) ? r.value : 0;
   if (r.node >= 0) report.worst_node = ir::NodeId(r.node);
+  if (report.converged()) list_unloaded(model, ws, options, report);
   return report;
 }
 

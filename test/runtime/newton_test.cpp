@@ -22,7 +22,11 @@ TEST_CASE("a node held only by a slack strand carries no force: held, listed, no
   REQUIRE(r.report.unloaded.size() == 1);
   CHECK(r.report.unloaded[0].value == 1);
   CHECK(r.elements[0].tension == 0);
-  CHECK(test::dist(r.nodes[1].position, {10, 0, 0}) == 0);  // held where it started
+  CHECK(test::dist(r.nodes[1].position, {10, 0, 0}) == 0);   // held where it started
+  const auto relaxed = test::solve(b.m, SolverKind::relax);  // relax lists it too
+  REQUIRE(relaxed.report.status == Status::converged);
+  REQUIRE(relaxed.report.unloaded.size() == 1);
+  CHECK(relaxed.report.unloaded[0].value == 1);
 }
 
 // Closed form: A grounded, N pulled by 10 N along +x through AN (EA 785 N, L0 10 mm), so
