@@ -185,8 +185,10 @@ struct NewtonSolver::Impl {
     if (pr <= pc) hessian.coeffRef(pr, pc) += v;
   }
 
-  /// Adds the 3x3 node block m (d2E/dx_i dx_j) through both nodes' sources and bases.
-  void add_node_block(size_t i, size_t j, const Matrix3d& m) {
+  /// Calls fn(row dof, column dof, value) for the 3x3 node block m (d2E/dx_i dx_j) mapped
+  /// through both nodes' sources and bases, in the order the precomputed slots follow.
+  template <class Fn>
+  void for_each_generalized(size_t i, size_t j, const Matrix3d& m, Fn&& fn) const {
     for (size_t ki = 0; ki < 2; ++ki) {
       const size_t pi = static_cast<size_t>(model.source[i][ki]);
       const double wi = model.weight[i][ki];
@@ -198,9 +200,14 @@ struct NewtonSolver::Impl {
         const Matrix3d g = wi * wj * model.basis[pi].transpose() * m * model.basis[pj];
         for (uint8_t a = 0; a < model.dof_count[pi]; ++a)
           for (uint8_t b = 0; b < model.dof_count[pj]; ++b)
-            add(model.dof_offset[pi] + a, model.dof_offset[pj] + b, g(a, b));
+            fn(model.dof_offset[pi] + a, model.dof_offset[pj] + b, g(a, b));
       }
     }
+  }
+
+  /// Adds the node block m through a search for each entry (contacts, one-off blocks).
+  void add_node_block(size_t i, size_t j, const Matrix3d& m) {
+    for_each_generalized(i, j, m, [&](int r, int c, double v) { add(r, c, v); });
   }
 
   /// The same through the precomputed slots of element e's path positions (a, b): no search,
@@ -217,20 +224,10 @@ struct NewtonSolver::Impl {
           if (*slot >= 0) values[*slot] += m(r, c);
       return;
     }
-    for (size_t ki = 0; ki < 2; ++ki) {
-      const size_t pi = static_cast<size_t>(model.source[i][ki]);
-      const double wi = model.weight[i][ki];
-      if (wi == 0 || model.dof_offset[pi] < 0) continue;
-      for (size_t kj = 0; kj < 2; ++kj) {
-        const size_t pj = static_cast<size_t>(model.source[j][kj]);
-        const double wj = model.weight[j][kj];
-        if (wj == 0 || model.dof_offset[pj] < 0) continue;
-        const Matrix3d g = wi * wj * model.basis[pi].transpose() * m * model.basis[pj];
-        for (uint8_t r = 0; r < model.dof_count[pi]; ++r)
-          for (uint8_t c = 0; c < model.dof_count[pj]; ++c, ++slot)
-            if (*slot >= 0) values[*slot] += g(r, c);
-      }
-    }
+    for_each_generalized(i, j, m, [&](int, int, double v) {
+      if (*slot >= 0) values[*slot] += v;
+      ++slot;
+    });
   }
 
   static Matrix3d projector(const Vector3d& u) { return Matrix3d::Identity() - u * u.transpose(); }
