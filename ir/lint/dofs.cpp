@@ -85,6 +85,35 @@ std::vector<Vec3> own_directions(const Context& cx, size_t i) {
   return free;
 }
 
+// A contact holds its node along the surface's outward normal n (to first order the lint
+// assumes the node presses on it, as a node listed with `contact=` is meant to): the gap changes
+// by n . (motion of the node) - n . (motion of the surface), an anchored surface moving with its
+// anchor nodes (a cylinder's axis point nearest the node split between them, as the runtime
+// passes contact reactions). Calls add(node, g, weight) for each term; a node on the centre
+// or axis has no normal and gives nothing.
+template <class Add>
+void add_contact_row(const ir::Model& m, size_t i, const ir::Surface& s, Add&& add) {
+  const Vec3& x = m.nodes[i].position;
+  Vec3 c = s.anchor_a ? m.node(*s.anchor_a).position : s.center;
+  Vec3 axis = s.axis;
+  if (s.anchor_a && s.anchor_b) axis = sub(m.node(*s.anchor_b).position, c);
+  Vec3 d = sub(x, c);
+  double along = 0;  // cylinder: the nearest axis point's parameter along anchor_a -> anchor_b
+  if (s.kind == ir::SurfaceKind::cylinder) {
+    double len2 = dot3(axis, axis);
+    if (len2 <= 0) return;
+    along = dot3(d, axis) / len2;
+    for (size_t k = 0; k < 3; ++k) d[k] -= along * axis[k];
+  }
+  auto n = unit(d);
+  if (!n) return;
+  add(i, *n, 1.0);
+  if (!s.anchor_a) return;
+  bool split = s.kind == ir::SurfaceKind::cylinder && s.anchor_b;
+  add(s.anchor_a->index(), *n, split ? -(1 - along) : -1.0);
+  if (split) add(s.anchor_b->index(), *n, -along);
+}
+
 }  // namespace
 
 Dofs build_dofs(const Context& cx) {
@@ -141,6 +170,18 @@ Dofs build_dofs(const Context& cx) {
     d.rows.push_back(std::move(row));
     d.row_element.push_back(e);
   }
+  for (size_t i = 0; i < m.nodes.size(); ++i)
+    for (ir::SurfaceId s : m.nodes[i].contacts) {
+      if (s.index() >= m.surfaces.size()) continue;
+      std::map<size_t, double> row;
+      add_contact_row(m, i, m.surfaces[s.index()],
+                      [&](size_t node, const Vec3& g, double w) { add(add, row, node, g, w, 0); });
+      for (auto it = row.begin(); it != row.end();)
+        it = std::abs(it->second) < 1e-12 ? row.erase(it) : std::next(it);
+      if (row.empty()) continue;
+      d.rows.push_back(std::move(row));
+      d.row_element.push_back(kContactRow);
+    }
   return d;
 }
 

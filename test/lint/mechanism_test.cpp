@@ -96,3 +96,45 @@ TEST_CASE("W1016: a force-source muscle gives no stiffness") {
   INFO(r.codes());
   CHECK(r.count(Code::lint_mechanism) == 1);  // T3 alone: F swings in a plane
 }
+
+// The node of the first test, F, on a ball below it: its contact holds it along the normal (0,
+// 0, 1), the direction the two strands leave free.
+namespace {
+ModelBuilder two_strands_on_a_ball(bool anchored_on_free_node) {
+  ModelBuilder b;
+  auto g1 = b.ground("G1", {0, 0, 0});
+  auto g2 = b.ground("G2", {10, 0, 0});
+  b.ground("G3", {0, 0, 7});
+  b.tendon("T3", {*b.m.find_node("G3"), g1});
+  auto f = b.node("F", {5, 5, 0});
+  b.tendon("T1", {g1, f});
+  b.tendon("T2", {g2, f});
+  auto ball = b.sphere("S", {5, 5, -3}, 2.5);
+  b.m.nodes[f.index()].contacts.push_back(ball);
+  if (anchored_on_free_node) {  // the ball's centre M is a node held in x and y only
+    auto c = b.node("M", {5, 5, -3});
+    b.tendon("TM1", {g1, c});
+    b.tendon("TM2", {g2, c});
+    b.m.surfaces[ball.index()].anchor_a = c;
+  }
+  return b;
+}
+}  // namespace
+
+TEST_CASE("W1016: a contact holds its node along the surface normal") {
+  auto r = two_strands_on_a_ball(false).lint();
+  INFO(r.codes());
+  CHECK(r.count(Code::lint_mechanism) == 0);
+}
+
+TEST_CASE("W1016: a node on a surface anchored to a loose node moves with it") {
+  // M (the ball's centre) is free along the normal of its strands' plane, (0, 3, 5) / |.|, and
+  // F rides on the ball: alone neither can move (F's contact row ties F's z to M's motion),
+  // together they can: found by the part's rank, naming M (it moves most).
+  auto r = two_strands_on_a_ball(true).lint();
+  INFO(r.codes());
+  REQUIRE(r.count(Code::lint_mechanism) == 1);
+  const std::string& msg = r.first(Code::lint_mechanism)->message;
+  CHECK(msg.find("node `M` is part of a mechanism: it can move along (0, 0.514, 0.857) together "
+                 "with 1 other node") != std::string::npos);
+}
