@@ -1,15 +1,22 @@
 #include "support/diagnostics.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 
 namespace sinew::support {
 
 std::string_view severity_name(Severity s) {
   switch (s) {
-    case Severity::note: return "note";
-    case Severity::help: return "help";
-    case Severity::warning: return "warning";
-    case Severity::error: return "error";
+    case Severity::note:
+      return "note";
+    case Severity::help:
+      return "help";
+    case Severity::warning:
+      return "warning";
+    case Severity::error:
+      return "error";
   }
   return "error";
 }
@@ -56,7 +63,8 @@ void DiagnosticBuilder::commit() {
   e->add(std::move(d_));
 }
 
-DiagnosticBuilder DiagnosticEngine::emit(Code code, Span primary, std::string message, std::string label) {
+DiagnosticBuilder DiagnosticEngine::emit(Code code, Span primary, std::string message,
+                                         std::string label) {
   Diagnostic d{code, code_info(code).default_severity, std::move(message), {}, {}, false};
   if (primary.valid()) d.labels.push_back({primary, std::move(label), true});
   return DiagnosticBuilder(this, std::move(d));
@@ -64,6 +72,54 @@ DiagnosticBuilder DiagnosticEngine::emit(Code code, Span primary, std::string me
 
 DiagnosticBuilder DiagnosticEngine::emit_global(Code code, std::string message) {
   return emit(code, Span{}, std::move(message));
+}
+
+namespace {
+
+std::string fold_key(const Diagnostic& d) {
+  std::string key = std::to_string(static_cast<int>(d.code)) + '/' +
+                    std::to_string(static_cast<int>(d.severity)) + (d.suppressed ? "s/" : "/") +
+                    d.message;
+  for (const auto& l : d.labels)
+    key += '\0' + std::to_string(l.span.file.value) + ':' + std::to_string(l.span.begin) + '-' +
+           std::to_string(l.span.end) + ':' + l.text;
+  return key;
+}
+
+// The first note of `repeat` that the first diagnostic does not have at the same place: what
+// tells the repeat apart (usually its innermost "in loop `i = 2`" or "in instance" frame).
+std::optional<std::string> distinguishing_note(const Diagnostic& first, const Diagnostic& repeat) {
+  for (size_t i = 0; i < repeat.children.size(); ++i)
+    if (i >= first.children.size() || first.children[i].message != repeat.children[i].message)
+      return repeat.children[i].message;
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool DiagnosticEngine::fold(Diagnostic& d) {
+  if (!d.primary()) return false;
+  auto [it, fresh] = folds_.try_emplace(fold_key(d), Fold{diags_.size(), 0, {}, SIZE_MAX});
+  if (fresh) return false;
+  Fold& f = it->second;
+  Diagnostic& first = diags_[f.index];
+  ++f.repeats;
+  if (f.where.size() < 3)
+    if (auto note = distinguishing_note(first, d)) f.where.push_back(*note);
+  std::string text = fmt::format("reported once: the same {} here {} more time{}",
+                                 severity_name(d.severity), f.repeats, f.repeats == 1 ? "" : "s");
+  if (!f.where.empty())
+    text +=
+        fmt::format(" ({}{})", fmt::join(f.where, "; "), f.repeats > f.where.size() ? "; ..." : "");
+  if (f.note == SIZE_MAX) {  // after the plain notes, before the frames (which have spans)
+    auto at = std::find_if(first.children.begin(), first.children.end(),
+                           [](const Child& c) { return c.span.has_value(); });
+    f.note = static_cast<size_t>(at - first.children.begin());
+    first.children.insert(at, {Severity::note, std::move(text), std::nullopt});
+  } else {
+    first.children[f.note].message = std::move(text);
+  }
+  return true;
 }
 
 void DiagnosticEngine::add(Diagnostic d) {
@@ -76,6 +132,7 @@ void DiagnosticEngine::add(Diagnostic d) {
   if (d.severity == Severity::error && error_limit_reached()) return;
   // Instantiation frames come last, innermost first.
   for (auto it = context_.rbegin(); it != context_.rend(); ++it) d.children.push_back(*it);
+  if (fold(d)) return;
   if (!d.suppressed) {
     if (d.severity == Severity::error) ++errors_;
     if (d.severity == Severity::warning) ++warnings_;
@@ -89,7 +146,8 @@ std::vector<Diagnostic> DiagnosticEngine::sorted() const {
     const Label* pa = a.primary();
     const Label* pb = b.primary();
     if (!pa || !pb) return pa == nullptr && pb != nullptr;  // global diagnostics first
-    if (pa->span.file.value != pb->span.file.value) return pa->span.file.value < pb->span.file.value;
+    if (pa->span.file.value != pb->span.file.value)
+      return pa->span.file.value < pb->span.file.value;
     return pa->span.begin < pb->span.begin;
   });
   return out;
@@ -97,6 +155,7 @@ std::vector<Diagnostic> DiagnosticEngine::sorted() const {
 
 void DiagnosticEngine::clear() {
   diags_.clear();
+  folds_.clear();
   errors_ = warnings_ = 0;
 }
 
@@ -114,7 +173,8 @@ size_t edit_distance(std::string_view a, std::string_view b) {
   return prev[b.size()];
 }
 
-std::optional<std::string> closest_name(std::string_view name, const std::vector<std::string>& candidates) {
+std::optional<std::string> closest_name(std::string_view name,
+                                        const std::vector<std::string>& candidates) {
   // Accept a candidate within a third of the name's length (at least 1 edit, at most 3).
   size_t limit = std::clamp<size_t>(name.size() / 3, 1, 3);
   std::optional<std::string> best;

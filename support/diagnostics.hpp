@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "support/source.hpp"
@@ -23,8 +24,8 @@ enum class Code {
 
 struct CodeInfo {
   Code id;
-  std::string_view code;     ///< stable code, e.g. "E0201"
-  std::string_view name;     ///< kebab-case name, e.g. "unknown-joint"
+  std::string_view code;  ///< stable code, e.g. "E0201"
+  std::string_view name;  ///< kebab-case name, e.g. "unknown-joint"
   Severity default_severity;
   std::string_view summary;  ///< one line, for `sinew explain` and SARIF rules
 };
@@ -52,7 +53,7 @@ struct Diagnostic {
   std::string message;
   std::vector<Label> labels;  ///< labels[0] is the primary span when present
   std::vector<Child> children;
-  bool suppressed = false;    ///< suppressed in source: kept for SARIF, not printed
+  bool suppressed = false;  ///< suppressed in source: kept for SARIF, not printed
 
   const Label* primary() const;
 };
@@ -61,8 +62,11 @@ struct Diagnostic {
 /// destroyed (or on `.commit()`).
 class DiagnosticBuilder {
  public:
-  DiagnosticBuilder(class DiagnosticEngine* engine, Diagnostic d) : engine_(engine), d_(std::move(d)) {}
-  DiagnosticBuilder(DiagnosticBuilder&& o) noexcept : engine_(o.engine_), d_(std::move(o.d_)) { o.engine_ = nullptr; }
+  DiagnosticBuilder(class DiagnosticEngine* engine, Diagnostic d)
+      : engine_(engine), d_(std::move(d)) {}
+  DiagnosticBuilder(DiagnosticBuilder&& o) noexcept : engine_(o.engine_), d_(std::move(o.d_)) {
+    o.engine_ = nullptr;
+  }
   DiagnosticBuilder(const DiagnosticBuilder&) = delete;
   DiagnosticBuilder& operator=(const DiagnosticBuilder&) = delete;
   DiagnosticBuilder& operator=(DiagnosticBuilder&&) = delete;
@@ -92,7 +96,9 @@ struct SeverityPolicy {
 };
 
 /// Collects diagnostics. An instantiation-context stack (RAII ContextScope) adds
-/// "in instance …" notes to everything emitted inside it.
+/// "in instance …" notes to everything emitted inside it. A diagnostic equal to an earlier one
+/// in code, severity, message and labels (the same statement reached again through a loop or
+/// another instance) is folded into it: counted once, with a note naming the repeats.
 class DiagnosticEngine {
  public:
   explicit DiagnosticEngine(const SourceManager& sources) : sources_(&sources) {}
@@ -120,9 +126,19 @@ class DiagnosticEngine {
  private:
   friend class DiagnosticBuilder;
   void add(Diagnostic d);
+  /// The same diagnostic again (a loop body or submodel reached many times): counted on the
+  /// first one, whose last note says how often and where, instead of being repeated.
+  struct Fold {
+    size_t index = 0;  ///< into diags_
+    size_t repeats = 0;
+    std::vector<std::string> where;  ///< the first few repeats' distinguishing notes
+    size_t note = SIZE_MAX;          ///< the fold note among the first one's children
+  };
+  bool fold(Diagnostic& d);
 
   const SourceManager* sources_;
   std::vector<Diagnostic> diags_;
+  std::unordered_map<std::string, Fold> folds_;  ///< fold_key -> the first of its kind
   std::vector<Child> context_;
   SeverityPolicy policy_;
   size_t errors_ = 0, warnings_ = 0, error_limit_ = 0;
@@ -140,7 +156,8 @@ class ContextScope {
 };
 
 /// Closest candidate by edit distance, for "did you mean" (nullopt if none is close).
-std::optional<std::string> closest_name(std::string_view name, const std::vector<std::string>& candidates);
+std::optional<std::string> closest_name(std::string_view name,
+                                        const std::vector<std::string>& candidates);
 size_t edit_distance(std::string_view a, std::string_view b);
 
 }  // namespace sinew::support

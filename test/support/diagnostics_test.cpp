@@ -1,6 +1,8 @@
-#include <catch2/catch.hpp>
-
 #include "support/diagnostics.hpp"
+
+#include <fmt/format.h>
+
+#include <catch2/catch.hpp>
 
 using namespace sinew::support;
 
@@ -61,6 +63,30 @@ TEST_CASE("context frames become trailing notes") {
   REQUIRE(e.diagnostics()[0].children.size() == 2);
   CHECK(e.diagnostics()[0].children[1].message == "in loop `i = 3`");
   CHECK(e.diagnostics()[1].children.empty());
+}
+
+TEST_CASE("the same diagnostic reached again through a loop is folded into the first") {
+  SourceManager sm;
+  FileId f = sm.add("m.sinew", "for i in 1..5 {\n  T[i] = TENDON A B 9 k 0.5\n}\n");
+  DiagnosticEngine e(sm);
+  for (int i = 1; i <= 5; ++i) {
+    ContextScope scope(e, {Severity::note, fmt::format("in loop `i = {}`", i), Span{f, 0, 3}});
+    e.emit(Code::unknown_joint, {f, 16, 17}, "same").help("h");
+  }
+  e.emit(Code::unknown_joint, {f, 18, 19}, "same");   // elsewhere: its own diagnostic
+  e.emit(Code::unknown_joint, {f, 16, 17}, "other");  // another message: its own too
+  REQUIRE(e.diagnostics().size() == 3);
+  CHECK(e.error_count() == 3);
+  const auto& kids = e.diagnostics()[0].children;
+  REQUIRE(kids.size() == 3);  // help, the fold note, then the frame
+  CHECK(kids[1].message ==
+        "reported once: the same error here 4 more times (in loop `i = 2`; in loop `i = 3`; in "
+        "loop `i = 4`; ...)");
+  CHECK_FALSE(kids[1].span);
+  CHECK(kids[2].message == "in loop `i = 1`");
+  e.clear();
+  e.emit(Code::unknown_joint, {f, 16, 17}, "same");
+  CHECK(e.diagnostics()[0].children.empty());  // clear() forgets what was folded
 }
 
 TEST_CASE("closest_name suggests near misses only") {
