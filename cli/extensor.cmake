@@ -5,7 +5,7 @@ if(NOT TARGET sinew_runtime)
   return()
 endif()
 sinew_library(NAME compare
-  SOURCES compare_table.cpp compare_run.cpp svg_network.cpp svg_chart.cpp
+  SOURCES compare_table.cpp compare_run.cpp svg_network.cpp svg_labels.cpp svg_chart.cpp
   DEPS sinew::runtime sinew::ir sinew::support fmt::fmt)
 if(TARGET sinew)
   target_sources(sinew PRIVATE compare.cpp compare_robust.cpp svg_cmd.cpp)

@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "cli/svg_labels.hpp"
 #include "cli/svg_picture.hpp"
 
 namespace sinew::cli::svg {
@@ -122,6 +123,7 @@ struct Panel {
   View view;
   double ox, oy, s;  // picture = (p - box origin) * s + panel origin
   Box box;
+  double w, h;  // px, the panel's extent (labels stay inside)
   P2 map(const V3& p) const {
     P2 q = project(view, p);
     return {ox + (q.x - box.x0) * s, oy + (q.y - box.y0) * s};
@@ -174,17 +176,36 @@ bool beside_taut(const ir::Model& m, const runtime::CaseResult& r, size_t e) {
   return false;
 }
 
+// Points at fractions of a polyline's length (px), the middle first: where a label may go.
+std::vector<Point> label_anchors(const std::vector<P2>& line) {
+  std::vector<double> cum{0};
+  for (size_t i = 1; i < line.size(); ++i)
+    cum.push_back(cum.back() + std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y));
+  std::vector<Point> out;
+  for (double f : {0.5, 0.38, 0.62, 0.26, 0.74}) {
+    double target = f * cum.back();
+    size_t i = 1;
+    while (i + 1 < line.size() && cum[i] < target) ++i;
+    double seg = cum[i] - cum[i - 1], t = seg > 0 ? (target - cum[i - 1]) / seg : 0;
+    out.push_back({line[i - 1].x + t * (line[i].x - line[i - 1].x),
+                   line[i - 1].y + t * (line[i].y - line[i - 1].y)});
+  }
+  return out;
+}
+
 void draw_strands(std::string& out, const ir::Model& m, const runtime::CaseResult& r,
                   const Panel& p, double max_t) {
+  std::vector<LabelRequest> labels;
   for (size_t e = 0; e < m.elements.size(); ++e) {
     const ir::Element& el = m.elements[e];
     if (el.kind == ir::ElementKind::bone) continue;
     const runtime::ElementResult& er = r.elements.at(e);
     auto pts = strand_points(m, r, e);
     std::string d;
+    std::vector<P2> line;
     for (const V3& x : pts) {
-      P2 q = p.map(x);
-      d += fmt::format("{}{:.2f},{:.2f}", d.empty() ? "M" : " L", q.x, q.y);
+      line.push_back(p.map(x));
+      d += fmt::format("{}{:.2f},{:.2f}", d.empty() ? "M" : " L", line.back().x, line.back().y);
     }
     bool slack = slack_result(er);
     std::string colour = slack ? "#9a9a9a" : tension_colour(er.tension, max_t);
@@ -193,15 +214,12 @@ void draw_strands(std::string& out, const ir::Model& m, const runtime::CaseResul
         "\n",
         d, colour, slack ? 1.2 : 1.5 + 2.5 * er.tension / max_t,
         slack ? R"~( stroke-dasharray="4 3")~" : "", escape(el.name), er.tension);
-    // Label at the middle of the strand's polyline.
     size_t mid = pts.size() / 2;
     V3 at = pts.size() % 2 ? pts[mid] : scale(add(pts[mid - 1], pts[mid]), 0.5);
     if (p.view == View::lateral && at[1] < -1e-6) continue;  // the radial side is labelled
     if (beside_taut(m, r, e)) continue;
-    P2 q = p.map(at);
-    out += fmt::format(R"~(<text x="{:.2f}" y="{:.2f}" class="label">{} {:.1f}</text>)~"
-                       "\n",
-                       q.x + 2, q.y - 2, escape(el.name), er.tension);
+    labels.push_back({label_anchors(line), fmt::format("{} {:.1f}", escape(el.name), er.tension),
+                      slack ? -1.0 : er.tension});
   }
   for (size_t i = 0; i < m.nodes.size(); ++i) {
     P2 q = p.map(r.nodes.at(i).position);
@@ -210,6 +228,7 @@ void draw_strands(std::string& out, const ir::Model& m, const runtime::CaseResul
         "\n",
         q.x, q.y, escape(m.nodes[i].name));
   }
+  out += place_labels(std::move(labels), {p.ox, p.oy, p.ox + p.w, p.oy + p.h});
 }
 
 void draw_legend(std::string& out, double x, double y, double max_t) {
@@ -256,7 +275,8 @@ std::string render_network(const ir::Model& m, const runtime::CaseResult& r,
   for (View v : {View::dorsal, View::lateral}) {
     Box b = bounds(m, r, v);
     double s = std::min(panel_w / (b.x1 - b.x0), (panel_h - 60) / (b.y1 - b.y0));
-    panels.push_back({v, 20 + (v == View::dorsal ? 0 : panel_w + 20), top + 20, s, b});
+    panels.push_back(
+        {v, 20 + (v == View::dorsal ? 0 : panel_w + 20), top + 20, s, b, panel_w, panel_h - 40});
   }
   std::string out = fmt::format(
       R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{0}" height="{1}" viewBox="0 0 {0} {1}">)~"
@@ -265,7 +285,8 @@ std::string render_network(const ir::Model& m, const runtime::CaseResult& r,
   out +=
       "<style>.bone{fill:#e4e0d8;stroke:#b8b2a6;stroke-width:0.8}"
       ".shaft{stroke:#e4e0d8;stroke-linecap:butt}.bonebar{stroke:#cfc8bb;stroke-linecap:round}"
-      ".node{fill:#333}.label{font:9px sans-serif;fill:#222}"
+      ".node{fill:#333}.label{font:9px sans-serif;fill:#222;paint-order:stroke;stroke:#fff;"
+      "stroke-width:2.5px;stroke-linejoin:round}.leader{stroke:#777;stroke-width:0.6}"
       ".small{font:11px sans-serif;fill:#333}.title{font:bold 15px sans-serif}"
       ".head{font:13px sans-serif;fill:#444}</style>\n";
   out += R"~(<rect width="100%" height="100%" fill="white"/>)~"

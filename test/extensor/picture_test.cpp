@@ -1,6 +1,10 @@
 // The SVG pictures: well-formed, labelled, coloured by tension.
-#include <catch2/catch.hpp>
+#include <fmt/format.h>
 
+#include <catch2/catch.hpp>
+#include <regex>
+
+#include "cli/svg_labels.hpp"
 #include "cli/svg_picture.hpp"
 
 using namespace sinew;
@@ -88,4 +92,42 @@ TEST_CASE("the chart has a panel per case and bars for both models and the paper
   CHECK(count(svg, ">Case ") == 2);
   CHECK(count(svg, "<rect x=") == 4 + 4 + 3);  // legend 4, case I 4 bars, case II 3 bars
   CHECK(count(svg, "</svg>") == 1);
+}
+
+TEST_CASE("labels that share one anchor are spread out, inside the panel, with leaders") {
+  using sinew::cli::svg::LabelRequest;
+  std::vector<LabelRequest> reqs;
+  for (int k = 0; k < 6; ++k)
+    reqs.push_back({{{100, 100}}, fmt::format("strand{} {}.0", k, k), static_cast<double>(k)});
+  std::string svg = sinew::cli::svg::place_labels(reqs, {0, 0, 200, 200});
+  std::regex text_re(R"~(<text x="([-0-9.]+)" y="([-0-9.]+)" class="label">([^<]+)</text>)~");
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> boxes;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text_re);
+       it != std::sregex_iterator(); ++it) {
+    double x = std::stod((*it)[1]), y = std::stod((*it)[2]);
+    double w = 5.2 * static_cast<double>((*it)[3].length());
+    boxes.push_back({x, y - 9, x + w, y + 2});
+  }
+  REQUIRE(boxes.size() == 6);
+  for (const Box& b : boxes) {
+    CHECK(b.x0 >= 0);
+    CHECK(b.x1 <= 200);
+    CHECK(b.y0 >= 0);
+    CHECK(b.y1 <= 200);
+  }
+  for (size_t i = 0; i < boxes.size(); ++i)
+    for (size_t j = i + 1; j < boxes.size(); ++j) {
+      bool apart = boxes[i].x1 <= boxes[j].x0 || boxes[j].x1 <= boxes[i].x0 ||
+                   boxes[i].y1 <= boxes[j].y0 || boxes[j].y1 <= boxes[i].y0;
+      INFO(i << " and " << j);
+      CHECK(apart);
+    }
+  // The highest priority keeps its place at the anchor; the five others moved and have leaders.
+  CHECK(svg.find(">strand5 5.0</text>") != std::string::npos);
+  CHECK(svg.find(R"~(<text x="102.00" y="98.00" class="label">strand5 5.0</text>)~") !=
+        std::string::npos);
+  CHECK(count(svg, "class=\"leader\"") == 5);
 }
