@@ -3,21 +3,20 @@
 #include <cmath>
 #include <optional>
 
+#include "ir/lint/vec3.hpp"
+#include "ir/lint/wrap_tangents.hpp"
+
 namespace sinew::lint {
 namespace {
 
 using ir::Vec3;
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-std::optional<Vec3> unit(const Vec3& v) {
-  double n = std::sqrt(dot3(v, v));
-  if (n <= 1e-12) return std::nullopt;
-  return Vec3{v[0] / n, v[1] / n, v[2] / n};
-}
+using vec::cross;
+using vec::scale;
+using vec::sub;
+using vec::unit;
+double dot3(const Vec3& a, const Vec3& b) { return vec::dot(a, b); }
+Vec3 add3(const Vec3& a, const Vec3& b) { return vec::add(a, b); }
 
 // Orthonormalises 3-vectors, dropping any that are (nearly) in the span of earlier ones.
 std::vector<Vec3> orthonormal(const std::vector<Vec3>& vs) {
@@ -83,6 +82,40 @@ std::vector<Vec3> own_directions(const Context& cx, size_t i) {
     return {dirs[1], dirs[2]};
   }
   return free;
+}
+
+// The first-order change of segment j's length as its end nodes move: unit(x_a - t_a) . da +
+// unit(x_b - t_b) . db, with t_a, t_b the points the path runs to from each end: the other node
+// for a straight segment, the tangent points of a wrap. A wrap over an anchored surface also
+// changes as the anchors move (by translation only, to first order; a cylinder's share split
+// at the tangent points' midpoint, as the runtime passes the wrap's reaction).
+template <class Add>
+void add_segment_row(const ir::Model& m, const ir::Element& el, size_t j, Add&& add) {
+  size_t ia = el.path[j].index(), ib = el.path[j + 1].index();
+  const Vec3 &a = m.nodes[ia].position, &b = m.nodes[ib].position;
+  const ir::Surface* surface = nullptr;
+  std::optional<WrapTangents> t;
+  for (const ir::Wrap& w : el.wraps)
+    if (w.segment == j && w.surface.index() < m.surfaces.size()) {
+      surface = &m.surfaces[w.surface.index()];
+      t = wrap_tangents(m, *surface, w.side, a, b);
+      break;
+    }
+  auto ua = unit(sub(a, t ? t->at_a : b)), ub = unit(sub(b, t ? t->at_b : a));
+  if (ua) add(ia, *ua, 1.0);
+  if (ub) add(ib, *ub, 1.0);
+  if (!t || !surface->anchor_a || !ua || !ub) return;
+  Vec3 moved = scale(add3(*ua, *ub), -1);  // d(length)/d(surface translation)
+  double share_b = 0;
+  if (surface->kind == ir::SurfaceKind::cylinder && surface->anchor_b) {
+    Vec3 pa = m.node(*surface->anchor_a).position,
+         axis = sub(m.node(*surface->anchor_b).position, pa);
+    double len2 = dot3(axis, axis);
+    Vec3 mid = scale(add3(t->at_a, t->at_b), 0.5);
+    share_b = len2 > 0 ? dot3(sub(mid, pa), axis) / len2 : 0;
+  }
+  add(surface->anchor_a->index(), moved, 1 - share_b);
+  if (share_b != 0) add(surface->anchor_b->index(), moved, share_b);
 }
 
 // A contact holds its node along the surface's outward normal n (to first order the lint
@@ -154,16 +187,9 @@ Dofs build_dofs(const Context& cx) {
     const ir::Element& el = m.elements[e];
     if (el.law.kind == ir::LawKind::force_source) continue;
     std::map<size_t, double> row;
-    for (size_t k = 0; k < el.path.size(); ++k) {
-      Vec3 g{0, 0, 0};
-      const Vec3& x = m.node(el.path[k]).position;
-      for (size_t nb : {k - 1, k + 1}) {
-        if (nb >= el.path.size()) continue;
-        if (auto u = unit(sub(x, m.node(el.path[nb]).position)))
-          for (int c = 0; c < 3; ++c) g[static_cast<size_t>(c)] += (*u)[static_cast<size_t>(c)];
-      }
-      add(add, row, el.path[k].index(), g, 1.0, 0);
-    }
+    for (size_t j = 0; j + 1 < el.path.size(); ++j)
+      add_segment_row(m, el, j,
+                      [&](size_t node, const Vec3& g, double w) { add(add, row, node, g, w, 0); });
     for (auto it = row.begin(); it != row.end();)
       it = std::abs(it->second) < 1e-12 ? row.erase(it) : std::next(it);
     if (row.empty()) continue;

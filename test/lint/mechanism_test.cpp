@@ -138,3 +138,49 @@ TEST_CASE("W1016: a node on a surface anchored to a loose node moves with it") {
   CHECK(msg.find("node `M` is part of a mechanism: it can move along (0, 0.514, 0.857) together "
                  "with 1 other node") != std::string::npos);
 }
+
+TEST_CASE("W1016: a wrapped strand pulls its end toward the tangent point, not the other end") {
+  // A rope from A over the top of a pulley (cylinder along z, radius 10 mm) down to C: C is
+  // pulled up, toward the pulley's right edge (10, 0, 0), so it is held along y and free in x
+  // and z (a pendulum). The straight chord A -> C runs along x and would say the opposite.
+  ModelBuilder b;
+  auto a = b.ground("A", {-10, -40, 0});
+  b.ground("G", {0, 0, 30});  // G and H keep the model out of one plane
+  b.ground("H", {0, 5, -30});
+  auto c = b.node("C", {10, -40, 0});
+  auto pulley = b.sphere("P", {0, 0, 0}, 10);
+  b.m.surfaces[pulley.index()].kind = sinew::ir::SurfaceKind::cylinder;
+  b.m.surfaces[pulley.index()].axis = {0, 0, 1};
+  auto rope = b.tendon("ROPE", {a, c});
+  b.m.elements[rope.index()].wraps.push_back({0, pulley, -1});
+  auto r = b.lint();
+  INFO(r.codes());
+  REQUIRE(r.count(Code::lint_mechanism) == 1);
+  CHECK(r.first(Code::lint_mechanism)->message.find("in the plane of (1, 0, 0) and (0, 0, 1)") !=
+        std::string::npos);
+}
+
+TEST_CASE("W1016: a wrap over a surface anchored on a node moves with that node") {
+  // The ball S rides on the node M, which its two strands leave free along z. The rope T from
+  // G4 over S to F ties M to F: moving M alone along z changes T's length, so M alone is no
+  // mechanism; M and F moving together are (F is held by T, T2, T3 only relative to M).
+  ModelBuilder b;
+  auto g1 = b.ground("G1", {-20, 0, 0});
+  auto g2 = b.ground("G2", {20, 0, 0});
+  auto g3 = b.ground("G3", {0, 0, 20});
+  auto m = b.node("M", {0, 5, 0});
+  b.tendon("M1", {g1, m});
+  b.tendon("M2", {g2, m});
+  auto ball = b.sphere("S", {0, 0, 0}, 3);
+  b.m.surfaces[ball.index()].anchor_a = m;
+  auto f = b.node("F", {0, 15, 0});
+  auto t = b.tendon("T", {b.ground("G4", {0, -10, 6}), f});
+  b.m.elements[t.index()].wraps.push_back({0, ball, 0});
+  b.tendon("T2", {g1, f});
+  b.tendon("T3", {g3, f});
+  auto r = b.lint();
+  INFO(r.codes());
+  REQUIRE(r.count(Code::lint_mechanism) == 1);
+  CHECK(r.first(Code::lint_mechanism)->message.find("together with 1 other node") !=
+        std::string::npos);
+}
