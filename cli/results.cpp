@@ -112,6 +112,43 @@ std::string joint_table(const ir::Model& m, const runtime::CaseResult& c) {
   return '\n' + t.str();
 }
 
+// Each surface's support force on the strands and nodes at it, and what wraps over it.
+std::string surface_table(const ir::Model& m, const runtime::CaseResult& c) {
+  if (m.surfaces.empty() || c.surfaces.size() < m.surfaces.size()) return {};
+  Table t({"surface", "kind", "Rx (N)", "Ry (N)", "Rz (N)", "|R| (N)", "wrapped by (deg)"},
+          {false, false, true, true, true, true, false});
+  for (size_t s = 0; s < m.surfaces.size(); ++s) {
+    const ir::Vec3& r = c.surfaces[s].reaction;
+    std::string wraps;
+    for (const auto& w : c.wraps)
+      if (w.surface.index() == s && w.in_contact && w.element.index() < m.elements.size())
+        wraps += fmt::format("{}{} {:.1f}", wraps.empty() ? "" : ", ", m.element(w.element).name,
+                             w.wrap_angle * 180 / 3.14159265358979323846);
+    t.add({m.surfaces[s].name, std::string(ir::to_string(m.surfaces[s].kind)), fixed(r[0]),
+           fixed(r[1]), fixed(r[2]), fixed(std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])),
+           wraps});
+  }
+  return '\n' + t.str();
+}
+
+// Nodes pressed on a surface they may not enter, with the force the surface applies.
+std::string contact_table(const ir::Model& m, const runtime::CaseResult& c) {
+  Table t({"contact", "surfaces", "Fx (N)", "Fy (N)", "Fz (N)"}, {false, false, true, true, true});
+  bool any = false;
+  for (size_t i = 0; i < m.nodes.size() && i < c.nodes.size(); ++i) {
+    if (!c.nodes[i].contact || m.nodes[i].contacts.empty()) continue;
+    const ir::Vec3& f = *c.nodes[i].contact;
+    if (std::abs(f[0]) + std::abs(f[1]) + std::abs(f[2]) < 0.0005) continue;  // lifted off
+    std::string names;
+    for (ir::SurfaceId sid : m.nodes[i].contacts)
+      if (sid.index() < m.surfaces.size())
+        names += (names.empty() ? "" : ", ") + m.surfaces[sid.index()].name;
+    t.add({m.nodes[i].name, names, fixed(f[0]), fixed(f[1]), fixed(f[2])});
+    any = true;
+  }
+  return any ? '\n' + t.str() : std::string();
+}
+
 void json_vec(support::JsonWriter& w, std::string_view key, const ir::Vec3& v) {
   w.key(key).begin_array().value(v[0]).value(v[1]).value(v[2]).end_array();
 }
@@ -240,6 +277,7 @@ std::string render_table(const ir::Model& model, const std::vector<runtime::Case
     out += case_heading(model, cases[i]);
     if (!cases[i].report.converged()) continue;
     out += '\n' + element_table(model, cases[i]) + '\n' + node_table(model, cases[i]) +
+           contact_table(model, cases[i]) + surface_table(model, cases[i]) +
            joint_table(model, cases[i]);
   }
   return out;
