@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cctype>
 
 namespace sinew::support {
 
@@ -173,20 +174,47 @@ size_t edit_distance(std::string_view a, std::string_view b) {
   return prev[b.size()];
 }
 
+namespace {
+
+// The name as it may have been misread: case folded, and the look-alikes O/0 and l/I/1 made one.
+std::string folded(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (c == 'o') c = '0';
+    if (c == 'l' || c == 'i') c = '1';
+  }
+  return out;
+}
+
+}  // namespace
+
 std::optional<std::string> closest_name(std::string_view name,
                                         const std::vector<std::string>& candidates) {
-  // Accept a candidate within a third of the name's length (at least 1 edit, at most 3).
+  // Accept a candidate within a third of the name's length (at least 1 edit, at most 3) that
+  // keeps part of the name (`D` -> `A` is a guess, not a typo), and only the one closest: of
+  // `J1`, `J2`, `J3` none is a better guess for `J4` than the others. Ties are broken by the
+  // distance between the folded names (`E0O01` is `E0001`, not `E0101`).
   size_t limit = std::clamp<size_t>(name.size() / 3, 1, 3);
+  if (limit >= name.size()) limit = name.size() - (name.empty() ? 0 : 1);
+  const std::string name_folded = folded(name);
   std::optional<std::string> best;
-  size_t best_d = limit + 1;
+  std::pair<size_t, size_t> best_d{limit + 1, 0};
+  bool tie = false;
   for (const auto& c : candidates) {
-    size_t d = edit_distance(name, c);
-    if (d < best_d && d > 0) {
-      best_d = d;
-      best = c;
+    std::pair<size_t, size_t> d{edit_distance(name, c), 0};
+    if (d.first == 0 || d.first > limit || d.first > best_d.first) continue;
+    d.second = edit_distance(name_folded, folded(c));
+    if (best && d == best_d) {
+      tie = tie || *best != c;
+      continue;
     }
+    if (best && d > best_d) continue;
+    best_d = d;
+    best = c;
+    tie = false;
   }
-  return best;
+  return tie ? std::nullopt : best;
 }
 
 }  // namespace sinew::support

@@ -92,5 +92,13 @@ TEST_CASE("the same diagnostic reached again through a loop is folded into the f
 TEST_CASE("closest_name suggests near misses only") {
   CHECK(closest_name("J13", {"J12", "K99", "Joint"}) == std::optional<std::string>("J12"));
   CHECK_FALSE(closest_name("zzz", {"J12", "A"}));
+  CHECK_FALSE(closest_name("D", {"A", "B", "C"}));      // nothing of the name is kept
+  CHECK_FALSE(closest_name("J4", {"J1", "J2", "J3"}));  // three equally close: no guess
+  CHECK(closest_name("J4", {"J1", "J1", "K7"}) == std::optional<std::string>("J1"));  // one name
+  CHECK_FALSE(closest_name("radial.G", {"radial.F", "radial.GC"}));  // a tie: no guess
+  CHECK(closest_name("E0O01", {"E0101", "E0001", "E0201"}) == std::optional<std::string>("E0001"));
+  CHECK(closest_name("radail.G", {"radial.G", "ulnar.G"}) ==
+        std::optional<std::string>("radial.G"));
+
   CHECK(edit_distance("kitten", "sitting") == 3);
 }
