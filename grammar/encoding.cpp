@@ -1,5 +1,6 @@
 #include "grammar/encoding.hpp"
 
+#include <array>
 #include <string>
 
 #include "grammar/syntax.hpp"
@@ -37,6 +38,19 @@ size_t utf8_sequence_length(std::string_view s, size_t i) {
   return n;
 }
 
+namespace {
+/// Bytes that need no check beyond "not part of a nesting count": printable ASCII other than
+/// `%`, brackets, `^`, `-`, `!` (1), and blanks (2).
+constexpr std::array<unsigned char, 256> kQuiet = [] {
+  std::array<unsigned char, 256> t{};
+  for (int c = 0x21; c < 0x7F; ++c) t[static_cast<size_t>(c)] = 1;
+  for (char c : std::string_view("%()[]^-!")) t[static_cast<unsigned char>(c)] = 0;
+  t[' '] = 2;
+  t['\t'] = 2;
+  return t;
+}();
+}  // namespace
+
 LineProblem LineChecker::check(size_t from, size_t* line_end) const {
   LineProblem problem;
   int depth = 0;
@@ -45,6 +59,11 @@ LineProblem LineChecker::check(size_t from, size_t* line_end) const {
   size_t i = from;
   while (i < text_.size() && text_[i] != '\n') {
     unsigned char c = static_cast<unsigned char>(text_[i]);
+    if (problem.kind == LineProblem::none && depth >= 0 && kQuiet[c] != 0) {  // the fast path
+      if (kQuiet[c] == 1) unary_run = 0;
+      ++i;
+      continue;
+    }
     size_t n = utf8_sequence_length(text_, i);
     if (problem.kind == LineProblem::none) {
       if (n == 0) {

@@ -61,7 +61,7 @@ class Driver {
   void skip_line();
   void add(syntax::Stmt s);
   void open_block(syntax::Stmt s);
-  void close_block(const Node& n);
+  void close_block(NodeRef n);
   Span at(size_t begin, size_t end) const {
     return Span{file_, static_cast<uint32_t>(begin), static_cast<uint32_t>(end)};
   }
@@ -72,6 +72,8 @@ class Driver {
   support::DiagnosticEngine& diags_;
   syntax::File& out_;
   std::vector<Block> blocks_;
+  FlatTree tree_;           // reused by every unit
+  FailureTracker tracker_;  // reused by every unit
   size_t pos_ = 0;
   size_t checked_line_end_ = 0;  // lines before this offset passed the nesting pre-check
   bool ok_ = true;
@@ -107,33 +109,33 @@ bool Driver::run() {
 }
 
 void Driver::parse_unit() {
-  pegtl::memory_input<pegtl::tracking_mode::lazy> in(text_.data() + pos_,
-                                                     text_.data() + text_.size(), path_);
-  FailureTracker tracker;
-  current_tracker() = &tracker;
-  std::unique_ptr<Node> root;
+  pegtl::memory_input<pegtl::tracking_mode::lazy, pegtl::eol::lf_crlf, const char*> in(
+      text_.data() + pos_, text_.data() + text_.size(), path_.c_str());
+  tracker_.clear();
+  tree_.reset(text_.data());
+  tree_.tracker = &tracker_;
+  bool matched = false;
   try {
-    root = pt::parse<rules::unit_rule, Node, selector, pegtl::nothing, tracking_control>(in);
+    matched = pegtl::parse<rules::unit_rule, pegtl::nothing, flat_control>(in, tree_);
   } catch (const std::exception&) {
-    root.reset();
+    matched = false;
   }
-  current_tracker() = nullptr;
   size_t end = static_cast<size_t>(in.current() - text_.data());
-  if (!root || end <= pos_) {
-    report_failure(tracker);
+  if (!matched || end <= pos_) {
+    report_failure(tracker_);
     skip_line();
     return;
   }
   pos_ = end;
-  TreeConverter conv(file_, text_.data());
-  for (const auto& child : root->children) {
-    if (child->is_type<rules::block_close>()) {
-      close_block(*child);
+  TreeConverter conv(file_);
+  for (NodeRef child : top_level(tree_)) {
+    if (child.is<rules::block_close>()) {
+      close_block(child);
       continue;
     }
-    syntax::Stmt s = conv.stmt(*child);
-    bool is_block = child->is_type<rules::for_head>() || child->is_type<rules::if_head>() ||
-                    child->is_type<rules::case_head>() || child->is_type<rules::submodel_head>();
+    syntax::Stmt s = conv.stmt(child);
+    bool is_block = child.is<rules::for_head>() || child.is<rules::if_head>() ||
+                    child.is<rules::case_head>() || child.is<rules::submodel_head>();
     if (is_block) {
       open_block(std::move(s));
     } else {
@@ -180,10 +182,10 @@ void Driver::open_block(syntax::Stmt s) {
   blocks_.push_back(Block{std::move(s), false});
 }
 
-void Driver::close_block(const Node& n) {
-  TreeConverter conv(file_, text_.data());
+void Driver::close_block(NodeRef n) {
+  TreeConverter conv(file_);
   Span close = conv.span(n);
-  bool has_else = !n.children.empty();
+  bool has_else = n.has_children();
   if (blocks_.empty()) {
     diags_.emit(Code::syntax_error, Span{file_, close.begin, close.begin + 1}, "unexpected `}`",
                 "no block is open here");
@@ -193,15 +195,15 @@ void Driver::close_block(const Node& n) {
   Block& top = blocks_.back();
   if (has_else) {
     if (top.stmt.kind != syntax::StmtKind::if_block || top.in_else) {
-      diags_.emit(Code::syntax_error, conv.span(*n.children[0]), "`else` without `if`",
+      diags_.emit(Code::syntax_error, conv.span(n.child(0)), "`else` without `if`",
                   "this block is not an `if`");
       ok_ = false;
     }
     top.in_else = true;
     top.stmt.has_else = true;
-    const Node& else_node = *n.children[0];
-    if (!else_node.children.empty()) {  // `else if`: a nested `if` in the else branch
-      open_block(conv.stmt(*else_node.children[0]));
+    NodeRef else_node = n.child(0);
+    if (else_node.has_children()) {  // `else if`: a nested `if` in the else branch
+      open_block(conv.stmt(else_node.child(0)));
       blocks_.back().chained = true;
     }
     return;
@@ -235,20 +237,22 @@ syntax::ExprPtr parse_expression(support::FileId file, const support::SourceMana
     return nullptr;
   }
   using whole = pegtl::seq<rules::pad, rules::expr, rules::pad, pegtl::eof>;
-  pegtl::memory_input<pegtl::tracking_mode::lazy> in(text.data(), text.data() + text.size(),
-                                                     sm.file(file).path());
-  std::unique_ptr<Node> root;
+  pegtl::memory_input<pegtl::tracking_mode::lazy, pegtl::eol::lf_crlf, const char*> in(
+      text.data(), text.data() + text.size(), sm.file(file).path().c_str());
+  FlatTree tree;
+  tree.reset(text.data());
+  bool matched = false;
   try {
-    root = pt::parse<whole, Node, selector>(in);
+    matched = pegtl::parse<whole, pegtl::nothing, flat_control>(in, tree);
   } catch (const std::exception&) {
-    root.reset();
+    matched = false;
   }
-  if (!root || root->children.empty()) {
+  if (!matched || tree.nodes.empty()) {
     diags.emit(Code::syntax_error, Span{file, 0, static_cast<uint32_t>(text.size())}, "not a value",
                "expected a value such as `12 mm`");
     return nullptr;
   }
-  return TreeConverter(file, text.data()).expr(*root->children[0]);
+  return TreeConverter(file).expr(*top_level(tree).begin());
 }
 
 }  // namespace sinew::grammar

@@ -1,6 +1,7 @@
 // The syntax tree: what the text says, with a byte span on every piece; no meaning yet
 // (names are unresolved, numbers are their literal text, units are spellings).
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,8 +27,13 @@ enum class ExprKind {
   paren,    ///< operands = {x}; unit = spelling (only kept when a unit follows `( )`)
 };
 
+/// What the parser made of a number literal's text (std::from_chars, a leading `+` skipped).
+enum class NumberState : uint8_t { unparsed, ok, out_of_range, invalid };
+
 struct Expr {
   ExprKind kind = ExprKind::number;
+  NumberState number_state = NumberState::unparsed;  ///< number: set by the parser
+  double number = 0;                                 ///< number: the value when `ok`
   Span span;
   std::string text;
   std::string unit;

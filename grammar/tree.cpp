@@ -1,8 +1,10 @@
-// Parse tree -> syntax tree. The parse tree's shape is fixed by rules.hpp and selector<>;
+// Flat parse tree -> syntax tree. The tree's shape is fixed by rules.hpp and kept_rules;
 // each function below handles one rule's node.
 #include "grammar/internal/tree.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <vector>
 
 namespace sinew::grammar {
@@ -11,62 +13,19 @@ using syntax::Expr;
 using syntax::ExprKind;
 using syntax::ExprPtr;
 
-namespace {
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kRecycleNodes = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kRecycleNodes = false;
-#else
-constexpr bool kRecycleNodes = true;
-#endif
-#else
-constexpr bool kRecycleNodes = true;
-#endif
-
-/// Freed node blocks of this thread, returned to the heap when the thread ends.
-struct NodePool {
-  static constexpr size_t kMaxKept = 1 << 14;
-  std::vector<void*> free;
-  NodePool(const NodePool&) = delete;
-  NodePool& operator=(const NodePool&) = delete;
-  NodePool() { free.reserve(kMaxKept); }  // so push_back in delete never allocates
-  ~NodePool() {
-    for (void* p : free) ::operator delete(p);
+size_t NodeRef::child_count() const {
+  size_t count = 0;
+  for (NodeRef c : children()) {
+    (void)c;
+    ++count;
   }
-};
-NodePool& node_pool() {
-  thread_local NodePool pool;
-  return pool;
-}
-}  // namespace
-
-void* Node::operator new(std::size_t size) {
-  if (kRecycleNodes && size == sizeof(Node)) {
-    NodePool& pool = node_pool();
-    if (!pool.free.empty()) {
-      void* p = pool.free.back();
-      pool.free.pop_back();
-      return p;
-    }
-  }
-  return ::operator new(size);
+  return count;
 }
 
-void Node::operator delete(void* p, std::size_t size) noexcept {
-  if (kRecycleNodes && size == sizeof(Node)) {
-    NodePool& pool = node_pool();
-    if (pool.free.size() < NodePool::kMaxKept) {
-      pool.free.push_back(p);
-      return;
-    }
-  }
-  ::operator delete(p);
-}
-
-FailureTracker*& current_tracker() {
-  thread_local FailureTracker* tracker = nullptr;
-  return tracker;
+NodeRef NodeRef::child(size_t k) const {
+  NodeRange::Iter it = children().begin();
+  for (size_t i = 0; i < k; ++i) ++it;
+  return *it;
 }
 
 void FailureTracker::record(const char* at, std::string_view what) {
@@ -79,12 +38,22 @@ void FailureTracker::record(const char* at, std::string_view what) {
   }
 }
 
-support::Span TreeConverter::span(const Node& n) const {
-  return support::Span{file_, static_cast<uint32_t>(n.m_begin.data - base_),
-                       static_cast<uint32_t>(n.m_end.data - base_)};
+namespace {
+/// Parses a number literal once, so that evaluating it (in every loop iteration) is a load.
+void parse_number(Expr& e) {
+  const char* first = e.text.data();
+  const char* last = first + e.text.size();
+  if (first != last && *first == '+') ++first;
+  auto [ptr, ec] = std::from_chars(first, last, e.number);
+  if (ec == std::errc::result_out_of_range || (ec == std::errc() && !std::isfinite(e.number))) {
+    e.number_state = syntax::NumberState::out_of_range;
+  } else if (ec != std::errc() || ptr != last) {
+    e.number_state = syntax::NumberState::invalid;
+  } else {
+    e.number_state = syntax::NumberState::ok;
+  }
 }
 
-namespace {
 ExprPtr make(ExprKind kind, support::Span span, std::string text = {}) {
   auto e = std::make_unique<Expr>();
   e->kind = kind;
@@ -94,18 +63,22 @@ ExprPtr make(ExprKind kind, support::Span span, std::string text = {}) {
 }
 }  // namespace
 
-ExprPtr TreeConverter::name_ref(const Node& n) const {
-  ExprPtr e = make(ExprKind::name, span(*n.children[0]), n.children[0]->string());
-  for (size_t i = 1; i < n.children.size(); ++i) {
-    const Node& suffix = *n.children[i];
-    support::Span whole{file_, e->span.begin, span(suffix).end};
-    if (suffix.is_type<rules::index_suffix>()) {
+ExprPtr TreeConverter::name_ref(NodeRef n) const {
+  ExprPtr e;
+  for (NodeRef c : n.children()) {
+    if (!e) {  // the leading identifier
+      e = make(ExprKind::name, span(c), c.str());
+      continue;
+    }
+    support::Span whole{file_, e->span.begin, c.end()};
+    NodeRef inner = c.child(0);
+    if (c.is<rules::index_suffix>()) {
       ExprPtr idx = make(ExprKind::index, whole);
       idx->operands.push_back(std::move(e));
-      idx->operands.push_back(expr(*suffix.children[0]));
+      idx->operands.push_back(expr(inner));
       e = std::move(idx);
     } else {
-      ExprPtr mem = make(ExprKind::member, whole, suffix.children[0]->string());
+      ExprPtr mem = make(ExprKind::member, whole, inner.str());
       mem->operands.push_back(std::move(e));
       e = std::move(mem);
     }
@@ -113,34 +86,45 @@ ExprPtr TreeConverter::name_ref(const Node& n) const {
   return e;
 }
 
-ExprPtr TreeConverter::primary(const Node& n) const {
-  if (n.is_type<rules::num_lit>()) {
-    ExprPtr e = make(ExprKind::number, span(n), n.children[0]->string());
-    if (n.children.size() > 1) {
-      e->unit = n.children[1]->string();
-      e->unit_span = span(*n.children[1]);
+ExprPtr TreeConverter::primary(NodeRef n) const {
+  if (n.is<rules::num_lit>()) {
+    ExprPtr e;
+    for (NodeRef c : n.children()) {
+      if (!e) {
+        e = make(ExprKind::number, span(n), c.str());
+        parse_number(*e);
+      } else {
+        e->unit = c.str();
+        e->unit_span = span(c);
+      }
     }
     return e;
   }
-  if (n.is_type<rules::string_lit>()) {
-    std::string_view s = n.string_view();
+  if (n.is<rules::string_lit>()) {
+    std::string_view s = n.view();
     return make(ExprKind::string, span(n), std::string(s.substr(1, s.size() - 2)));
   }
-  if (n.is_type<rules::bool_lit>()) return make(ExprKind::boolean, span(n), n.string());
-  if (n.is_type<rules::name_ref>()) return name_ref(n);
-  if (n.is_type<rules::call>()) {
-    ExprPtr e = make(ExprKind::call, span(n), n.children[0]->string());
-    for (size_t i = 1; i < n.children.size(); ++i) e->operands.push_back(expr(*n.children[i]));
+  if (n.is<rules::bool_lit>()) return make(ExprKind::boolean, span(n), n.str());
+  if (n.is<rules::name_ref>()) return name_ref(n);
+  if (n.is<rules::call>()) {
+    ExprPtr e;
+    for (NodeRef c : n.children()) {
+      if (!e) {
+        e = make(ExprKind::call, span(n), c.str());
+      } else {
+        e->operands.push_back(expr(c));
+      }
+    }
     return e;
   }
   // paren: expressions, then an optional unit.
   ExprPtr e = make(ExprKind::paren, span(n));
-  for (const auto& c : n.children) {
-    if (c->is_type<rules::unit>()) {
-      e->unit = c->string();
-      e->unit_span = span(*c);
+  for (NodeRef c : n.children()) {
+    if (c.is<rules::unit>()) {
+      e->unit = c.str();
+      e->unit_span = span(c);
     } else {
-      e->operands.push_back(expr(*c));
+      e->operands.push_back(expr(c));
     }
   }
   if (e->operands.size() > 1) e->kind = ExprKind::tuple;
@@ -152,115 +136,139 @@ ExprPtr TreeConverter::primary(const Node& n) const {
   return e;
 }
 
-ExprPtr TreeConverter::fold_binary(const Node& n) const {
-  ExprPtr lhs = expr(*n.children[0]);
-  for (size_t i = 1; i + 1 < n.children.size(); i += 2) {
-    ExprPtr rhs = expr(*n.children[i + 1]);
-    ExprPtr bin = make(ExprKind::binary, support::Span{file_, lhs->span.begin, rhs->span.end},
-                       n.children[i]->string());
-    bin->operands.push_back(std::move(lhs));
-    bin->operands.push_back(std::move(rhs));
-    lhs = std::move(bin);
+// Children alternate operand, operator, operand, ...: folded to the left.
+ExprPtr TreeConverter::fold_binary(NodeRef n) const {
+  ExprPtr lhs;
+  std::string_view op;
+  for (NodeRef c : n.children()) {
+    if (!lhs) {
+      lhs = expr(c);
+    } else if (op.empty()) {
+      op = c.view();
+    } else {
+      ExprPtr rhs = expr(c);
+      ExprPtr bin = make(ExprKind::binary, support::Span{file_, lhs->span.begin, rhs->span.end},
+                         std::string(op));
+      bin->operands.push_back(std::move(lhs));
+      bin->operands.push_back(std::move(rhs));
+      lhs = std::move(bin);
+      op = {};
+    }
   }
   return lhs;
 }
 
-ExprPtr TreeConverter::expr(const Node& n) const {
-  if (n.is_type<rules::unary>()) {
-    if (n.children.size() == 1) return expr(*n.children[0]);
-    ExprPtr e = make(ExprKind::unary, span(n), n.children[0]->string());
-    e->operands.push_back(expr(*n.children[1]));
+ExprPtr TreeConverter::expr(NodeRef n) const {
+  if (n.is<rules::unary>()) {
+    NodeRef first = n.child(0);
+    if (n.child_count() == 1) return expr(first);
+    ExprPtr e = make(ExprKind::unary, span(n), first.str());
+    e->operands.push_back(expr(n.child(1)));
     return e;
   }
-  if (n.is_type<rules::power>() || n.is_type<rules::mul_expr>() || n.is_type<rules::add_expr>() ||
-      n.is_type<rules::cmp_expr>() || n.is_type<rules::and_expr>() || n.is_type<rules::expr>()) {
+  if (n.is<rules::power>() || n.is<rules::mul_expr>() || n.is<rules::add_expr>() ||
+      n.is<rules::cmp_expr>() || n.is<rules::and_expr>() || n.is<rules::expr>()) {
     return fold_binary(n);
   }
   return primary(n);
 }
 
-syntax::Arg TreeConverter::argument(const Node& n) const {
+syntax::Arg TreeConverter::argument(NodeRef n) const {
   syntax::Arg a;
   a.span = span(n);
-  if (n.is_type<rules::flag>()) {
-    a.is_flag = true;
-    a.key = n.children[0]->string();
-    a.key_span = span(*n.children[0]);
-  } else if (n.is_type<rules::keyword_arg>()) {
-    a.key = n.children[0]->string();
-    a.key_span = span(*n.children[0]);
-    a.value = expr(*n.children[1]);
+  if (n.is<rules::flag>() || n.is<rules::keyword_arg>()) {
+    NodeRef key = n.child(0);
+    a.is_flag = n.is<rules::flag>();
+    a.key = key.str();
+    a.key_span = span(key);
+    if (!a.is_flag) a.value = expr(n.child(1));
   } else {
     a.value = expr(n);
   }
   return a;
 }
 
-void TreeConverter::fill_args(const Node& n, size_t first, syntax::Stmt& s) const {
-  for (size_t i = first; i < n.children.size(); ++i) s.args.push_back(argument(*n.children[i]));
+void TreeConverter::fill_args(NodeRef n, size_t first, syntax::Stmt& s) const {
+  size_t i = 0;
+  for (NodeRef c : n.children())
+    if (i++ >= first) s.args.push_back(argument(c));
 }
 
 namespace {
-void set_name(syntax::Stmt& s, const Node& n, const TreeConverter& c) {
-  s.name = n.string();
+void set_name(syntax::Stmt& s, NodeRef n, const TreeConverter& c) {
+  s.name = n.str();
   s.name_span = c.span(n);
 }
 }  // namespace
 
-syntax::Stmt TreeConverter::stmt(const Node& n) const {
+syntax::Stmt TreeConverter::stmt(NodeRef n) const {
   using syntax::StmtKind;
   syntax::Stmt s;
   s.span = span(n);
-  const auto& ch = n.children;
-  if (n.is_type<rules::decl>()) {
+  if (n.is<rules::decl>()) {
     s.kind = StmtKind::decl;
-    s.target = name_ref(*ch[0]);
-    s.head = ch[1]->string();
-    s.head_span = span(*ch[1]);
+    s.target = name_ref(n.child(0));
+    NodeRef head = n.child(1);
+    s.head = head.str();
+    s.head_span = span(head);
+    s.args.reserve(n.child_count() - 2);
     fill_args(n, 2, s);
-  } else if (n.is_type<rules::command>()) {
+  } else if (n.is<rules::command>()) {
     s.kind = StmtKind::command;
-    s.head = ch[0]->string();
-    s.head_span = span(*ch[0]);
+    NodeRef head = n.child(0);
+    s.head = head.str();
+    s.head_span = span(head);
     fill_args(n, 1, s);
-  } else if (n.is_type<rules::let_stmt>() || n.is_type<rules::param_stmt>()) {
-    s.kind = n.is_type<rules::let_stmt>() ? StmtKind::let : StmtKind::param;
-    set_name(s, *ch[0], *this);
-    s.value = expr(*ch[1]);
-  } else if (n.is_type<rules::variant_stmt>()) {
+  } else if (n.is<rules::let_stmt>() || n.is<rules::param_stmt>()) {
+    s.kind = n.is<rules::let_stmt>() ? StmtKind::let : StmtKind::param;
+    set_name(s, n.child(0), *this);
+    s.value = expr(n.child(1));
+  } else if (n.is<rules::variant_stmt>()) {
     s.kind = StmtKind::variant;
-    set_name(s, *ch[0], *this);
-    for (size_t i = 1; i < ch.size(); ++i) {
-      s.choices.push_back(ch[i]->string());
-      s.choice_spans.push_back(span(*ch[i]));
-    }
-  } else if (n.is_type<rules::for_head>()) {
-    s.kind = StmtKind::for_loop;
-    set_name(s, *ch[0], *this);
-    s.value = expr(*ch[1]);
-    s.to = expr(*ch[2]);
-  } else if (n.is_type<rules::if_head>()) {
-    s.kind = StmtKind::if_block;
-    s.value = expr(*ch[0]);
-  } else if (n.is_type<rules::case_head>()) {
-    s.kind = StmtKind::case_block;
-    set_name(s, *ch[0], *this);
-  } else if (n.is_type<rules::submodel_head>()) {
-    s.kind = StmtKind::submodel;
-    set_name(s, *ch[0], *this);
-    for (size_t i = 1; i < ch.size(); ++i) {
-      syntax::SubItem item;
-      item.span = span(*ch[i]);
-      if (ch[i]->is_type<rules::sub_param>()) {
-        item.name = ch[i]->children[0]->string();
-        item.value = expr(*ch[i]->children[1]);
+    size_t i = 0;
+    for (NodeRef c : n.children()) {
+      if (i++ == 0) {
+        set_name(s, c, *this);
       } else {
-        item.name = ch[i]->string();
+        s.choices.push_back(c.str());
+        s.choice_spans.push_back(span(c));
       }
-      s.items.push_back(std::move(item));
     }
+  } else if (n.is<rules::for_head>()) {
+    s.kind = StmtKind::for_loop;
+    set_name(s, n.child(0), *this);
+    s.value = expr(n.child(1));
+    s.to = expr(n.child(2));
+  } else if (n.is<rules::if_head>()) {
+    s.kind = StmtKind::if_block;
+    s.value = expr(n.child(0));
+  } else if (n.is<rules::case_head>()) {
+    s.kind = StmtKind::case_block;
+    set_name(s, n.child(0), *this);
+  } else if (n.is<rules::submodel_head>()) {
+    s.kind = StmtKind::submodel;
+    sub_items(n, s);
   }
   return s;
+}
+
+void TreeConverter::sub_items(NodeRef n, syntax::Stmt& s) const {
+  size_t i = 0;
+  for (NodeRef c : n.children()) {
+    if (i++ == 0) {
+      set_name(s, c, *this);
+      continue;
+    }
+    syntax::SubItem item;
+    item.span = span(c);
+    if (c.is<rules::sub_param>()) {
+      item.name = c.child(0).str();
+      item.value = expr(c.child(1));
+    } else {
+      item.name = c.str();
+    }
+    s.items.push_back(std::move(item));
+  }
 }
 
 }  // namespace sinew::grammar
