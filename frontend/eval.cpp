@@ -27,11 +27,27 @@ std::string describe(const Value& v) {
 
 // ---- scopes --------------------------------------------------------------------------------
 
+// A frame that grew past its first bucket array is replaced, not cleared, so that iterating it
+// (the names offered by "did you mean") visits names in the same order as a fresh frame.
+void Scopes::pop() {
+  static const size_t fresh_buckets = [] {
+    std::unordered_map<std::string, Binding> m;
+    m.emplace("x", Binding{});
+    return m.bucket_count();
+  }();
+  auto& frame = frames_[--depth_];
+  if (frame.bucket_count() == fresh_buckets) {
+    frame.clear();
+  } else {
+    frame = {};
+  }
+}
+
 size_t Scopes::lowest_visible() const { return barriers_.empty() ? 0 : barriers_.back(); }
 
 // Inside a submodel body (a barrier) only the body's scopes and the file's top level are seen.
 Binding* Scopes::find(const std::string& name) {
-  for (size_t i = frames_.size(); i-- > lowest_visible();) {
+  for (size_t i = depth_; i-- > lowest_visible();) {
     auto it = frames_[i].find(name);
     if (it != frames_[i].end()) return &it->second;
   }
@@ -43,11 +59,11 @@ Binding* Scopes::find(const std::string& name) {
 }
 
 Binding* Scopes::bind(const std::string& name, Binding b) {
-  for (size_t i = frames_.size(); i-- > lowest_visible();) {
+  for (size_t i = depth_; i-- > lowest_visible();) {
     auto it = frames_[i].find(name);
     if (it != frames_[i].end()) return &it->second;
   }
-  frames_.back().emplace(name, std::move(b));
+  frames_[depth_ - 1].emplace(name, std::move(b));
   return nullptr;
 }
 
@@ -55,7 +71,7 @@ std::vector<std::string> Scopes::visible_names() const {
   std::vector<std::string> out;
   if (lowest_visible() > 0)
     for (const auto& [name, b] : frames_[0]) out.push_back(name);
-  for (size_t i = lowest_visible(); i < frames_.size(); ++i)
+  for (size_t i = lowest_visible(); i < depth_; ++i)
     for (const auto& [name, b] : frames_[i]) out.push_back(name);
   return out;
 }
@@ -63,18 +79,25 @@ std::vector<std::string> Scopes::visible_names() const {
 // ---- evaluation ----------------------------------------------------------------------------
 
 std::optional<double> Evaluator::literal(const Expr& e) {
-  const std::string& t = e.text;
-  double x = 0;
-  const char* first = t.data();
-  if (*first == '+') ++first;
-  auto [ptr, ec] = std::from_chars(first, t.data() + t.size(), x);
-  if (ec == std::errc::result_out_of_range || (ec == std::errc() && !std::isfinite(x))) {
-    diags_.emit(Code::bad_number, e.span, "number `" + t + "` is out of range", "too large")
+  syntax::NumberState state = e.number_state;
+  double x = e.number;
+  if (state == syntax::NumberState::unparsed) {  // not from the parser: parse it here
+    const std::string& t = e.text;
+    const char* first = t.data();
+    if (*first == '+') ++first;
+    auto [ptr, ec] = std::from_chars(first, t.data() + t.size(), x);
+    state = ec == std::errc::result_out_of_range || (ec == std::errc() && !std::isfinite(x))
+                ? syntax::NumberState::out_of_range
+            : ec != std::errc() || ptr != t.data() + t.size() ? syntax::NumberState::invalid
+                                                              : syntax::NumberState::ok;
+  }
+  if (state == syntax::NumberState::out_of_range) {
+    diags_.emit(Code::bad_number, e.span, "number `" + e.text + "` is out of range", "too large")
         .note("numbers must be finite double-precision values (|x| < 1.8e308)");
     return std::nullopt;
   }
-  if (ec != std::errc() || ptr != t.data() + t.size()) {
-    diags_.emit(Code::bad_number, e.span, "`" + t + "` is not a number", "not a number");
+  if (state == syntax::NumberState::invalid) {
+    diags_.emit(Code::bad_number, e.span, "`" + e.text + "` is not a number", "not a number");
     return std::nullopt;
   }
   return x;

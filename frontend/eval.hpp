@@ -26,19 +26,24 @@ struct Binding {
 class Scopes {
  public:
   Scopes() { push(); }
-  void push() { frames_.emplace_back(); }
-  void pop() { frames_.pop_back(); }
+  /// Frames are kept when popped (cleared), so a loop's scope costs no allocation per iteration.
+  void push() {
+    if (depth_ == frames_.size()) frames_.emplace_back();
+    ++depth_;
+  }
+  void pop();
   /// Innermost binding of `name`, or nullptr.
   Binding* find(const std::string& name);
   /// Binds in the innermost scope; returns the binding that `name` already had (anywhere).
   Binding* bind(const std::string& name, Binding b);
   std::vector<std::string> visible_names() const;
   /// Parameters and variables of the outer scopes are hidden inside a submodel body.
-  void set_barrier() { barriers_.push_back(frames_.size() - 1); }
+  void set_barrier() { barriers_.push_back(depth_ - 1); }
   void clear_barrier() { barriers_.pop_back(); }
 
  private:
-  std::vector<std::unordered_map<std::string, Binding>> frames_;
+  std::vector<std::unordered_map<std::string, Binding>> frames_;  ///< [0, depth_) are live
+  size_t depth_ = 0;
   std::vector<size_t> barriers_;
   size_t lowest_visible() const;
 };

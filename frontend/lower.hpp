@@ -46,6 +46,28 @@ struct Pending {
   std::shared_ptr<const std::vector<support::Child>> context;
 };
 
+/// The positional arguments of a statement, in order; the usual few are stored inline (no
+/// heap allocation for a netlist line).
+class Positional {
+ public:
+  explicit Positional(const syntax::Stmt& s);
+  Positional(const Positional&) = delete;
+  Positional& operator=(const Positional&) = delete;
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const syntax::Arg* operator[](size_t i) const { return data()[i]; }
+  const syntax::Arg* back() const { return data()[size_ - 1]; }
+  const syntax::Arg* const* begin() const { return data(); }
+  const syntax::Arg* const* end() const { return data() + size_; }
+
+ private:
+  static constexpr size_t kInline = 8;
+  const syntax::Arg* const* data() const { return size_ <= kInline ? inline_ : heap_.data(); }
+  const syntax::Arg* inline_[kInline] = {};
+  std::vector<const syntax::Arg*> heap_;
+  size_t size_ = 0;
+};
+
 /// A MIRROR statement, applied in finish() once every statement is lowered.
 struct MirrorRequest {
   NameRef image, source;
@@ -108,9 +130,11 @@ class Lowerer {
   ir::ProvId provenance(support::Span span);
   void defer(Pending::Slot slot, NameRef ref, int32_t owner, int32_t index);
   void resolve(const Pending& p);
+  /// `form` is the statement's form for the error note; `{KIND}` in it stands for the kind
+  /// word in upper case (built only when there is an error).
   bool check_args(const syntax::Stmt& s, size_t min_positional, size_t max_positional,
                   std::initializer_list<std::string_view> keys, std::string_view form);
-  std::vector<const syntax::Arg*> positional(const syntax::Stmt& s) const;
+  Positional positional(const syntax::Stmt& s) const { return Positional(s); }
   const syntax::Arg* keyword(const syntax::Stmt& s, std::string_view key) const;
   void push_context(support::Child frame);
   void pop_context();

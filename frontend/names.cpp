@@ -1,6 +1,7 @@
 // Names of nodes, elements and surfaces: building `J[3]` / `radial.A` keys, definitions with
 // duplicate checks, deferred references, argument-list checks, provenance and context frames.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "frontend/lower.hpp"
@@ -82,12 +83,30 @@ void Lowerer::defer(Pending::Slot slot, NameRef ref, int32_t owner, int32_t inde
   pending_.push_back(Pending{slot, std::move(ref), owner, index, context_snapshot_});
 }
 
-std::vector<const syntax::Arg*> Lowerer::positional(const syntax::Stmt& s) const {
-  std::vector<const syntax::Arg*> out;
-  for (const auto& a : s.args)
-    if (!a.is_flag && a.key.empty()) out.push_back(&a);
-  return out;
+Positional::Positional(const syntax::Stmt& s) {
+  for (const auto& a : s.args) {
+    if (a.is_flag || !a.key.empty()) continue;
+    if (size_ < kInline) {
+      inline_[size_] = &a;
+    } else {
+      if (size_ == kInline) heap_.assign(inline_, inline_ + kInline);
+      heap_.push_back(&a);
+    }
+    ++size_;
+  }
 }
+
+namespace {
+/// `form` with `{KIND}` replaced by the statement's kind word in upper case.
+std::string expand_form(std::string_view form, const std::string& head) {
+  std::string out(form);
+  const size_t at = out.find("{KIND}");
+  if (at == std::string::npos) return out;
+  std::string kind = head;
+  for (char& c : kind) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out.replace(at, 6, kind);
+}
+}  // namespace
 
 const syntax::Arg* Lowerer::keyword(const syntax::Stmt& s, std::string_view key) const {
   for (const auto& a : s.args)
@@ -114,7 +133,7 @@ bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t ma
               "`" + s.head + "` takes " + expected + " arguments, " + std::to_string(pos.size()) +
                   (pos.size() == 1 ? " was" : " were") + " given",
               pos.size() > max_positional ? "extra arguments" : "too few arguments")
-        .note(std::string("the form is `") + std::string(form) + "`");
+        .note("the form is `" + expand_form(form, s.head) + "`");
     ok = false;
   }
   for (const auto& a : s.args) {

@@ -144,8 +144,7 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
 
 // NAME = KIND Ja Jb L K R [via=(..)] [law=..]: L rest length (mm), K modulus (Pa), R radius (mm).
 void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
-  bool ok = check_args(s, 5, 5, {"via", "law", "wrap", "over"},
-                       "NAME = " + upper(s.head) + " Ja Jb L K R");
+  bool ok = check_args(s, 5, 5, {"via", "law", "wrap", "over"}, "NAME = {KIND} Ja Jb L K R");
   for (const auto& a : s.args) {
     if (!a.is_flag) continue;
     diags_.emit(Code::unknown_flag, a.span, "unknown flag `/" + a.key + "`", "links take no flags");
