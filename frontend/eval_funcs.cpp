@@ -130,6 +130,15 @@ std::optional<Value> Evaluator::eval_call(const Expr& e) {
 
 std::optional<double> Evaluator::scalar(const Expr& e, Dim want, std::string_view bare_unit,
                                         std::string_view what) {
+  // A plain number (a netlist's usual argument): no Value needed.
+  if (e.kind == syntax::ExprKind::number && e.unit.empty() &&
+      e.number_state == syntax::NumberState::ok) {
+    if (!bare_unit.empty()) {
+      auto u = find_unit(bare_unit);
+      if (u && u->dim == want) return e.number * u->to_internal;
+    }
+    if (want.dimensionless()) return e.number;
+  }
   auto v = eval(e);
   if (!v) return std::nullopt;
   if (v->kind != Kind::scalar) {

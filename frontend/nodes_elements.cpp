@@ -162,6 +162,7 @@ void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
   if (K) ok = positive(diags_, *pos[3]->value, *K, "a modulus") && ok;
   if (R) ok = positive(diags_, *pos[4]->value, *R, "a radius") && ok;
   std::vector<NameRef> path{};
+  path.reserve(2);
   if (a) path.push_back(*a);
   if (const syntax::Arg* via = keyword(s, "via")) ok = via_refs(*via, path) && ok;
   if (b) path.push_back(*b);

@@ -60,8 +60,13 @@ LineProblem LineChecker::check(size_t from, size_t* line_end) const {
   while (i < text_.size() && text_[i] != '\n') {
     unsigned char c = static_cast<unsigned char>(text_[i]);
     if (problem.kind == LineProblem::none && depth >= 0 && kQuiet[c] != 0) {  // the fast path
-      if (kQuiet[c] == 1) unary_run = 0;
-      ++i;
+      const size_t size = text_.size();
+      unsigned char q = kQuiet[c];
+      do {
+        if (q == 1) unary_run = 0;
+        if (++i == size) break;
+        q = kQuiet[static_cast<unsigned char>(text_[i])];
+      } while (q != 0);
       continue;
     }
     size_t n = utf8_sequence_length(text_, i);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "grammar/encoding.hpp"
+#include "grammar/internal/fast_path.hpp"
 #include "grammar/internal/tree.hpp"
 #include "grammar/syntax.hpp"
 
@@ -114,13 +115,16 @@ void Driver::parse_unit() {
   tracker_.clear();
   tree_.reset(text_.data());
   tree_.tracker = &tracker_;
-  bool matched = false;
-  try {
-    matched = pegtl::parse<rules::unit_rule, pegtl::nothing, flat_control>(in, tree_);
-  } catch (const std::exception&) {
-    matched = false;
+  size_t end = pos_;
+  bool matched = fast_path_enabled() && scan_plain_decl(text_, pos_, tree_, &end);
+  if (!matched) {
+    try {
+      matched = pegtl::parse<rules::unit_rule, pegtl::nothing, flat_control>(in, tree_);
+    } catch (const std::exception&) {
+      matched = false;
+    }
+    end = static_cast<size_t>(in.current() - text_.data());
   }
-  size_t end = static_cast<size_t>(in.current() - text_.data());
   if (!matched || end <= pos_) {
     report_failure(tracker_);
     skip_line();

@@ -39,6 +39,11 @@ struct Expr {
   std::string unit;
   Span unit_span;
   std::vector<std::unique_ptr<Expr>> operands;
+
+  /// Expressions are carved from chunks (grammar/expr_alloc.cpp): a large netlist holds
+  /// millions, built once and freed together.
+  static void* operator new(size_t size);
+  static void operator delete(void* p, size_t size) noexcept;
 };
 using ExprPtr = std::unique_ptr<Expr>;
 

@@ -39,11 +39,52 @@ void FailureTracker::record(const char* at, std::string_view what) {
 }
 
 namespace {
+/// A plain decimal `[-]digits[.digits][e[+-]digits]` with at most 15 digits and a decimal
+/// exponent within +-22: the mantissa and the power of ten are exact doubles, so one IEEE
+/// multiply or divide gives the correctly rounded value, the same as std::from_chars.
+bool fast_decimal(const char* p, const char* last, double& out) {
+  const bool negative = p != last && *p == '-';
+  if (negative) ++p;
+  uint64_t mantissa = 0;
+  int digits = 0, scale = 0;
+  for (; p != last && *p >= '0' && *p <= '9'; ++p, ++digits)
+    mantissa = mantissa * 10 + static_cast<uint64_t>(*p - '0');
+  if (p != last && *p == '.') {
+    for (++p; p != last && *p >= '0' && *p <= '9'; ++p, ++digits, --scale)
+      mantissa = mantissa * 10 + static_cast<uint64_t>(*p - '0');
+  }
+  if (digits == 0 || digits > 15) return false;
+  if (p != last && (*p == 'e' || *p == 'E')) {
+    ++p;
+    const bool minus = p != last && *p == '-';
+    if (p != last && (*p == '-' || *p == '+')) ++p;
+    int exponent = 0;
+    if (p == last) return false;
+    for (; p != last && *p >= '0' && *p <= '9'; ++p) {
+      exponent = exponent * 10 + (*p - '0');
+      if (exponent > 400) return false;
+    }
+    scale += minus ? -exponent : exponent;
+  }
+  if (p != last || scale < -22 || scale > 22) return false;
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  double x = static_cast<double>(mantissa);
+  x = scale >= 0 ? x * kPow10[scale] : x / kPow10[-scale];
+  out = negative ? -x : x;
+  return true;
+}
+
 /// Parses a number literal once, so that evaluating it (in every loop iteration) is a load.
 void parse_number(Expr& e) {
   const char* first = e.text.data();
   const char* last = first + e.text.size();
   if (first != last && *first == '+') ++first;
+  if (fast_decimal(first, last, e.number)) {
+    e.number_state = syntax::NumberState::ok;
+    return;
+  }
   auto [ptr, ec] = std::from_chars(first, last, e.number);
   if (ec == std::errc::result_out_of_range || (ec == std::errc() && !std::isfinite(e.number))) {
     e.number_state = syntax::NumberState::out_of_range;

@@ -214,6 +214,11 @@ inline NodeRange top_level(const FlatTree& t) {
   return {{&t, 0}, {&t, static_cast<uint32_t>(t.nodes.size())}};
 }
 
+/// The fast path (plain_line.cpp): when the unit at `pos` is a plain netlist declaration, adds
+/// the nodes the grammar would build for it to `t`, sets *unit_end and returns true; otherwise
+/// leaves `t` empty and returns false, and the grammar decides.
+bool scan_plain_decl(std::string_view text, size_t pos, FlatTree& t, size_t* unit_end);
+
 /// Converts flat-tree nodes of one file into syntax:: types.
 class TreeConverter {
  public:
