@@ -6,7 +6,7 @@
 
 namespace sinew::bench {
 
-/// Bytes currently allocated through operator new.
+/// Bytes currently allocated through operator new (and CHOLMOD's SuiteSparse_config malloc).
 size_t heap_live_bytes();
 /// Largest value heap_live_bytes() reached since the last reset_heap_peak().
 size_t heap_peak_bytes();

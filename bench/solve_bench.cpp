@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "bench/heap_meter.hpp"
@@ -70,6 +71,20 @@ void register_model(const std::string& name, std::shared_ptr<const ir::Model> mo
   add("newton_1e-9", newton_to(1e-9));
 }
 
+/// Meshes: newton to 0.25 N with each factorisation forced, for the crossover of the automatic
+/// choice (runs named newton_0.25_simplicial / newton_0.25_supernodal).
+void register_factorizations(const std::string& name, std::shared_ptr<const ir::Model> model) {
+  for (const auto& [label, kind] : {std::pair{"simplicial", runtime::Factorization::simplicial},
+                                    std::pair{"supernodal", runtime::Factorization::supernodal}}) {
+    runtime::SolverOptions o = newton_to(0.25);
+    o.factorization = kind;
+    benchmark::RegisterBenchmark(fmt::format("solve/newton_0.25_{}/{}", label, name).c_str(), solve,
+                                 model, o)
+        ->Unit(benchmark::kMicrosecond)
+        ->MinTime(0.2);
+  }
+}
+
 void register_all() {
   for (Example& example : compiled_examples()) {
     auto model = std::make_shared<const ir::Model>(std::move(example.model));
@@ -78,8 +93,9 @@ void register_all() {
   for (Family family : {Family::chain, Family::mesh, Family::tree}) {
     for (size_t nodes : {100u, 1'000u, 10'000u, 100'000u}) {
       auto model = std::make_shared<const ir::Model>(generated(family, nodes));
-      register_model(fmt::format("{}/{}", to_string(family), nodes), model,
-                     nodes <= kRelaxMaxNodes);
+      const std::string name = fmt::format("{}/{}", to_string(family), nodes);
+      register_model(name, model, nodes <= kRelaxMaxNodes);
+      if (family == Family::mesh) register_factorizations(name, model);
     }
   }
 }

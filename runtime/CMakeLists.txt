@@ -2,5 +2,21 @@
 # Depends on support and ir; Eigen stays inside (solve.hpp has none).
 sinew_library(NAME runtime
   SOURCES laws.cpp packed.cpp wrap.cpp state.cpp relax.cpp newton.cpp unloaded.cpp solve.cpp
-          generate.cpp
+          generate.cpp factor.cpp
   DEPS sinew::support sinew::ir Eigen3::Eigen fmt::fmt)
+
+# CHOLMOD (SuiteSparse 5, Debian's libsuitesparse-dev: no CMake package, so found by hand):
+# newton's supernodal factorisation of large meshes (factor.cpp). Optional: without it every
+# system uses Eigen's simplicial LDL^T.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY AND SUITESPARSECONFIG_LIBRARY)
+  target_include_directories(sinew_runtime SYSTEM PUBLIC ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(sinew_runtime PUBLIC ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+  target_compile_definitions(sinew_runtime PUBLIC SINEW_HAVE_CHOLMOD=1)
+  message(STATUS "CHOLMOD: ${CHOLMOD_LIBRARY} (supernodal factorisation of large systems)")
+else()
+  message(STATUS "CHOLMOD not found: newton factorises every system with Eigen's simplicial "
+                 "LDL^T (apt-get install libsuitesparse-dev)")
+endif()

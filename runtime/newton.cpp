@@ -6,13 +6,12 @@
 //  step. The sparse pattern and the fill-reducing ordering are computed once.
 #include <fmt/format.h>
 
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
+#include "runtime/factor.hpp"
 #include "runtime/solvers.hpp"
 #include "runtime/unloaded.hpp"
 
@@ -29,19 +28,13 @@ Index col(size_t i) { return static_cast<Index>(i); }
 
 struct NewtonSolver::Impl {
   using Sparse = Eigen::SparseMatrix<double>;
-  /// Eigen's factorize() copies the matrix into a fresh temporary (a heap allocation per
-  /// call); the matrix is already ordered and upper, so factorize it in place.
-  class Ldlt : public Eigen::SimplicialLDLT<Sparse, Eigen::Upper, Eigen::NaturalOrdering<int>> {
-   public:
-    void factorize_in_place(const Sparse& a) { this->template factorize_preordered<true>(a); }
-  };
 
   const Model& model;
   SolverOptions options;
   Workspace ws;
   Workspace trial;  ///< the line search's candidate state, swapped into ws when accepted
   Sparse hessian;   ///< dof x dof, upper triangle, rows/cols permuted by `perm`
-  Ldlt ldlt;
+  SparseFactor factor;
   std::vector<int> perm;       ///< dof -> row in `hessian` (fill-reducing ordering)
   std::vector<double*> diag;   ///< dof (permuted): pointers to the diagonal values
   Eigen::VectorXd diag0;       ///< permuted: undamped diagonal
@@ -107,11 +100,7 @@ struct NewtonSolver::Impl {
           });
     Sparse full(n, n);
     full.setFromTriplets(pairs.begin(), pairs.end());
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
-    Eigen::AMDOrdering<int> amd;
-    amd(full, pinv);
-    perm.assign(static_cast<size_t>(n), 0);
-    for (int i = 0; i < n; ++i) perm[static_cast<size_t>(pinv.indices()[i])] = i;
+    perm = factor.ordering(full, options.factorization);
     std::vector<Eigen::Triplet<double>> upper;
     for (const auto& t : pairs) {
       const int r = perm[static_cast<size_t>(t.row())], c = perm[static_cast<size_t>(t.col())];
@@ -125,7 +114,7 @@ struct NewtonSolver::Impl {
     diag0 = Eigen::VectorXd::Zero(n);
     rhs = Eigen::VectorXd::Zero(n);
     step = Eigen::VectorXd::Zero(n);
-    ldlt.analyzePattern(hessian);
+    factor.analyze(hessian);
     build_slots();
   }
 
@@ -299,11 +288,9 @@ struct NewtonSolver::Impl {
     for (int attempt = 0; attempt < 40; ++attempt) {
       for (size_t i = 0; i < diag.size(); ++i)
         *diag[i] = diag0[col(i)] + mu * std::max(diag0[col(i)], floor);
-      ldlt.factorize_in_place(hessian);
-      if (ldlt.info() == Eigen::Success) {
-        const auto& d = ldlt.vectorD();
-        if (d.size() == 0 || d.minCoeff() > 1e-12 * std::max(d.maxCoeff(), 1e-300)) return true;
-      }
+      if (factor.factorize(hessian) &&
+          (diag.empty() || factor.min_pivot() > 1e-12 * std::max(factor.max_abs_pivot(), 1e-300)))
+        return true;
       mu = std::max(mu * 10, 1e-6);
     }
     return false;
@@ -311,9 +298,7 @@ struct NewtonSolver::Impl {
 
   void solve_step() {
     for (size_t i = 0; i < perm.size(); ++i) rhs[perm[i]] = ws.gen_force[col(i)];
-    ldlt.matrixL().solveInPlace(rhs);
-    rhs = rhs.cwiseQuotient(ldlt.vectorD());
-    ldlt.matrixU().solveInPlace(rhs);
+    factor.solve_in_place(rhs);
     for (size_t i = 0; i < perm.size(); ++i) step[col(i)] = rhs[perm[i]];
   }
 
@@ -394,11 +379,15 @@ struct NewtonSolver::Impl {
     const double max_diag = std::max(diag0.maxCoeff(), 1e-300);
     for (size_t i = 0; i < diag.size(); ++i) *diag[i] = diag0[col(i)] + 1e-13 * max_diag;
     hold_unloaded(report, max_diag);
-    ldlt.factorize_in_place(hessian);
-    const auto& d = ldlt.vectorD();
+    bool ok = factor.factorize(hessian);
+    if (!ok && factor.backend() == SparseFactor::Backend::supernodal) {
+      // LL^T stops at a pivot <= 0 (a singular matrix, by rounding): LDL^T shows it.
+      factor.fall_back_to_simplicial(hessian);
+      ok = factor.factorize(hessian);
+    }
     Index k = 0;
-    const double d_min = d.minCoeff(&k), d_max = std::max(d.cwiseAbs().maxCoeff(), 1e-300);
-    if (ldlt.info() == Eigen::Success && d_min > 1e-9 * d_max) return;
+    const double d_min = factor.min_pivot(&k), d_max = std::max(factor.max_abs_pivot(), 1e-300);
+    if (ok && d_min > 1e-9 * d_max) return;
     report_mechanism(report, k);
     report.detail = fmt::format("the stiffness is singular at equilibrium (pivot {:.3g} of {:.3g})",
                                 d_min, d_max);
@@ -421,7 +410,7 @@ struct NewtonSolver::Impl {
   std::pair<int32_t, Vector3d> null_direction(Index k) {
     Eigen::VectorXd z = Eigen::VectorXd::Zero(model.dof);
     z[k] = 1;
-    ldlt.matrixU().solveInPlace(z);
+    factor.solve_lt_in_place(z);
     double best = -1;
     std::pair<int32_t, Vector3d> out{-1, Vector3d::Zero()};
     for (size_t i = 0; i < model.nodes(); ++i) {

@@ -11,12 +11,19 @@ namespace sinew::runtime {
 
 enum class SolverKind { newton, relax };
 
+/// newton's sparse factorisation: automatic picks CHOLMOD's supernodal LL^T for large systems
+/// with much fill (meshes) when sinew is built with SuiteSparse, else Eigen's simplicial LDL^T.
+/// The other two force one backend (tests, benchmarks; supernodal falls back to simplicial
+/// when CHOLMOD is absent).
+enum class Factorization { automatic, simplicial, supernodal };
+
 struct SolverOptions {
   SolverKind solver = SolverKind::newton;
   double threshold = 0.25;        ///< N: relax stops when every node's residual is below this
   double tolerance = 1e-9;        ///< N: newton stops when the largest residual is below this
   double under_relaxation = 0.5;  ///< relax: fraction of the computed displacement applied
   int max_iterations = 0;         ///< 0: the solver's default cap
+  Factorization factorization = Factorization::automatic;  ///< newton only
 };
 
 enum class Status { converged, max_iterations, diverged, mechanism, non_finite };

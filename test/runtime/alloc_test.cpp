@@ -3,10 +3,15 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include "runtime/generate.hpp"
 #include "runtime/packed.hpp"
 #include "runtime/solvers.hpp"
+
+#ifdef SINEW_HAVE_CHOLMOD
+#include <SuiteSparse_config.h>
+#endif
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -63,23 +68,42 @@ void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::f
 
 using namespace sinew;
 
-TEST_CASE("a Newton iteration allocates nothing", "[runtime][newton][alloc]") {
+namespace {
+
+/// Iterates a newton solver of a side x side mesh to the end; returns the allocations made
+/// inside each call of iterate() (CHECKs that there were a few iterations).
+std::vector<long> allocations_per_iteration(runtime::Factorization factorization, int side) {
   runtime::generate::Options o;
   o.load = 5;
-  const ir::Model ir_model = runtime::generate::mesh(6, 5, o);
+  const ir::Model ir_model = runtime::generate::mesh(side, side - 1, o);
   const runtime::Model model = runtime::lower(ir_model, ir::CaseId(0));
-  runtime::NewtonSolver solver(model, runtime::SolverOptions{});
-  int iterations = 0;
-  long during = 0;
+  runtime::SolverOptions options;
+  options.factorization = factorization;
+  const long before_setup = g_allocations.load();
+  runtime::NewtonSolver solver(model, options);
+  CHECK(g_allocations.load() > before_setup);  // set-up allocates, and the counter sees it
+  std::vector<long> counts;
   for (;;) {
     const long before = g_allocations.load();
     const bool more = solver.iterate();
-    during += g_allocations.load() - before;
+    counts.push_back(g_allocations.load() - before);
     if (!more) break;
-    ++iterations;
   }
-  CHECK(iterations >= 3);
-  CHECK(during == 0);
+  CHECK(counts.size() >= 4);
+  return counts;
+}
+
+long sum(const std::vector<long>& v) {
+  long total = 0;
+  for (long x : v) total += x;
+  return total;
+}
+
+}  // namespace
+
+TEST_CASE("a Newton iteration allocates nothing", "[runtime][newton][alloc]") {
+  CHECK(sum(allocations_per_iteration(runtime::Factorization::simplicial, 6)) == 0);
+  CHECK(sum(allocations_per_iteration(runtime::Factorization::simplicial, 12)) == 0);
   // The counter works: the report's detail string and the like do allocate.
   const long before = g_allocations.load();
   // A direct call: a new-expression's allocation may be elided by the optimiser.
@@ -87,3 +111,39 @@ TEST_CASE("a Newton iteration allocates nothing", "[runtime][newton][alloc]") {
   ::operator delete(probe);
   CHECK(g_allocations.load() == before + 1);
 }
+
+#ifdef SINEW_HAVE_CHOLMOD
+namespace {
+// CHOLMOD allocates through SuiteSparse_config (malloc, not operator new): count those too.
+void* counted_calloc(std::size_t n, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::calloc(n, size);
+}
+void* counted_realloc(void* p, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::realloc(p, n);
+}
+}  // namespace
+
+// CHOLMOD 5.12's supernodal factorisation allocates and frees one dense update block (2
+// malloc calls) inside every call, and its API gives no way to pass one in; its first
+// factorisation and solve also allocate the workspace they keep. So this path is not
+// allocation-free: what is checked is that, after the first iteration, an iteration makes
+// exactly those 2 allocations per factorisation (one factorisation per iteration on these
+// meshes), whatever the size -- nothing per element or per node.
+TEST_CASE("a Newton iteration on CHOLMOD's supernodal factor allocates one block",
+          "[runtime][newton][alloc]") {
+  SuiteSparse_config.malloc_func = counted;
+  SuiteSparse_config.calloc_func = counted_calloc;
+  SuiteSparse_config.realloc_func = counted_realloc;
+  SuiteSparse_config.free_func = std::free;
+  for (int side : {6, 12}) {
+    const std::vector<long> counts =
+        allocations_per_iteration(runtime::Factorization::supernodal, side);
+    INFO("side " << side);
+    CHECK(counts.front() > 0);  // the first factorisation and solve: workspace
+    for (size_t k = 1; k + 1 < counts.size(); ++k) CHECK(counts[k] == 2);
+    CHECK(counts.back() == 0);  // the call that finds the residual below tolerance
+  }
+}
+#endif
