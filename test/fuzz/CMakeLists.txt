@@ -1,8 +1,9 @@
 # Fuzzing: the pipelines shared by the fuzzers and the replay test, the replay test itself
 # (always built, with any compiler), and the libFuzzer targets (only with -DSINEW_FUZZ=ON and
-# clang: `cmake --preset fuzz`, then `cmake --build --preset fuzz --target fuzz_parse fuzz_compile`).
-add_library(sinew_fuzz_inputs STATIC fuzz_inputs.cpp)
-target_link_libraries(sinew_fuzz_inputs PUBLIC sinew::frontend sinew::lint sinew::ir sinew::support)
+# clang: `cmake --preset fuzz`, then `cmake --build --preset fuzz --target fuzz_parse fuzz_compile fuzz_fast_path`).
+add_library(sinew_fuzz_inputs STATIC fuzz_inputs.cpp tree_dump.cpp)
+target_link_libraries(sinew_fuzz_inputs PUBLIC sinew::frontend sinew::lint sinew::ir sinew::grammar
+                                               sinew::support)
 sinew_warnings(sinew_fuzz_inputs)
 
 sinew_test(NAME fuzz_replay_tests SOURCES replay_test.cpp DEPS sinew_fuzz_inputs)
@@ -15,7 +16,7 @@ if(SINEW_FUZZ)
   foreach(lib sinew_support sinew_grammar sinew_ir sinew_lint sinew_frontend sinew_fuzz_inputs)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
-  foreach(target fuzz_parse fuzz_compile)
+  foreach(target fuzz_parse fuzz_compile fuzz_fast_path)
     add_executable(${target} ${target}.cpp)
     target_link_libraries(${target} PRIVATE sinew_fuzz_inputs)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "test/fuzz/fuzz_inputs.hpp"
+#include "test/fuzz/tree_dump.hpp"
 
 namespace fs = std::filesystem;
 
@@ -60,6 +61,16 @@ TEST_CASE("every regression input returns normally", "[fuzz]") {
     sinew::fuzz::parse_input(text);
     sinew::fuzz::compile_input(text);
     SUCCEED();
+  }
+}
+
+TEST_CASE("the fast path and the grammar build the same tree for every corpus and regression input",
+          "[fuzz]") {
+  auto files = inputs_in(kFuzzDir / "corpus");
+  for (const auto& path : inputs_in(kFuzzDir / "regressions")) files.push_back(path);
+  for (const auto& path : files) {
+    INFO(path.string());
+    CHECK(sinew::fuzz::fast_path_mismatch(read_bytes(path)).empty());
   }
 }
 
