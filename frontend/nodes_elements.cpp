@@ -183,7 +183,7 @@ void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
   if (!define(elements_, name, id, "link") || !ok) return;
   e.path.resize(path.size());
   for (size_t i = 0; i < path.size(); ++i)
-    defer(Pending::element_path, path[i], id, static_cast<int32_t>(i));
+    defer(Pending::element_path, std::move(path[i]), id, static_cast<int32_t>(i));
   if (const syntax::Arg* w = keyword(s, "wrap")) wrap_refs(*w, e, id);
   e.prov = provenance(s.span);
   model_.elements.push_back(std::move(e));

@@ -2,6 +2,7 @@
 // grammar one unit at a time, assembles `{ }` blocks, and on a syntax error reports it and
 // resumes at the next line, so every syntax error of a file is reported in one run.
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "grammar/encoding.hpp"
@@ -38,6 +39,16 @@ std::string join_expected(const std::vector<std::string_view>& expected) {
   return out;
 }
 
+size_t count_lines(std::string_view text) {
+  size_t lines = 1;
+  const char* end = text.data() + text.size();
+  for (const char* p = text.data(); p != end; ++p, ++lines) {
+    p = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+    if (!p) break;
+  }
+  return lines;
+}
+
 struct Block {
   syntax::Stmt stmt;
   bool in_else = false;
@@ -61,6 +72,7 @@ class Driver {
   void report_failure(const FailureTracker& t);
   void skip_line();
   void add(syntax::Stmt s);
+  syntax::Stmt& add_slot();
   void open_block(syntax::Stmt s);
   void close_block(NodeRef n);
   Span at(size_t begin, size_t end) const {
@@ -82,7 +94,7 @@ class Driver {
 
 bool Driver::run() {
   out_.file = file_;
-  out_.stmts.reserve(static_cast<size_t>(std::count(text_.begin(), text_.end(), '\n')) + 1);
+  out_.stmts.reserve(count_lines(text_));
   LineChecker lines(text_);
   while (pos_ < text_.size()) {
     if (pos_ >= checked_line_end_) {
@@ -137,13 +149,12 @@ void Driver::parse_unit() {
       close_block(child);
       continue;
     }
-    syntax::Stmt s = conv.stmt(child);
     bool is_block = child.is<rules::for_head>() || child.is<rules::if_head>() ||
                     child.is<rules::case_head>() || child.is<rules::submodel_head>();
     if (is_block) {
-      open_block(std::move(s));
+      open_block(conv.stmt(child));
     } else {
-      add(std::move(s));
+      conv.stmt(child, add_slot());  // built where it stays: no move of a Stmt
     }
   }
 }
@@ -166,6 +177,12 @@ void Driver::report_failure(const FailureTracker& t) {
 void Driver::skip_line() {
   size_t nl = text_.find('\n', pos_);
   pos_ = (nl == std::string_view::npos) ? text_.size() : nl + 1;
+}
+
+syntax::Stmt& Driver::add_slot() {
+  if (blocks_.empty()) return out_.stmts.emplace_back();
+  Block& b = blocks_.back();
+  return (b.in_else ? b.stmt.else_body : b.stmt.body).emplace_back();
 }
 
 void Driver::add(syntax::Stmt s) {

@@ -242,9 +242,8 @@ void set_name(syntax::Stmt& s, NodeRef n, const TreeConverter& c) {
 }
 }  // namespace
 
-syntax::Stmt TreeConverter::stmt(NodeRef n) const {
+void TreeConverter::stmt(NodeRef n, syntax::Stmt& s) const {
   using syntax::StmtKind;
-  syntax::Stmt s;
   s.span = span(n);
   if (n.is<rules::decl>()) {
     s.kind = StmtKind::decl;
@@ -290,7 +289,6 @@ syntax::Stmt TreeConverter::stmt(NodeRef n) const {
     s.kind = StmtKind::submodel;
     sub_items(n, s);
   }
-  return s;
 }
 
 void TreeConverter::sub_items(NodeRef n, syntax::Stmt& s) const {

@@ -225,7 +225,13 @@ class TreeConverter {
   explicit TreeConverter(support::FileId file) : file_(file) {}
   syntax::ExprPtr expr(NodeRef n) const;
   /// A simple statement or block header node -> Stmt (blocks have an empty body).
-  syntax::Stmt stmt(NodeRef n) const;
+  syntax::Stmt stmt(NodeRef n) const {
+    syntax::Stmt s;
+    stmt(n, s);
+    return s;
+  }
+  /// The same, into a default-constructed `s`.
+  void stmt(NodeRef n, syntax::Stmt& s) const;
   support::Span span(NodeRef n) const { return support::Span{file_, n.begin(), n.end()}; }
 
  private:
