@@ -18,6 +18,29 @@ std::string lower_case(std::string_view s) {
   return out;
 }
 
+bool same_word(std::string_view a, std::string_view lower) {
+  if (a.size() != lower.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(a[i])) != lower[i]) return false;
+  return true;
+}
+
+/// How many joints and links the top-level declarations of `body` define.
+std::pair<size_t, size_t> count_declarations(const std::vector<Stmt>& body) {
+  size_t joints = 0, links = 0;
+  for (const Stmt& s : body) {
+    if (s.kind != StmtKind::decl) continue;
+    if (same_word(s.head, "joint") || same_word(s.head, "node")) {
+      ++joints;
+    } else if (same_word(s.head, "tendon") || same_word(s.head, "muscle") ||
+               same_word(s.head, "bone") || same_word(s.head, "ligament") ||
+               same_word(s.head, "pulley")) {
+      ++links;
+    }
+  }
+  return {joints, links};
+}
+
 void collect_value_names(const std::vector<Stmt>& body,
                          std::unordered_map<std::string, support::Span>& out) {
   for (const Stmt& s : body) {
@@ -39,6 +62,16 @@ Lowerer::Lowerer(support::SourceManager& sm, support::DiagnosticEngine& diags,
 }
 
 void Lowerer::lower_file(const syntax::File& file) {
+  // Room for what the top-level declarations define, so that the IR's arrays and the name
+  // tables are not regrown: each regrowth copies into fresh memory, and on a large netlist the
+  // first touch of fresh memory, not the instructions, is most of the compile time.
+  const auto [joints, links] = count_declarations(file.stmts);
+  model_.nodes.reserve(joints);
+  model_.elements.reserve(links);
+  model_.provenance.reserve(joints + links);
+  pending_.reserve(2 * links);
+  nodes_.reserve(joints);
+  elements_.reserve(links);
   file_stack_.push_back(file.file);
   imported_.insert(std::filesystem::weakly_canonical(sm_.file(file.file).path()).string());
   lower_stmts_of(file);
