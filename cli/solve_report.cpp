@@ -53,12 +53,34 @@ void report_unloaded(const ir::Model& model, const runtime::CaseResult& result,
   add_frames(d, model, first);
 }
 
+// S7005: converged within the rounding floor, above the requested tolerance.
+void report_floor(const ir::Model& model, const runtime::CaseResult& result,
+                  const runtime::SolverOptions& options, support::DiagnosticEngine& diags) {
+  const runtime::SolveReport& r = result.report;
+  if (r.floor <= 0) return;
+  auto d = diags.emit(support::Code::rounding_floor, node_span(model, r.worst_node),
+                      fmt::format("case `{}`: the tolerance {} N is below the rounding floor at {}",
+                                  result.name, options.tolerance, node_label(model, r.worst_node)),
+                      fmt::format("floor {:.3g} N here", r.floor));
+  d.note(fmt::format(
+      "newton stopped at a largest residual of {:.3g} N, within the rounding of the forces "
+      "that meet at every node: no step can lower it",
+      r.residual));
+  d.help(
+      "the results are as balanced as doubles allow; a tolerance relative to the forces "
+      "in the model avoids this warning");
+  add_frames(d, model, r.worst_node);
+}
+
 }  // namespace
 
 void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
                      const runtime::SolverOptions& options, support::DiagnosticEngine& diags) {
   const runtime::SolveReport& r = result.report;
-  if (r.converged()) return report_unloaded(model, result, diags);
+  if (r.converged()) {
+    report_floor(model, result, options, diags);
+    return report_unloaded(model, result, diags);
+  }
   support::Span span = node_span(model, r.worst_node);
   std::string who = node_label(model, r.worst_node);
   std::string solver(solver_name(r.solver));

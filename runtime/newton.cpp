@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "runtime/factor.hpp"
+#include "runtime/floor.hpp"
 #include "runtime/solvers.hpp"
 #include "runtime/unloaded.hpp"
 
@@ -60,8 +61,13 @@ struct NewtonSolver::Impl {
   /// Iterations use the exact curvature terms (cylinder wraps with moving tangent points,
   /// contact softening), which may be indefinite; the mechanism check uses the PSD model.
   bool exact = true;
-  Incidence incidence;            ///< for the unloaded-node test at equilibrium
-  std::vector<uint8_t> unloaded;  ///< per node: 1 when it carries no force (set at the end)
+  Incidence incidence;                ///< for the unloaded-node test at equilibrium
+  RoundingFloor rounding;             ///< the rounding floor of the residual (floor.hpp)
+  FloorCheck at_floor;                ///< set when the solve stopped at the floor above tolerance
+  bool corrected = false;             ///< the tensions were corrected below position resolution
+  std::vector<double> saved_tension;  ///< m: tensions before a correction, N
+  Eigen::Matrix3Xd move;              ///< 3 x n: node moves of a correction step, mm
+  std::vector<uint8_t> unloaded;      ///< per node: 1 when it carries no force (set at the end)
 
   Impl(const Model& m, const SolverOptions& o) : model(m), options(o) {
     if (o.max_iterations > 0) cap = o.max_iterations;
@@ -73,6 +79,9 @@ struct NewtonSolver::Impl {
     grad.assign(longest, Vector3d::Zero());
     incidence = node_incidence(model);
     unloaded.assign(model.nodes(), 0);
+    init_floor(model, rounding);
+    saved_tension.assign(model.elements(), 0.0);
+    move = Eigen::Matrix3Xd::Zero(3, col(model.nodes()));
     build_pattern();
     evaluate(model, ws);
   }
@@ -337,6 +346,7 @@ struct NewtonSolver::Impl {
     residual = max_residual(model, ws);
     if (!finite_state() || !std::isfinite(residual.value)) return finish(Status::non_finite);
     if (residual.value < options.tolerance) return finish(Status::converged);
+    if (within_floor()) return finish(Status::converged);
     if (iterations >= cap) return finish(Status::max_iterations);
     best_residual = std::min(best_residual, residual.value);
     if (residual.value < 0.5 * progress_residual) {  // progress: halved since the last mark
@@ -360,6 +370,78 @@ struct NewtonSolver::Impl {
 
     mu = alpha == 1 ? (mu < 1e-9 ? 0 : mu * 0.3) : std::max(mu * 4, 1e-6);
     return true;
+  }
+
+  /// The residual is within the rounding floor at every node (floor.hpp). Then, once, the
+  /// tensions are corrected by the step the positions cannot take (correct_tensions); if that
+  /// brings the residual below the tolerance, it is an ordinary convergence, else the solve
+  /// stops at the floor (reported: SolveReport::floor).
+  bool within_floor() {
+    compute_floor(model, ws, rounding);
+    if (check_floor(model, ws, rounding).ratio > 1) return false;
+    if (!corrected) {
+      corrected = true;
+      correct_tensions();
+      residual = max_residual(model, ws);
+      if (residual.value < options.tolerance) return true;
+      compute_floor(model, ws, rounding);
+    }
+    const FloorCheck check = check_floor(model, ws, rounding);
+    if (check.ratio > 1) return false;
+    at_floor = check;
+    return true;
+  }
+
+  /// Node moves J dq of the Newton step `step` (dof-ordered), mm.
+  void node_moves() {
+    for (size_t i = 0; i < model.nodes(); ++i) {
+      Vector3d d = Vector3d::Zero();
+      for (size_t k = 0; k < 2; ++k) {
+        const auto p = static_cast<size_t>(model.source[i][k]);
+        if (model.weight[i][k] == 0 || model.dof_offset[p] < 0) continue;
+        for (uint8_t j = 0; j < model.dof_count[p]; ++j)
+          d += model.weight[i][k] * step[model.dof_offset[p] + j] * model.basis[p].col(j);
+      }
+      move.col(col(i)) = d;
+    }
+  }
+
+  /// Where a Newton step is below what the positions can represent (every node moves by less
+  /// than the rounding of its coordinates), the tension change it implies, k_e g_e . J dq, is
+  /// not: applies it at the fixed geometry and keeps it while the residual falls (up to 3
+  /// refinements). This is how stiff strands (a 1e30 Pa modulus: strains of 1e-23) reach the
+  /// tensions of statics. Does nothing when a node would really move or a tension-only law
+  /// would go negative.
+  void correct_tensions() {
+    for (int pass = 0; pass < 3; ++pass) {
+      assemble();
+      if (!factorize_damped()) return;
+      solve_step();
+      node_moves();
+      for (size_t i = 0; i < model.nodes(); ++i)
+        if (move.col(col(i)).norm() > kFloorUlps * ws.x.col(col(i)).norm()) return;
+      const double before = residual.value;
+      for (size_t e = 0; e < model.elements(); ++e) {
+        saved_tension[e] = ws.tension[e];
+        const uint32_t begin = model.path_begin[e], end = model.path_begin[e + 1];
+        double dl = 0;  // mm: g_e . J dq
+        for (uint32_t p = begin; p + 1 < end; ++p)
+          dl -= ws.seg[p].dir_a.dot(move.col(col(model.path_nodes[p]))) +
+                ws.seg[p].dir_b.dot(move.col(col(model.path_nodes[p + 1])));
+        const double t = ws.tension[e] + std::max(ws.tangent[e], 0.0) * dl;
+        if (t < 0 && !model.compresses[e]) return restore_tensions();
+        ws.tension[e] = t;
+      }
+      forces_from_tensions(model, ws);
+      residual = max_residual(model, ws);
+      if (!(residual.value < before)) return restore_tensions();
+    }
+  }
+
+  void restore_tensions() {
+    for (size_t e = 0; e < model.elements(); ++e) ws.tension[e] = saved_tension[e];
+    forces_from_tensions(model, ws);
+    residual = max_residual(model, ws);
   }
 
   bool finish(Status s) {
@@ -388,9 +470,31 @@ struct NewtonSolver::Impl {
     Index k = 0;
     const double d_min = factor.min_pivot(&k), d_max = std::max(factor.max_abs_pivot(), 1e-300);
     if (ok && d_min > 1e-9 * d_max) return;
+    if (ok && stiff_along_null(k, 1e-13 * max_diag)) return;
     report_mechanism(report, k);
     report.detail = fmt::format("the stiffness is singular at equilibrium (pivot {:.3g} of {:.3g})",
                                 d_min, d_max);
+  }
+
+  /// A small pivot relative to the largest one is only a candidate: with stiffnesses 1e23
+  /// apart (a 1e30 Pa strand beside a 6 N tension's T / l), the softer direction is real but
+  /// below the largest pivot's rounding. The candidate z (L^T z = e_k) is a mechanism when the
+  /// stiffness along it, z^T H z (H without the shift), is zero against the stiffnesses it
+  /// involves, |z|^T |H| |z|; true (not a mechanism) when it is clearly not.
+  bool stiff_along_null(Index k, double shift) {
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(model.dof);
+    z[k] = 1;
+    factor.solve_lt_in_place(z);
+    double along = 0, scale = 0;
+    for (Index c = 0; c < hessian.outerSize(); ++c)
+      for (Sparse::InnerIterator it(hessian, c); it; ++it) {
+        const Index r = it.row();
+        const double h = r == c ? it.value() - shift : it.value();
+        const double twice = r == c ? 1 : 2;
+        along += twice * h * z[r] * z[c];
+        scale += twice * std::abs(h * z[r] * z[c]);
+      }
+    return along > 1e-9 * scale;
   }
 
   /// Marks the unloaded nodes (|T| <= tolerance in all their elements), lists them in the
@@ -431,6 +535,17 @@ struct NewtonSolver::Impl {
     if (node >= 0) report.worst_node = ir::NodeId(node);
     report.free_direction = {u.x(), u.y(), u.z()};
     report.status = Status::mechanism;
+  }
+
+  /// Stopped within the rounding floor, above the tolerance: converged as far as doubles can
+  /// tell; the report keeps the residual and says what the floor was.
+  void report_floor(SolveReport& report) {
+    report.floor = at_floor.at_node;
+    report.worst_node = ir::NodeId(at_floor.node);
+    report.detail = fmt::format(
+        "the tolerance {:.3g} N is below the rounding floor of the forces that meet at that node "
+        "({:.3g} N): stopped at a residual of {:.3g} N, within it at every node",
+        options.tolerance, at_floor.at_node, residual.value);
   }
 
   /// Stopped at the cap: when the node with the largest residual has no stiffness along the
@@ -476,6 +591,7 @@ struct NewtonSolver::Impl {
     if (residual.node >= 0) report.worst_node = ir::NodeId(residual.node);
     switch (status) {
       case Status::converged:
+        if (at_floor.node >= 0) report_floor(report);
         check_mechanism(report);
         break;
       case Status::max_iterations:

@@ -36,6 +36,9 @@ struct SolveReport {
   ir::NodeId worst_node;      ///< node with the largest residual (or the mechanism's node)
   ir::Vec3 free_direction{};  ///< mechanism: the direction the node can move freely in
   std::string detail;         ///< one line for a note ("stopped after 200000 iterations", ...)
+  /// newton, converged above its tolerance because the residual is within the rounding floor
+  /// of the forces at every node (docs/physics.md): that floor at `worst_node`, N; else 0.
+  double floor = 0;
   /// newton, converged: nodes that carry no force (every element at them slack or at 0 N, no
   /// load), so their position is undetermined; held where the solve left them, not mechanisms.
   std::vector<ir::NodeId> unloaded;

@@ -57,6 +57,25 @@ void load_anchors(const Model& model, Workspace& ws, size_t s, const Vector3d& r
   ws.force.col(col(surf.anchor_a)) -= (1 - t) * reaction;
 }
 
+/// Each element's tension pulls the ends of its segments (and loads the surfaces it wraps).
+void apply_tensions(const Model& model, Workspace& ws) {
+  for (size_t e = 0; e < model.elements(); ++e) {
+    const uint32_t begin = model.path_begin[e], end = model.path_begin[e + 1];
+    const double tension = ws.tension[e];
+    for (uint32_t p = begin; p + 1 < end; ++p) {
+      const SegmentGeometry& g = ws.seg[p];
+      ws.force.col(col(model.path_nodes[p])) += tension * g.dir_a;
+      ws.force.col(col(model.path_nodes[p + 1])) += tension * g.dir_b;
+      const int32_t w = model.seg_wrap[p];
+      if (w < 0 || !g.wrapped) continue;
+      const size_t s = static_cast<size_t>(model.wraps[static_cast<size_t>(w)].surface);
+      const Vector3d reaction = tension * (g.dir_a + g.dir_b);
+      ws.surface_force.col(col(s)) += reaction;
+      load_anchors(model, ws, s, reaction, 0.5 * (g.tangent_a + g.tangent_b));
+    }
+  }
+}
+
 void element_forces(const Model& model, Workspace& ws) {
   for (size_t e = 0; e < model.elements(); ++e) {
     const uint32_t begin = model.path_begin[e], end = model.path_begin[e + 1];
@@ -70,18 +89,8 @@ void element_forces(const Model& model, Workspace& ws) {
     ws.length[e] = l;
     ws.tension[e] = v.tension;
     ws.tangent[e] = v.tangent;
-    for (uint32_t p = begin; p + 1 < end; ++p) {
-      const SegmentGeometry& g = ws.seg[p];
-      ws.force.col(col(model.path_nodes[p])) += v.tension * g.dir_a;
-      ws.force.col(col(model.path_nodes[p + 1])) += v.tension * g.dir_b;
-      const int32_t w = model.seg_wrap[p];
-      if (w < 0 || !g.wrapped) continue;
-      const size_t s = static_cast<size_t>(model.wraps[static_cast<size_t>(w)].surface);
-      const Vector3d reaction = v.tension * (g.dir_a + g.dir_b);
-      ws.surface_force.col(col(s)) += reaction;
-      load_anchors(model, ws, s, reaction, 0.5 * (g.tangent_a + g.tangent_b));
-    }
   }
+  apply_tensions(model, ws);
 }
 
 /// A contact is active while its node sits on the surface and is pushed into it; the surface
@@ -201,6 +210,14 @@ void evaluate(const Model& model, Workspace& ws, bool with_energy) {
     energy += law_energy(model.laws[e], ws.length[e], table_of(model, model.laws[e]));
   energy -= (model.load.cwiseProduct(ws.x - model.start)).sum();
   ws.energy = energy;
+}
+
+void forces_from_tensions(const Model& model, Workspace& ws) {
+  ws.force = model.load;
+  ws.surface_force.setZero();
+  apply_tensions(model, ws);
+  contact_forces(model, ws);
+  gather(model, ws);
 }
 
 double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws) {

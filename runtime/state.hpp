@@ -46,6 +46,11 @@ SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, 
 /// active and cancel the push.
 void evaluate(const Model& model, Workspace& ws, bool with_energy = true);
 
+/// The forces (node, surface, contact, generalized) of the tensions in ws.tension at the
+/// geometry of the last evaluate(), which is kept: newton's tension correction below the
+/// positions' resolution (docs/physics.md, "The rounding floor").
+void forces_from_tensions(const Model& model, Workspace& ws);
+
 /// Total potential energy (N mm) at coordinates q, using ws.x_trial as scratch.
 double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws);
 

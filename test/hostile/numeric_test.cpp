@@ -81,7 +81,9 @@ TEST_CASE("coincident nodes joined by a strand reach the statics answer", "[host
   CHECK(o.newton.front().report.converged());
 }
 
-TEST_CASE("a huge modulus (1e30 Pa) gives the inextensible statics or a diagnostic", "[hostile]") {
+TEST_CASE("a huge modulus (1e30 Pa) gives the inextensible statics", "[hostile]") {
+  // EA ~ 8e23 N: the strain that carries 6.25 N is ~1e-23, far below what the positions
+  // resolve (~1e-16), so newton corrects the tensions by the step the positions cannot take.
   Outcome o;
   run_text(o, v_model("1e30"));
   INFO(o.text());
@@ -91,12 +93,28 @@ TEST_CASE("a huge modulus (1e30 Pa) gives the inextensible statics or a diagnost
   const double expected = 10.0 / (2 * 0.8);
   const auto& r = o.newton.front();
   INFO(r.report.detail);
-  if (r.report.converged()) {
-    CHECK(r.elements[0].tension == Approx(expected).epsilon(1e-3));
-    CHECK(r.elements[1].tension == Approx(expected).epsilon(1e-3));
-  } else {
-    CHECK(r.report.status != sinew::runtime::Status::converged);  // reported, not silent
-  }
+  REQUIRE(r.report.converged());
+  CHECK(r.report.residual < 1e-9);
+  CHECK(r.elements[0].tension == Approx(expected).epsilon(1e-9));
+  CHECK(r.elements[1].tension == Approx(expected).epsilon(1e-9));
+  CHECK(r.elements[2].tension == Approx(10).epsilon(1e-12));  // the force source
+  CHECK(std::abs(r.nodes[2].position[1] + 40) < 1e-12);       // C does not move (mm)
+}
+
+TEST_CASE("a load nothing holds next to a huge modulus is still no equilibrium", "[hostile]") {
+  // The same V, plus a node D pulled by a 1 N force source that nothing else holds: the
+  // rounding floor at C is ~1e8 N, but D's is ~1e-15 N: never a "converged".
+  Outcome o;
+  run_text(o, v_model("1e30") +
+                  "D = JOINT 0 -60 0 1\n"
+                  "N = JOINT 0 -70 0 1 /GROUNDED\n"
+                  "DN = MUSCLE D N 5 1e9 0.5 law=force_source(1 N)\n");
+  INFO(o.text());
+  require_finite(o);
+  REQUIRE(o.model);
+  const auto& r = o.newton.front();
+  INFO(r.report.detail);
+  CHECK_FALSE(r.report.converged());
 }
 
 TEST_CASE("a tiny modulus (1e-30 Pa) is a finite result or a diagnostic", "[hostile]") {

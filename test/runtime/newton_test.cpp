@@ -199,19 +199,27 @@ TEST_CASE("generated networks have the requested size", "[runtime][generate]") {
   CHECK(r.report.converged());
 }
 
-TEST_CASE("newton stops early when the residual stalls at the rounding floor",
+TEST_CASE("newton stops at the rounding floor when the tolerance is below it",
           "[runtime][newton]") {
-  // 1e-14 N on a 1000-node chain is below what doubles resolve (the residual floor is ~2e-10
-  // N): newton must say so (max_iterations, "stalled") before its 500-iteration cap (measured:
-  // 275 iterations here; a 1e4-node chain to 1e-9 N stops after 63 instead of 500).
-  const auto m = runtime::generate::chain(1000);
+  // 1e-14 N on a 1000-node chain (tensions ~1e3 N, x up to 1e4 mm) is below what doubles
+  // resolve: newton stops when every node's residual is within its rounding floor, converged
+  // with the floor reported (S7005 in the driver), never at its 500-iteration cap.
+  runtime::generate::Options g;
+  g.prestretch = 0.01;
+  const auto m = runtime::generate::chain(1000, g);
   runtime::SolverOptions o;
   o.tolerance = 1e-14;
   const auto r = test::solve(m, SolverKind::newton, o);
   INFO(runtime::to_string(r.report.status) << ": " << r.report.detail);
-  if (r.report.converged()) return;  // reached after all: nothing to stop early
-  CHECK(r.report.status == Status::max_iterations);
-  CHECK(r.report.detail.find("stalled") != std::string::npos);
-  CHECK(r.report.iterations < 500);
-  CHECK(r.report.residual < 1e-8);
+  REQUIRE(r.report.converged());
+  CHECK(r.report.floor > o.tolerance);
+  CHECK(r.report.residual > o.tolerance);
+  CHECK(r.report.residual < 1e-9);
+  CHECK(r.report.iterations < 50);
+  CHECK(r.report.detail.find("below the rounding floor") != std::string::npos);
+  // The same chain to 1e-9 N converges in the ordinary way: no floor.
+  const auto plain = test::solve(m, SolverKind::newton);
+  REQUIRE(plain.report.converged());
+  CHECK(plain.report.floor == 0);
+  CHECK(plain.report.residual < 1e-9);
 }
