@@ -1,9 +1,15 @@
 # Fuzzing: the pipelines shared by the fuzzers and the replay test, the replay test itself
 # (always built, with any compiler), and the libFuzzer targets (only with -DSINEW_FUZZ=ON and
 # clang: `cmake --preset fuzz`, then `cmake --build --preset fuzz --target fuzz_parse fuzz_compile fuzz_fast_path`).
-add_library(sinew_fuzz_inputs STATIC fuzz_inputs.cpp tree_dump.cpp)
-target_link_libraries(sinew_fuzz_inputs PUBLIC sinew::frontend sinew::lint sinew::ir sinew::grammar
-                                               sinew::support)
+# The syntax tree as text, for comparing the plain-line scanner with the grammar (also used by
+# test/grammar/fast_path_test.cpp).
+add_library(sinew_tree_dump STATIC tree_dump.cpp)
+target_link_libraries(sinew_tree_dump PUBLIC sinew::grammar sinew::support)
+sinew_warnings(sinew_tree_dump)
+
+add_library(sinew_fuzz_inputs STATIC fuzz_inputs.cpp)
+target_link_libraries(sinew_fuzz_inputs PUBLIC sinew::frontend sinew::lint sinew::ir sinew::support
+                                               sinew_tree_dump)
 sinew_warnings(sinew_fuzz_inputs)
 
 sinew_test(NAME fuzz_replay_tests SOURCES replay_test.cpp DEPS sinew_fuzz_inputs)

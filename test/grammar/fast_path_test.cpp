@@ -1,96 +1,13 @@
 // The scanner for plain netlist lines against the PEGTL grammar: for every input below, the
 // syntax tree (every field and span) and the diagnostics are the same with and without it.
-#include "grammar/internal/fast_path.hpp"
-
 #include <catch2/catch.hpp>
 #include <charconv>
 #include <cmath>
-#include <sstream>
 
 #include "grammar/syntax.hpp"
+#include "test/fuzz/tree_dump.hpp"
 
 using namespace sinew;
-
-namespace {
-
-struct FastPathOff {
-  FastPathOff() { grammar::set_fast_path(false); }
-  ~FastPathOff() { grammar::set_fast_path(true); }
-  FastPathOff(const FastPathOff&) = delete;
-  FastPathOff& operator=(const FastPathOff&) = delete;
-};
-
-void dump_span(std::ostringstream& o, support::Span s) {
-  o << '[' << s.begin << ',' << s.end << ']';
-}
-
-void dump(std::ostringstream& o, const syntax::Expr* e) {
-  if (!e) {
-    o << "null";
-    return;
-  }
-  o << '(' << static_cast<int>(e->kind) << ' ' << static_cast<int>(e->number_state) << ' '
-    << e->number << " '" << e->text << "' '" << e->unit << "' ";
-  dump_span(o, e->span);
-  dump_span(o, e->unit_span);
-  for (const auto& op : e->operands) dump(o, op.get());
-  o << ')';
-}
-
-void dump(std::ostringstream& o, const std::vector<syntax::Stmt>& body);
-
-void dump(std::ostringstream& o, const syntax::Stmt& s) {
-  o << '{' << static_cast<int>(s.kind) << " '" << s.head << "' '" << s.name << "' ";
-  dump_span(o, s.span);
-  dump_span(o, s.head_span);
-  dump_span(o, s.name_span);
-  dump(o, s.target.get());
-  for (const auto& a : s.args) {
-    o << " arg '" << a.key << "' " << a.is_flag;
-    dump_span(o, a.span);
-    dump_span(o, a.key_span);
-    dump(o, a.value.get());
-  }
-  dump(o, s.value.get());
-  dump(o, s.to.get());
-  for (const auto& c : s.choices) o << " choice " << c;
-  for (const auto& it : s.items) {
-    o << " item " << it.name;
-    dump_span(o, it.span);
-    dump(o, it.value.get());
-  }
-  dump(o, s.body);
-  o << (s.has_else ? " else" : "");
-  dump(o, s.else_body);
-  dump_span(o, s.close_span);
-  o << '}';
-}
-
-void dump(std::ostringstream& o, const std::vector<syntax::Stmt>& body) {
-  for (const auto& s : body) dump(o, s);
-}
-
-/// The tree and the diagnostics of `text`, as text.
-std::string parse_dump(const std::string& text) {
-  support::SourceManager sm;
-  support::DiagnosticEngine diags(sm);
-  syntax::File file;
-  const bool ok = grammar::parse(sm.add("t.sinew", text), sm, diags, file);
-  std::ostringstream o;
-  o << ok << ' ' << diags.error_count() << ' ';
-  dump(o, file.stmts);
-  for (const auto& d : diags.diagnostics()) {
-    o << "\n" << static_cast<int>(d.code) << ' ' << d.message;
-    for (const auto& l : d.labels) {
-      o << " label " << l.text;
-      dump_span(o, l.span);
-    }
-    for (const auto& c : d.children) o << " child " << c.message;
-  }
-  return o.str();
-}
-
-}  // namespace
 
 TEST_CASE("plain netlist lines parse the same with and without the fast path") {
   const char* inputs[] = {
@@ -141,9 +58,7 @@ TEST_CASE("plain netlist lines parse the same with and without the fast path") {
   };
   for (const char* text : inputs) {
     INFO(text);
-    const std::string fast = parse_dump(text);
-    FastPathOff off;
-    CHECK(parse_dump(text) == fast);
+    CHECK(fuzz::fast_path_mismatch(text).empty());
   }
 }
 
@@ -156,10 +71,8 @@ TEST_CASE("the fast path keeps the first and the last statement of a generated n
       text += "T" + std::to_string(i) + " = TENDON J" + std::to_string(i - 1) + " J" +
               std::to_string(i) + " 9.90 1e+009 0.50\n";
   }
-  const std::string fast = parse_dump(text);
-  FastPathOff off;
-  CHECK(parse_dump(text) == fast);
-  CHECK(fast.rfind("1 0 ", 0) == 0);  // parsed, no error
+  CHECK(fuzz::fast_path_mismatch(text).empty());
+  CHECK(fuzz::parse_dump(text, true).rfind("1 0 ", 0) == 0);  // parsed, no error
 }
 
 TEST_CASE("number literals get the value std::from_chars reads from their text") {
