@@ -118,7 +118,10 @@ std::optional<Value> Evaluator::eval_tuple(const Expr& e) {
                 "not a 3-vector");
     return std::nullopt;
   }
+  // A plain 0 takes the dimension of the other components: `(0, -load, 0)` is a force when
+  // `load` is one. Any other pair of components must agree.
   Value out = Value::vector({});
+  std::optional<size_t> first_dimensioned;
   for (size_t i = 0; i < 3; ++i) {
     auto c = eval(*e.operands[i]);
     if (!c) return std::nullopt;
@@ -127,15 +130,17 @@ std::optional<Value> Evaluator::eval_tuple(const Expr& e) {
                   describe(*c));
       return std::nullopt;
     }
-    if (i > 0 && c->dim != out.dim) {
+    out.v[i] = c->x;
+    if (c->x == 0 && c->dim == Dim{}) continue;
+    if (first_dimensioned && c->dim != out.dim) {
       diags_
           .emit(Code::unit_mismatch, e.operands[i]->span,
                 "vector components must share one dimension", describe(*c))
-          .label(e.operands[0]->span, describe(Value::scalar(0, out.dim)));
+          .label(e.operands[*first_dimensioned]->span, describe(Value::scalar(0, out.dim)));
       return std::nullopt;
     }
+    if (!first_dimensioned) first_dimensioned = i;
     out.dim = c->dim;
-    out.v[i] = c->x;
   }
   return apply_unit(e, out);
 }

@@ -56,6 +56,27 @@ TEST_CASE("functions, vectors and booleans") {
   CHECK(c.model->nodes[0].radius == Approx(5));
 }
 
+TEST_CASE("a plain 0 in a vector takes the other components' dimension") {
+  Compiled c;
+  compile_text(
+      c,
+      "param load = 10 N\nlet d = 3 mm\nA = JOINT (d, 0, 0) 1 mm /GROUNDED\n"
+      "B = JOINT (0, -d, 0) 1\nT = TENDON A B 4 1e9 0.5\ncase c { load B (0, -load, 0) }\n");
+  INFO(c.text());
+  REQUIRE(c.model);
+  CHECK(c.model->nodes[0].position[0] == Approx(3));
+  CHECK(c.model->nodes[1].position[1] == Approx(-3));
+  REQUIRE(c.model->cases.size() == 1);
+  REQUIRE(c.model->cases[0].loads.size() == 1);
+  CHECK(c.model->cases[0].loads[0].force[1] == Approx(-10));
+  Compiled mixed;  // a zero with a unit still has to agree
+  compile_text(mixed, "param load = 10 N\nlet v = (0 mm, -load, 0)\n");
+  CHECK(mixed.has("E0301"));
+  Compiled nonzero;  // so does a plain number that is not 0
+  compile_text(nonzero, "param load = 10 N\nlet v = (1, -load, 0)\n");
+  CHECK(nonzero.has("E0301"));
+}
+
 TEST_CASE("names: unknown with a suggestion, use before definition, no redefinition") {
   Compiled a;
   compile_text(a, "let length = 1 mm\nlet w = lenght\n");
