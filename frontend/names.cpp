@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "frontend/lower.hpp"
+#include "frontend/units.hpp"
 
 namespace sinew::frontend {
 
@@ -106,6 +107,25 @@ std::string expand_form(std::string_view form, const std::string& head) {
   for (char& c : kind) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return out.replace(at, 6, kind);
 }
+// On a wrong argument count: a bare name right after a plain number is most likely a unit
+// that sinew does not know (`1 GN`), which made it a separate argument.
+std::optional<std::string> unknown_unit_hint(const Positional& pos, support::Span& where) {
+  for (size_t i = 1; i < pos.size(); ++i) {
+    if (!pos[i - 1]->value || !pos[i]->value) continue;
+    const syntax::Expr& num = *pos[i - 1]->value;
+    const syntax::Expr& name = *pos[i]->value;
+    if (num.kind != syntax::ExprKind::number || !num.unit.empty() ||
+        name.kind != syntax::ExprKind::name || name.text.size() > 12 || num.text.size() > 24 ||
+        find_unit(name.text))
+      continue;  // (a unit is a short word: a long name is something else)
+    where = name.span;
+    return "`" + std::string(name.text) + "` after `" + std::string(num.text) +
+           "` is read as an argument of its own: it is not a unit (the units are mm, cm, m, N, "
+           "kN, Pa, kPa, MPa, GPa, N/mm^2, N/mm, deg, rad)";
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 const syntax::Arg* Lowerer::keyword(const syntax::Stmt& s, std::string_view key) const {
@@ -128,12 +148,14 @@ bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t ma
     support::Span where = s.head_span;
     if (pos.size() > max_positional) where = pos[max_positional]->span;
     if (pos.size() > max_positional) where.end = pos.back()->span.end;
-    diags_
-        .emit(Code::wrong_argument_count, where,
-              "`" + s.head + "` takes " + expected + " arguments, " + std::to_string(pos.size()) +
-                  (pos.size() == 1 ? " was" : " were") + " given",
-              pos.size() > max_positional ? "extra arguments" : "too few arguments")
-        .note("the form is `" + expand_form(form, s.head) + "`");
+    auto b = diags_.emit(Code::wrong_argument_count, where,
+                         "`" + s.head + "` takes " + expected + " arguments, " +
+                             std::to_string(pos.size()) + (pos.size() == 1 ? " was" : " were") +
+                             " given",
+                         pos.size() > max_positional ? "extra arguments" : "too few arguments");
+    b.note("the form is `" + expand_form(form, s.head) + "`");
+    support::Span unit_at;
+    if (auto hint = unknown_unit_hint(pos, unit_at)) b.label(unit_at, "not a unit").help(*hint);
     ok = false;
   }
   for (const auto& a : s.args) {
