@@ -132,7 +132,8 @@ void solve_cases(const Plan& plan, const ir::Model& model, Session& session, Run
     if (c.report.converged()) {
       const size_t first_row = out.rows.size();
       add_case_rows(model, c, out);
-      if (!c.report.unloaded.empty()) {  // S7004: exact tensions, undetermined positions
+      // S7004 (exact tensions, undetermined positions), S7005 (stopped at the rounding floor)
+      if (!c.report.unloaded.empty() || c.report.floor > 0) {
         report_unsolved(model, c, options, session.diags());
         const std::string note = first_error(session, support::Severity::warning);
         for (size_t i = first_row; i < out.rows.size(); ++i) out.rows[i].message = note;
