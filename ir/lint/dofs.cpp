@@ -183,6 +183,14 @@ Dofs build_dofs(const Context& cx) {
     for (size_t k = 0; k < d.basis[i].size(); ++k)
       row[d.first_col[i] + k] += weight * dot3(g, d.basis[i][k]);
   };
+  // Keeps a row without its (near) zero entries, unless nothing is left, tagged with `what`.
+  auto keep = [&d](std::map<size_t, double> row, size_t what) {
+    for (auto it = row.begin(); it != row.end();)
+      it = std::abs(it->second) < 1e-12 ? row.erase(it) : std::next(it);
+    if (row.empty()) return;
+    d.rows.push_back(std::move(row));
+    d.row_element.push_back(what);
+  };
   for (size_t e = 0; e < m.elements.size(); ++e) {
     const ir::Element& el = m.elements[e];
     if (el.law.kind == ir::LawKind::force_source) continue;
@@ -190,11 +198,7 @@ Dofs build_dofs(const Context& cx) {
     for (size_t j = 0; j + 1 < el.path.size(); ++j)
       add_segment_row(m, el, j,
                       [&](size_t node, const Vec3& g, double w) { add(add, row, node, g, w, 0); });
-    for (auto it = row.begin(); it != row.end();)
-      it = std::abs(it->second) < 1e-12 ? row.erase(it) : std::next(it);
-    if (row.empty()) continue;
-    d.rows.push_back(std::move(row));
-    d.row_element.push_back(e);
+    keep(std::move(row), e);
   }
   for (size_t i = 0; i < m.nodes.size(); ++i)
     for (ir::SurfaceId s : m.nodes[i].contacts) {
@@ -202,11 +206,7 @@ Dofs build_dofs(const Context& cx) {
       std::map<size_t, double> row;
       add_contact_row(m, i, m.surfaces[s.index()],
                       [&](size_t node, const Vec3& g, double w) { add(add, row, node, g, w, 0); });
-      for (auto it = row.begin(); it != row.end();)
-        it = std::abs(it->second) < 1e-12 ? row.erase(it) : std::next(it);
-      if (row.empty()) continue;
-      d.rows.push_back(std::move(row));
-      d.row_element.push_back(kContactRow);
+      keep(std::move(row), kContactRow);
     }
   return d;
 }
