@@ -27,3 +27,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/batch/CMakeLists.txt)
   add_subdirectory(batch)
 endif()
+
+# newton's success rate and time on the extensor sweep, beside relax's (issue 12).
+sinew_bench(bench_sweep sweep_bench.cpp)
+target_compile_definitions(bench_sweep PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -62,11 +62,23 @@ std::string node_name(const ir::Model& m, ir::NodeId id) {
   return id.valid() && id.index() < m.nodes.size() ? m.node(id).name : std::string("?");
 }
 
+/// " by load continuation (the direct solve stopped: max_iterations)" when newton's first
+/// strategy did not produce the result; empty otherwise.
+std::string strategy_note(const runtime::SolveReport& r) {
+  if (r.strategy.empty() || r.strategy == "newton" || r.attempts.empty()) return {};
+  std::string failed;
+  for (const auto& a : r.attempts)
+    if (a.strategy != r.strategy)
+      failed += fmt::format("{}{} stopped: {}", failed.empty() ? "" : "; ", a.strategy,
+                            status_name(a.status));
+  return fmt::format(" by {} ({})", r.strategy, failed);
+}
+
 std::string case_heading(const ir::Model& m, const runtime::CaseResult& c) {
   const auto& r = c.report;
   if (r.converged())
-    return fmt::format("case `{}` ({}): converged in {} iterations, residual {:.3g} N\n", c.name,
-                       solver_name(r.solver), r.iterations, r.residual);
+    return fmt::format("case `{}` ({}): converged in {} iterations{}, residual {:.3g} N\n", c.name,
+                       solver_name(r.solver), r.iterations, strategy_note(r), r.residual);
   return fmt::format(
       "case `{}` ({}): NOT solved ({}) after {} iterations, residual {:.3g} N at node `{}`; no "
       "results\n",
@@ -220,6 +232,22 @@ void json_contact(support::JsonWriter& w, const ir::Model& m, const runtime::Cas
   w.end_array();
 }
 
+// newton's strategies: which one produced the result and every one tried.
+void json_attempts(support::JsonWriter& w, const runtime::SolveReport& r) {
+  w.field("strategy", r.strategy).key("attempts").begin_array();
+  for (const auto& a : r.attempts) {
+    w.begin_object()
+        .field("strategy", a.strategy)
+        .field("status", status_name(a.status))
+        .field("iterations", a.iterations)
+        .field("relax_iterations", a.relax_iterations)
+        .field("residual_N", a.residual)
+        .field("detail", a.detail);
+    w.end_object();
+  }
+  w.end_array();
+}
+
 void json_case(support::JsonWriter& w, const ir::Model& m, const runtime::CaseResult& c) {
   const auto& r = c.report;
   w.begin_object()
@@ -228,7 +256,9 @@ void json_case(support::JsonWriter& w, const ir::Model& m, const runtime::CaseRe
       .field("converged", r.converged())
       .field("status", status_name(r.status))
       .field("iterations", r.iterations)
-      .field("residual_N", r.residual);
+      .field("residual_N", r.residual)
+      .field("checked_residual_N", r.checked_residual);
+  if (r.solver == runtime::SolverKind::newton) json_attempts(w, r);
   if (r.converged()) {
     json_elements(w, m, c);
     json_nodes(w, m, c);
@@ -259,6 +289,8 @@ std::string_view status_name(runtime::Status s) {
       return "mechanism";
     case runtime::Status::non_finite:
       return "non_finite";
+    case runtime::Status::unverified:
+      return "unverified";
   }
   return "unknown";
 }

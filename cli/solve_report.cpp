@@ -72,6 +72,21 @@ void report_floor(const ir::Model& model, const runtime::CaseResult& result,
   add_frames(d, model, r.worst_node);
 }
 
+// newton's strategies, each with how it ended: "tried newton (max_iterations after 500
+// iterations), continuation (...), relax+newton (...)".
+std::string attempts_line(const runtime::SolveReport& r) {
+  std::string out = "newton tried, in turn:";
+  for (size_t i = 0; i < r.attempts.size(); ++i) {
+    const auto& a = r.attempts[i];
+    out += fmt::format(
+        "{} {} ({} after {} iterations{}, residual {:.3g} N)", i ? ";" : "", a.strategy,
+        status_name(a.status), a.iterations,
+        a.relax_iterations ? fmt::format(" and {} of relax", a.relax_iterations) : std::string(),
+        a.residual);
+  }
+  return out;
+}
+
 }  // namespace
 
 void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
@@ -92,6 +107,7 @@ void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
     d.note(fmt::format("it can move along ({:.3g}, {:.3g}, {:.3g}) with no force resisting", v[0],
                        v[1], v[2]));
     if (!r.detail.empty()) d.note(r.detail);
+    if (r.attempts.size() > 1) d.note(attempts_line(r));
     d.help("ground the node, or connect it to elements that hold it in that direction");
     add_frames(d, model, r.worst_node);
     return;
@@ -107,6 +123,7 @@ void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
       fmt::format("largest residual {:.6g} N at {} (threshold {} N)", r.residual, who,
                   r.solver == runtime::SolverKind::relax ? options.threshold : options.tolerance));
   if (!r.detail.empty()) d.note(r.detail);
+  if (r.attempts.size() > 1) d.note(attempts_line(r));
   if (r.solver == runtime::SolverKind::relax && !nan)
     d.help("try `--max-iterations`, a smaller `--under-relaxation` or `--solver newton`");
   add_frames(d, model, r.worst_node);

@@ -33,7 +33,8 @@ void add_end(const Model& model, size_t j, const Vector3d& u, double tau, double
   }
 }
 
-void add_element(const Model& model, const Workspace& ws, size_t e, RoundingFloor& floor) {
+void add_element(const Model& model, const Workspace& ws, size_t e, bool with_stiffness,
+                 RoundingFloor& floor) {
   const uint32_t begin = model.path_begin[e], end = model.path_begin[e + 1];
   double dl = 0;  // mm: rounding of the path length
   for (uint32_t p = begin; p + 1 < end; ++p)
@@ -41,7 +42,7 @@ void add_element(const Model& model, const Workspace& ws, size_t e, RoundingFloo
           ws.x.col(col(model.path_nodes[p + 1])).norm() + ws.seg[p].length;
   dl *= kFloorUlps;
   const double t = std::abs(ws.tension[e]);
-  const double tau = kFloorUlps * t + std::abs(ws.tangent[e]) * dl;
+  const double tau = kFloorUlps * t + (with_stiffness ? std::abs(ws.tangent[e]) * dl : 0.0);
   for (uint32_t p = begin; p + 1 < end; ++p) {
     const SegmentGeometry& g = ws.seg[p];
     const auto a = static_cast<size_t>(model.path_nodes[p]);
@@ -62,14 +63,15 @@ void init_floor(const Model& model, RoundingFloor& floor) {
   floor.across.assign(model.nodes(), 0.0);
 }
 
-void compute_floor(const Model& model, const Workspace& ws, RoundingFloor& floor) {
+void compute_floor(const Model& model, const Workspace& ws, RoundingFloor& floor,
+                   bool with_stiffness) {
   for (size_t i = 0; i < model.nodes(); ++i) {
     floor.along[i].setZero();
     const double load = kFloorUlps * model.load.col(col(i)).norm();
     floor.across[i] = 0;
     add_end(model, i, Vector3d::UnitX(), 0, load * load, floor);
   }
-  for (size_t e = 0; e < model.elements(); ++e) add_element(model, ws, e, floor);
+  for (size_t e = 0; e < model.elements(); ++e) add_element(model, ws, e, with_stiffness, floor);
   for (size_t c = 0; c < model.contacts.size(); ++c) {
     if (!ws.contact_active[c]) continue;
     const double f = kFloorUlps * ws.contact_force[c];

@@ -25,7 +25,11 @@ struct RoundingFloor {
 void init_floor(const Model& model, RoundingFloor& floor);
 
 /// Fills `floor` for the state ws (tensions, tangents, geometry of the last evaluate()).
-void compute_floor(const Model& model, const Workspace& ws, RoundingFloor& floor);
+/// Without `with_stiffness`, the rounding of the tensions through their laws (|dT/dl| times
+/// the rounding of the length) is left out: what remains is the rounding of the statics alone
+/// (sums, pull directions, loads), the floor of a residual computed from given tensions.
+void compute_floor(const Model& model, const Workspace& ws, RoundingFloor& floor,
+                   bool with_stiffness = true);
 
 /// The least multiple of the rounding floor that any node's residual reaches, over the primary
 /// nodes with coordinates (0 when there are none): <= 1 means every residual is within the

@@ -83,7 +83,24 @@ struct NewtonSolver::Impl {
     saved_tension.assign(model.elements(), 0.0);
     move = Eigen::Matrix3Xd::Zero(3, col(model.nodes()));
     build_pattern();
+    project_contacts(model, ws.q, ws.x);  // a start inside a surface begins on it
     evaluate(model, ws);
+  }
+
+  void restart(const Eigen::VectorXd& q) {
+    ws.q = q;
+    project_contacts(model, ws.q, ws.x);
+    evaluate(model, ws);
+    mu = 0;
+    iterations = 0;
+    best_residual = progress_residual = INFINITY;
+    best_iteration = 0;
+    stalled = done = corrected = false;
+    status = Status::converged;
+    residual = {};
+    exact = true;
+    at_floor = {};
+    std::fill(unloaded.begin(), unloaded.end(), 0);
   }
 
   // ---- pattern and ordering ---------------------------------------------------------------
@@ -619,6 +636,7 @@ NewtonSolver::NewtonSolver(const Model& model, const SolverOptions& options)
     : impl_(std::make_unique<Impl>(model, options)) {}
 NewtonSolver::~NewtonSolver() = default;
 Workspace& NewtonSolver::workspace() { return impl_->ws; }
+void NewtonSolver::restart(const Eigen::VectorXd& q) { impl_->restart(q); }
 bool NewtonSolver::iterate() { return impl_->iterate(); }
 SolveReport NewtonSolver::run() { return impl_->run(); }
 

@@ -6,6 +6,7 @@
 
 #include "runtime/packed.hpp"
 #include "runtime/solvers.hpp"
+#include "runtime/strategy.hpp"
 
 namespace sinew::runtime {
 namespace {
@@ -117,18 +118,15 @@ CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which
   CaseResult out;
   out.name = which ? ir_model.cases.at(which->index()).name : "default";
   const Model model = lower(ir_model, which);
-  const Workspace* ws = nullptr;
-  Workspace relax_ws;
-  std::optional<NewtonSolver> newton;
+  Workspace state;
   if (options.solver == SolverKind::relax) {
-    init_workspace(model, relax_ws);
-    out.report = relax(model, relax_ws, options);
-    ws = &relax_ws;
+    init_workspace(model, state);
+    out.report = relax(model, state, options);
+    check_report(model, state, options.threshold, out.report);
   } else {
-    newton.emplace(model, options);
-    out.report = newton->run();
-    ws = &newton->workspace();
+    out.report = solve_newton(model, options, state);
   }
+  const Workspace* ws = &state;
   check_collapsed(ir_model, model, *ws,
                   options.solver == SolverKind::relax ? options.threshold : options.tolerance,
                   out.report);
@@ -153,6 +151,8 @@ std::string_view to_string(Status s) {
       return "mechanism";
     case Status::non_finite:
       return "non_finite";
+    case Status::unverified:
+      return "unverified";
   }
   return "?";
 }

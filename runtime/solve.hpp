@@ -26,7 +26,19 @@ struct SolverOptions {
   Factorization factorization = Factorization::automatic;  ///< newton only
 };
 
-enum class Status { converged, max_iterations, diverged, mechanism, non_finite };
+/// unverified: the solver stopped as converged, but the independent check of the final state
+/// (docs/physics.md, "What converged means") found it out of equilibrium.
+enum class Status { converged, max_iterations, diverged, mechanism, non_finite, unverified };
+
+/// One strategy newton tried, in order (docs/physics.md, "When newton fails").
+struct Attempt {
+  std::string strategy;  ///< "newton", "continuation" or "relax+newton"
+  Status status = Status::converged;
+  int iterations = 0;        ///< newton iterations, summed over stages
+  int relax_iterations = 0;  ///< relax+newton: relax's iterations
+  double residual = 0;       ///< N, at its end
+  std::string detail;        ///< why it stopped, when it did not converge
+};
 
 struct SolveReport {
   Status status = Status::converged;
@@ -42,6 +54,14 @@ struct SolveReport {
   /// newton, converged: nodes that carry no force (every element at them slack or at 0 N, no
   /// load), so their position is undetermined; held where the solve left them, not mechanisms.
   std::vector<ir::NodeId> unloaded;
+  /// newton: the strategy that produced this result ("newton" when the direct solve did;
+  /// the first one's when none succeeded) and every strategy tried, in order.
+  std::string strategy;
+  std::vector<Attempt> attempts;
+  /// The independent check (docs/physics.md): the largest residual recomputed from the final
+  /// positions with the reported tensions, N, and whether the result passed it.
+  double checked_residual = 0;
+  bool checked = false;
   bool converged() const { return status == Status::converged; }
 };
 

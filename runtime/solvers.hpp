@@ -26,6 +26,10 @@ class NewtonSolver {
   NewtonSolver& operator=(const NewtonSolver&) = delete;
 
   Workspace& workspace();
+  /// Starts again from coordinates q (mm), forgetting the iteration count, the damping and
+  /// the stop state: the pattern and ordering are kept. The model may have changed its loads
+  /// and laws since (load continuation), not its structure.
+  void restart(const Eigen::VectorXd& q);
   /// One Newton iteration from the current state; false once finished (converged or failed).
   bool iterate();
   /// Iterates to the end and fills the report (mechanism check at equilibrium).

@@ -269,6 +269,13 @@ Eigen::Matrix3d contact_curvature(const Model& model, const Workspace& ws, size_
   return (p - n * n.transpose()) / dist;
 }
 
+double contact_gap(const Model& model, const Workspace& ws, size_t c) {
+  const Contact& ct = model.contacts[c];
+  Vector3d n;
+  return surface_gap(model, ws.x, static_cast<size_t>(ct.surface), ws.x.col(col(ct.node)),
+                     model.node_radius[static_cast<size_t>(ct.node)], n);
+}
+
 int32_t collapsed_segment(const Model& model, const Workspace& ws, double min_tension) {
   for (size_t e = 0; e < model.elements(); ++e) {
     if (!(std::abs(ws.tension[e]) > min_tension)) continue;

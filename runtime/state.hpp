@@ -71,6 +71,10 @@ int32_t collapsed_segment(const Model& model, const Workspace& ws, double min_te
 /// tangent) over the node's distance from the centre / axis.
 Eigen::Matrix3d contact_curvature(const Model& model, const Workspace& ws, size_t c);
 
+/// Signed clearance (mm) of contact c's node from its surface at positions ws.x, less the
+/// node's radius: negative inside.
+double contact_gap(const Model& model, const Workspace& ws, size_t c);
+
 struct Residual {
   double value = 0;   ///< N: largest generalized force norm of any node
   int32_t node = -1;  ///< the node where it is

@@ -1,0 +1,101 @@
+#include "runtime/equilibrium.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "runtime/floor.hpp"
+
+namespace sinew::runtime {
+namespace {
+
+using Eigen::Index;
+
+Index col(int32_t i) { return static_cast<Index>(i); }
+
+/// mm: the rounding of element e's path length at positions x (as the floor counts it).
+double length_rounding(const Model& model, const Workspace& ws, size_t e) {
+  double dl = 0;
+  for (uint32_t p = model.path_begin[e]; p + 1 < model.path_begin[e + 1]; ++p)
+    dl += ws.x.col(col(model.path_nodes[p])).norm() +
+          ws.x.col(col(model.path_nodes[p + 1])).norm() + ws.seg[p].length;
+  return kFloorUlps * dl;
+}
+
+/// 2. Every reported tension is its law's at the reported length, within what positions
+/// resolve. `fresh` holds the laws' tensions at the final positions.
+bool laws_hold(const Model& model, const Workspace& fresh, const Workspace& solved,
+               double tolerance, EquilibriumCheck& out) {
+  for (size_t e = 0; e < model.elements(); ++e) {
+    const double law = fresh.tension[e], reported = solved.tension[e];
+    const double allowed = tolerance + kFloorUlps * (std::abs(law) + std::abs(reported)) +
+                           std::abs(fresh.tangent[e]) * length_rounding(model, fresh, e);
+    if (std::abs(law - reported) <= allowed) continue;
+    out.node = model.path_nodes[model.path_begin[e]];
+    out.element = static_cast<int32_t>(e);
+    out.failure = EquilibriumCheck::Failure::law;
+    out.why = fmt::format(
+        "a tension of {:.6g} N in the element from that node where its law gives {:.6g} N at "
+        "the final length ({:.6g} mm)",
+        reported, law, fresh.length[e]);
+    return false;
+  }
+  return true;
+}
+
+/// 3. No contact node inside its surface (beyond a nanometre and the coordinates' rounding).
+bool contacts_outside(const Model& model, const Workspace& fresh, EquilibriumCheck& out) {
+  for (size_t c = 0; c < model.contacts.size(); ++c) {
+    const int32_t node = model.contacts[c].node;
+    const double gap = contact_gap(model, fresh, c);
+    const double allowed = 1e-6 + 1e3 * kFloorUlps * fresh.x.col(col(node)).norm();
+    if (gap >= -allowed) continue;
+    out.node = node;
+    out.failure = EquilibriumCheck::Failure::contact;
+    out.why = fmt::format("the node is {:.3g} mm inside the surface it may not enter", -gap);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+EquilibriumCheck check_equilibrium(const Model& model, const Workspace& solved, double tolerance) {
+  EquilibriumCheck out;
+  Workspace fresh;
+  init_workspace(model, fresh);
+  fresh.q = solved.q;
+  evaluate(model, fresh, /*with_energy=*/false);
+  if (!fresh.q.allFinite() || !fresh.gen_force.allFinite()) {
+    out.failure = EquilibriumCheck::Failure::non_finite;
+    out.why = "a recomputed position or force is NaN or infinite";
+    return out;
+  }
+  if (!laws_hold(model, fresh, solved, tolerance, out)) return out;
+  if (!contacts_outside(model, fresh, out)) return out;
+  // 1. Statics of the reported tensions at the final geometry.
+  for (size_t e = 0; e < model.elements(); ++e) fresh.tension[e] = solved.tension[e];
+  forces_from_tensions(model, fresh);
+  const Residual r = max_residual(model, fresh);
+  out.residual = r.value;
+  out.node = r.node;
+  if (r.value < tolerance) return out.ok = true, out;
+  RoundingFloor floor;
+  init_floor(model, floor);
+  compute_floor(model, fresh, floor, /*with_stiffness=*/false);
+  const FloorCheck at = check_floor(model, fresh, floor);
+  if (at.ratio <= 1) {
+    out.ok = true;
+    out.floor = at.at_node;
+    out.node = at.node;
+    return out;
+  }
+  out.failure = EquilibriumCheck::Failure::statics;
+  out.why = fmt::format(
+      "the forces recomputed from the final positions leave {:.6g} N (tolerance {:.3g} N; "
+      "rounding of the statics there {:.3g} N)",
+      r.value, tolerance, at.at_node);
+  return out;
+}
+
+}  // namespace sinew::runtime

@@ -1,0 +1,34 @@
+// The independent check of a solved state (internal to runtime/; docs/physics.md, "What
+// converged means"). A solver's own bookkeeping (its residual, its floor, its corrected
+// tensions) is not trusted: the forces are recomputed from the final positions in a fresh
+// workspace, and the result is converged only if
+//   1. statics: the reported tensions, at the reported geometry, balance every free
+//      coordinate within the tolerance, or within the rounding of the forces that meet there
+//      (summation and direction rounding only: no stiffness term);
+//   2. the laws: every reported tension is its law's tension at the reported length, within
+//      what the positions resolve (|dT/dl| times the rounding of the length);
+//   3. contact: no contact node sits inside its surface by more than the position rounding.
+#pragma once
+#include <string>
+
+#include "runtime/packed.hpp"
+#include "runtime/state.hpp"
+
+namespace sinew::runtime {
+
+struct EquilibriumCheck {
+  enum class Failure { none, non_finite, law, contact, statics };
+  bool ok = false;
+  Failure failure = Failure::none;
+  int32_t element = -1;  ///< Failure::law: the element whose tension is not its law's
+  double residual = 0;   ///< N: the largest recomputed residual (reported tensions)
+  int32_t node = -1;     ///< where it is, or the node / an end of the element that failed
+  double floor = 0;      ///< N: > 0 when accepted within the rounding floor at `node`
+  std::string why;       ///< when !ok: what failed, by how much (names the element / node last)
+};
+
+/// Checks `solved` (an evaluated state of `model`, possibly with corrected tensions) against
+/// `tolerance` (N). Allocates a workspace; costs about one evaluation.
+EquilibriumCheck check_equilibrium(const Model& model, const Workspace& solved, double tolerance);
+
+}  // namespace sinew::runtime

@@ -1,0 +1,236 @@
+#include "runtime/strategy.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/equilibrium.hpp"
+#include "runtime/solvers.hpp"
+
+namespace sinew::runtime {
+namespace {
+
+bool constant_ea(const PackedLaw& law) {
+  return (law.kind == ir::LawKind::linear || law.kind == ir::LawKind::tension_linear) &&
+         !law.constant_volume;
+}
+
+/// A strategy's outcome: its report (already checked) and its final state.
+struct Outcome {
+  SolveReport report;
+  Workspace state;
+  bool ok() const { return report.converged(); }
+};
+
+Attempt attempt_of(std::string strategy, const SolveReport& r, int relax_iterations = 0) {
+  return {std::move(strategy), r.status, r.iterations, relax_iterations, r.residual, r.detail};
+}
+
+Outcome finish(NewtonSolver& solver, SolveReport report, const Model& model, double tol) {
+  Outcome out{std::move(report), solver.workspace()};
+  check_report(model, out.state, tol, out.report);
+  return out;
+}
+
+Outcome direct(const Model& model, const SolverOptions& options) {
+  NewtonSolver solver(model, options);
+  return finish(solver, solver.run(), model, options.tolerance);
+}
+
+/// The loads of `base` times lambda: point loads, force sources, Hill activations.
+void scale_loads(const Model& base, double lambda, Model& scaled) {
+  scaled.load = lambda * base.load;
+  for (size_t e = 0; e < base.elements(); ++e) {
+    scaled.laws[e].force = lambda * base.laws[e].force;
+    if (base.laws[e].kind == ir::LawKind::hill)
+      scaled.laws[e].activation = lambda * base.laws[e].activation;
+  }
+}
+
+/// Load continuation from the unloaded start: stages of growing load, each solved from the
+/// last one's equilibrium; a failed stage is retried with half the increment.
+Outcome continuation(const Model& model, const SolverOptions& options) {
+  const int cap = options.max_iterations > 0 ? options.max_iterations : kNewtonDefaultCap;
+  SolverOptions stage_options = options;
+  stage_options.max_iterations = std::min(cap, 200);
+  Model scaled = model;
+  NewtonSolver solver(scaled, stage_options);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof);
+  double lambda = 0, step = 0.25;
+  int iterations = 0;
+  SolveReport last;
+  for (int stage = 0; stage < 48 && step >= 1.0 / 512 && iterations < 4 * cap; ++stage) {
+    const double next = std::min(1.0, lambda + step);
+    scale_loads(model, next, scaled);
+    solver.restart(q);
+    last = solver.run();
+    iterations += last.iterations;
+    const bool reached = last.converged() || (next < 1 && last.status == Status::mechanism);
+    if (!reached) {
+      step *= 0.5;
+      continue;
+    }
+    lambda = next;
+    q = solver.workspace().q;
+    if (lambda >= 1) break;
+    step = std::min(2 * step, 0.5);
+  }
+  if (lambda < 1 && last.converged()) last.status = Status::max_iterations;
+  if (lambda < 1)
+    last.detail = fmt::format("the load could be raised to {:.3g} of its value only", lambda);
+  last.iterations = iterations;
+  return finish(solver, std::move(last), model, options.tolerance);
+}
+
+/// relax from the start geometry, then newton from where it stopped; once more from a
+/// tighter relax when the polish fails. relax's iterations are bounded by the model's size.
+Outcome relaxed(const Model& model, const SolverOptions& options, int& relax_iterations) {
+  SolverOptions ro = options;
+  ro.solver = SolverKind::relax;
+  const double work = static_cast<double>(std::max<size_t>(model.path_nodes.size(), 1));
+  ro.max_iterations = static_cast<int>(std::clamp(4e7 / work, 2000.0, 2e5));
+  Workspace rws;
+  init_workspace(model, rws);
+  NewtonSolver polish(model, options);
+  Outcome out;
+  out.report.status = Status::non_finite;
+  out.report.detail = "relax reached a non-finite position";
+  relax_iterations = 0;
+  for (int round = 0; round < 2; ++round, ro.threshold *= 1e-2) {
+    const SolveReport r = relax(model, rws, ro);
+    relax_iterations += r.iterations;
+    if (!rws.q.allFinite()) {
+      out.state = rws;
+      break;
+    }
+    polish.restart(rws.q);
+    out = finish(polish, polish.run(), model, options.tolerance);
+    if (out.ok() || !r.converged()) break;
+  }
+  return out;
+}
+
+/// N/mm: the scale of the soft directions: the softest EA-based element's EA / L0, or the
+/// stiffness at which the largest load or force source strains the longest element by 1
+/// when that is softer. 0 when the model has neither.
+double soft_scale(const Model& model) {
+  double force = model.load.size() ? model.load.colwise().norm().maxCoeff() : 0.0, length = 0;
+  double softest = INFINITY;
+  for (size_t e = 0; e < model.elements(); ++e) {
+    const PackedLaw& law = model.laws[e];
+    force = std::max(force, std::abs(law.force));
+    if (law.kind == ir::LawKind::hill) force = std::max(force, law.p[0]);
+    length = std::max(length, law.rest_length);
+    if (law.ea > 0 && law.rest_length > 0) softest = std::min(softest, law.ea / law.rest_length);
+  }
+  const double loaded = length > 0 && force > 0 ? force / length : INFINITY;
+  const double soft = std::min(softest, loaded);
+  return std::isfinite(soft) ? soft : 0.0;
+}
+
+/// Constant-EA laws (linear, tension-only linear) whose EA / L0 exceeds kStiff times the soft
+/// scale: beyond what a double-precision Newton step resolves well beside the soft directions.
+constexpr double kStiff = 1e4;
+std::vector<size_t> stiff_elements(const Model& model, double soft) {
+  std::vector<size_t> out;
+  if (!(soft > 0)) return out;
+  for (size_t e = 0; e < model.elements(); ++e)
+    if (constant_ea(model.laws[e]) && model.laws[e].ea / model.laws[e].rest_length > kStiff * soft)
+      out.push_back(e);
+  return out;
+}
+
+/// The stiff limit: each stiff element gets a stiffness capped at kCap times the soft scale
+/// and a rest length L0' chosen so that, at the length its true law gives for the tension it
+/// carries (l* = L0 (1 + T / EA)), the capped law carries the same T: L0' = EA' l* / (T + EA').
+/// Solved again from there until the tensions settle (an augmented-Lagrangian iteration:
+/// each round shrinks the error by about the soft stiffness over the cap). The result is
+/// checked against the true model.
+constexpr double kCap = kStiff;
+Outcome stiff_limit(const Model& model, const SolverOptions& options,
+                    const std::vector<size_t>& stiff, double soft) {
+  Model capped = model;
+  for (size_t e : stiff) capped.laws[e].ea = kCap * soft * model.laws[e].rest_length;
+  NewtonSolver solver(capped, options);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof);
+  SolveReport last;
+  int iterations = 0;
+  std::vector<double> before(model.elements(), INFINITY);
+  const int cap = options.max_iterations > 0 ? options.max_iterations : kNewtonDefaultCap;
+  for (int round = 0; round < 30 && iterations < 4 * cap; ++round) {
+    solver.restart(q);
+    last = solver.run();
+    iterations += last.iterations;
+    if (!last.converged()) break;
+    const Workspace& ws = solver.workspace();
+    q = ws.q;
+    double change = 0;
+    for (size_t e : stiff) {
+      const double t = ws.tension[e], ea = model.laws[e].ea, capped_ea = capped.laws[e].ea;
+      const double l_star = model.laws[e].rest_length * (1 + t / ea);
+      if (t + capped_ea > 0.1 * capped_ea)  // else a compression the cap cannot carry: keep L0'
+        capped.laws[e].rest_length = capped_ea * l_star / (t + capped_ea);
+      change = std::max(change, std::abs(t - before[e]));
+      before[e] = t;
+    }
+    if (change < 0.1 * options.tolerance) break;
+  }
+  last.iterations = iterations;
+  return finish(solver, std::move(last), model, options.tolerance);
+}
+
+void name_result(SolveReport& report, std::string strategy, std::vector<Attempt> attempts) {
+  report.strategy = std::move(strategy);
+  report.attempts = std::move(attempts);
+}
+
+}  // namespace
+
+bool check_report(const Model& model, const Workspace& ws, double tolerance, SolveReport& report) {
+  if (!report.converged()) return false;
+  const EquilibriumCheck check = check_equilibrium(model, ws, tolerance);
+  report.checked_residual = check.residual;
+  report.checked = check.ok;
+  if (check.ok) return true;
+  report.status = Status::unverified;
+  if (check.node >= 0) report.worst_node = ir::NodeId(check.node);
+  report.detail =
+      fmt::format("the solver stopped as converged, but the independent check found {}", check.why);
+  return false;
+}
+
+SolveReport solve_newton(const Model& model, const SolverOptions& options, Workspace& out) {
+  std::vector<Attempt> attempts;
+  Outcome first = direct(model, options);
+  attempts.push_back(attempt_of("newton", first.report));
+  if (first.ok() || model.dof == 0) {
+    out = std::move(first.state);
+    name_result(first.report, "newton", std::move(attempts));
+    return first.report;
+  }
+  Outcome next;
+  next.report.status = Status::max_iterations;
+  const double soft = soft_scale(model);
+  const std::vector<size_t> stiff = stiff_elements(model, soft);
+  if (!stiff.empty()) {
+    next = stiff_limit(model, options, stiff, soft);
+    attempts.push_back(attempt_of("stiff-limit", next.report));
+  }
+  if (!next.ok()) {
+    next = continuation(model, options);
+    attempts.push_back(attempt_of("continuation", next.report));
+  }
+  if (!next.ok()) {
+    int relax_iterations = 0;
+    next = relaxed(model, options, relax_iterations);
+    attempts.push_back(attempt_of("relax+newton", next.report, relax_iterations));
+  }
+  Outcome& chosen = next.ok() ? next : first;
+  out = std::move(chosen.state);
+  std::string strategy = next.ok() ? attempts.back().strategy : std::string("newton");
+  name_result(chosen.report, std::move(strategy), std::move(attempts));
+  return chosen.report;
+}
+
+}  // namespace sinew::runtime

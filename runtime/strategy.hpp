@@ -1,0 +1,20 @@
+// newton's strategies (internal to runtime/; docs/physics.md, "When newton fails"): a direct
+// solve from the model's start geometry; load continuation from the unloaded state; relax,
+// polished by newton. Each result is accepted only after the independent check
+// (equilibrium.hpp); the report names the strategy that succeeded and lists every attempt.
+#pragma once
+#include "runtime/packed.hpp"
+#include "runtime/solve.hpp"
+#include "runtime/state.hpp"
+
+namespace sinew::runtime {
+
+/// Solves `model` with newton's strategies in turn; `out` receives the final state (of the
+/// successful strategy, or of the direct solve when none succeeded).
+SolveReport solve_newton(const Model& model, const SolverOptions& options, Workspace& out);
+
+/// The independent check applied to a report that says converged: on failure the status
+/// becomes `unverified` and the detail says why. Returns whether it passed.
+bool check_report(const Model& model, const Workspace& ws, double tolerance, SolveReport& report);
+
+}  // namespace sinew::runtime

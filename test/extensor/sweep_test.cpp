@@ -1,0 +1,114 @@
+// The topology study's sweeps through the `sinew` binary, as a user runs them (issue: "a
+// solver you can trust on every variant"): +-2 mm on the four least certain placements of
+// examples/extensor/finger.sinew. newton must solve every sample and every batch run, and
+// agree with relax run to 1e-6 N within 1e-4 N on every strand of every case.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <map>
+#include <tuple>
+
+#include "test/common/run_sinew.hpp"
+
+namespace {
+
+using sinew_test::run;
+
+const std::string kModel = std::string(SINEW_SOURCE_DIR) + "/examples/extensor/finger.sinew";
+const std::string kTable = std::string(SINEW_SOURCE_DIR) + "/examples/extensor/paper_table.csv";
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  return out;
+}
+
+using Key = std::tuple<std::string, std::string, std::string>;  // (variant+params, case, element)
+
+/// (variant and param cells, case, element) -> tension (N) of the converged rows of a batch
+/// CSV (its `#` plan line skipped); `failed` counts the rows that did not converge.
+std::map<Key, double> tensions(const std::string& csv, int& failed) {
+  std::map<Key, double> out;
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+  }
+  const auto head = split_csv(line);
+  auto at = [&](const char* name) {
+    return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  const size_t case_col = at("case"), element = at("element"), tension = at("tension_N"),
+               converged = at("converged");
+  REQUIRE(converged < head.size());
+  while (std::getline(in, line)) {
+    const auto f = split_csv(line);
+    if (f.size() != head.size()) continue;
+    if (f[converged] != "true") {
+      ++failed;
+      continue;
+    }
+    std::string where;
+    for (size_t i = 0; i < head.size(); ++i)
+      if (head[i].rfind("variant.", 0) == 0 || head[i].rfind("param.", 0) == 0) where += f[i] + ",";
+    if (!f[tension].empty()) out[{where, f[case_col], f[element]}] = std::stod(f[tension]);
+  }
+  return out;
+}
+
+// 400 runs: 5 x 5 x 4 x 2 placements, both topologies. relax is checked on a subset (48 runs:
+// the corners and centre of F), relax to 1e-6 N being ~500 times slower than newton here.
+const std::string kGrid =
+    "--variant topology=all --param shift_F=-2mm:2mm:5 --param shift_G=-2mm:2mm:5 --param "
+    "shift_B=-2mm:2mm:4 --param shift_I=-2mm,2mm";
+const std::string kSubset =
+    "--variant topology=all --param shift_F=-2mm,0mm,2mm --param shift_G=-2mm,2mm --param "
+    "shift_B=-2mm,2mm --param shift_I=-2mm,2mm";
+
+}  // namespace
+
+TEST_CASE("compare --samples 100 at +-2 mm: newton solves every sample", "[extensor][sweep]") {
+  const auto r = run("compare '" + kModel + "' --reference '" + kTable +
+                     "' --solver newton --samples 100 --seed 7 --perturb shift_F --perturb "
+                     "shift_G --perturb shift_B --perturb shift_I --format json");
+  INFO(r.err);
+  CHECK(r.exit == 0);
+  CHECK(r.out.find("\"failed\": 0") != std::string::npos);
+}
+
+TEST_CASE("a 400-run batch at +-2 mm: newton solves every run, as relax at 1e-6 N does",
+          "[extensor][sweep]") {
+  const auto dir = sinew_test::scratch();
+  const auto newton = run("batch '" + kModel + "' " + kGrid + " --solver newton -o '" +
+                          (dir / "newton.csv").string() + "'");
+  INFO(newton.err);
+  REQUIRE(newton.exit == 0);
+  run("batch '" + kModel + "' " + kSubset + " --solver relax --threshold 1e-6 -o '" +
+      (dir / "relax.csv").string() + "'");
+  int newton_failed = 0, relax_failed = 0;
+  const auto a = tensions(sinew_test::slurp(dir / "newton.csv"), newton_failed);
+  const auto b = tensions(sinew_test::slurp(dir / "relax.csv"), relax_failed);
+  CHECK(newton_failed == 0);
+  REQUIRE(a.size() >= 400 * 3 * 20);
+  // relax cannot reach 1e-6 N within its 200000 iterations where a node is nearly unloaded
+  // (Case III's G): those rows are left out and counted, never compared.
+  INFO("relax rows not converged: " << relax_failed);
+  CHECK(relax_failed * 10 < static_cast<int>(b.size()));
+  double worst = 0;
+  size_t compared = 0;
+  for (const auto& [key, t] : b) {
+    const auto it = a.find(key);
+    REQUIRE(it != a.end());
+    worst = std::max(worst, std::abs(t - it->second));
+    ++compared;
+  }
+  INFO("largest difference " << worst << " N over " << compared << " strands");
+  CHECK(compared >= 40 * 3 * 20);
+  CHECK(worst < 1e-4);
+}
