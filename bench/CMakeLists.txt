@@ -31,3 +31,7 @@ endif()
 # newton's success rate and time on the extensor sweep, beside relax's (issue 12).
 sinew_bench(bench_sweep sweep_bench.cpp)
 target_compile_definitions(bench_sweep PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The lint passes on a 1e5-strand star and a 1e5-node chain (issue 14: n log n at most).
+sinew_bench(bench_lint lint_bench.cpp)
+target_link_libraries(bench_lint PRIVATE sinew::lint)
