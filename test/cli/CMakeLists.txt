@@ -10,6 +10,11 @@ if(TARGET sinew)
     DEPS sinew::support)
   target_compile_definitions(cli_robustness_tests PRIVATE SINEW_BINARY="$<TARGET_FILE:sinew>")
   add_dependencies(cli_robustness_tests sinew)
+  # -o on FIFOs, devices, /dev/stdout, symlinks, under a file-size limit; stale temporaries.
+  sinew_test(NAME cli_output_tests
+    SOURCES output_test.cpp)
+  target_compile_definitions(cli_output_tests PRIVATE SINEW_BINARY="$<TARGET_FILE:sinew>")
+  add_dependencies(cli_output_tests sinew)
 endif()
 
 # docs/ci.md's pipeline step, run as a pipeline runs it (scripts/lint-models).
