@@ -1,11 +1,14 @@
 // `sinew batch`: plan the runs, pick this shard's share, skip what --resume finds done, run
 // the rest on a thread pool and append each run's rows in run order as soon as the runs
-// before it are done, so an interrupted batch keeps every run it wrote.
+// before it are done, so an interrupted batch keeps every run it wrote. The runs are
+// generated from the plan as the pool needs them, so memory does not grow with their number;
+// a table that cannot be written stops the batch at once (exit 2).
 #include <fmt/format.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <csignal>
-#include <set>
+#include <cstdio>
 #include <thread>
 
 #include "cli/batch_command.hpp"
@@ -15,6 +18,7 @@
 #include "cli/batch_spec.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
+#include "support/render.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -22,7 +26,11 @@ namespace {
 using namespace batch;
 
 std::atomic<bool> g_interrupted{false};
-void on_interrupt(int) { g_interrupted.store(true); }
+std::atomic<bool> g_stop{false};  // interrupted, or the table cannot be written
+void on_interrupt(int) {
+  g_interrupted.store(true);
+  g_stop.store(true);
+}
 
 // SIGINT / SIGTERM (Ctrl-C, a cluster's time limit): stop starting runs, keep what is done.
 // A second signal kills as usual.
@@ -74,17 +82,28 @@ std::optional<Request> build_request(BatchArgs& a, Session& s) {
   return req;
 }
 
-// Shown at most this many failed runs as diagnostics; the table has every one.
+// With --diagnostics-format json or sarif, failures are collected for the one document at
+// the end, at most this many (the table has every one).
 constexpr size_t kReportedFailures = 20;
 
 struct Counts {
-  size_t done = 0, failed = 0, skipped = 0, skipped_failed = 0;
+  size_t done = 0, failed = 0;
 };
 
-void report_failure(Session& s, const Plan& plan, const RunKey& key, const RunOutcome& out,
-                    Counts& counts) {
-  if (counts.failed > kReportedFailures) return;
-  if (counts.failed == kReportedFailures) {
+// Each failed run as it happens: a cluster log must not stay silent for hours.
+void report_failure(const BatchArgs& a, Session& s, Progress& progress, const std::string& text,
+                    size_t failed_before) {
+  if (a.common.diagnostics_format == "text") {
+    Session live;
+    live.diags().emit_global(support::Code::batch_run_failed, text);
+    support::TextOptions options;
+    options.color = use_color(a.common.color);
+    progress.print(
+        support::render_text(live.diags().diagnostics().back(), live.sources(), options));
+    return;
+  }
+  if (failed_before > kReportedFailures) return;
+  if (failed_before == kReportedFailures) {
     s.diags()
         .emit_global(support::Code::batch_run_failed, "more runs failed")
         .note(
@@ -92,55 +111,92 @@ void report_failure(Session& s, const Plan& plan, const RunKey& key, const RunOu
             "every one");
     return;
   }
-  s.diags().emit_global(support::Code::batch_run_failed,
-                        fmt::format("{} failed: {}", describe(plan, key), out.summary));
+  s.diags().emit_global(support::Code::batch_run_failed, text);
+}
+
+// The runs of one shard, item i being run K + i N: generated on the fly, never listed.
+size_t shard_runs(const Shard& shard, size_t total) {
+  return total > shard.index ? (total - shard.index - 1) / shard.count + 1 : 0;
+}
+
+std::optional<ProgressMode> progress_of(const BatchArgs& a, Session& s) {
+  if (a.no_progress) return ProgressMode::none;
+  auto mode = progress_mode(a.progress, isatty(STDERR_FILENO) != 0);
+  if (!mode)
+    s.diags()
+        .emit_global(
+            support::Code::bad_option_value,
+            fmt::format("`--progress` expects auto, bar, log, json or none; got `{}`", a.progress))
+        .help("`--progress json` prints one JSON object per line to stderr");
+  return mode;
+}
+
+int dry_run(const Plan& plan, const Shard& shard) {
+  std::fprintf(stderr, "batch: %zu runs planned, %zu in shard %zu/%zu (plan %s); nothing run\n",
+               plan.total(), shard_runs(shard, plan.total()), shard.index, shard.count,
+               plan_hash(plan).c_str());
+  return kOk;
 }
 
 int execute(BatchArgs& a, const Plan& plan, Session& s) {
   std::optional<Shard> shard = Shard{};
   if (!a.shard.empty())
     shard = parse_shard(a.shard, command_line(s, "--shard", a.shard).span, s.diags());
-  if (!shard) return kUsage;
+  auto mode = progress_of(a, s);
+  if (!shard || !mode) return kUsage;
+  if (a.dry_run) return dry_run(plan, *shard);
   Format format = a.format == "jsonl" ? Format::jsonl : Format::csv;
   TableWriter out(plan, format, *shard);
-  std::set<size_t> done;
-  Counts counts;
-  if (!out.open(a.output, a.resume, done, counts.skipped_failed, s)) return kUsage;
-  std::vector<size_t> todo;
-  for (size_t r = 0; r < plan.total(); ++r)
-    if (shard->selects(r) && !done.count(r)) todo.push_back(r);
-  counts.skipped = done.size();
+  Resumed resumed;
+  if (!out.open(a.output, a.resume, resumed, s)) return kUsage;
+  const size_t items = shard_runs(*shard, plan.total());
+  auto run_of = [&](size_t i) { return shard->index + i * shard->count; };
   unsigned jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
-  Progress progress(todo.size(), !a.no_progress);
+  const size_t todo = items - std::min(items, resumed.runs);
+  Progress progress(todo, *mode, a.progress_interval);
   catch_interrupts();
-  bool write_ok = true;
-  std::function<RunOutcome(size_t)> work = [&](size_t i) {
-    return execute_run(plan, run_key(plan, todo[i]));
+  bool write_failed = false;
+  Counts counts;
+  // A run already in the table is an empty outcome, skipped at once by the sink.
+  std::function<std::optional<RunOutcome>(size_t)> work =
+      [&](size_t i) -> std::optional<RunOutcome> {
+    size_t run = run_of(i);
+    if (resumed.has(run)) return std::nullopt;
+    return execute_run(plan, run_key(plan, run));
   };
-  std::function<void(size_t, RunOutcome &&)> sink = [&](size_t i, RunOutcome&& o) {
-    RunKey key = run_key(plan, todo[i]);
-    write_ok = out.append(render_run(plan, key, o.rows, format), s) && write_ok;
-    if (o.failed) {
-      report_failure(s, plan, key, o, counts);
-      ++counts.failed;
-    }
-    ++counts.done;
-  };
+  std::function<void(size_t, std::optional<RunOutcome> &&)> sink =
+      [&](size_t i, std::optional<RunOutcome>&& o) {
+        if (!o || write_failed) return;
+        RunKey key = run_key(plan, run_of(i));
+        if (!out.append(render_run(plan, key, o->rows, format), s)) {
+          write_failed = true;  // stop at once: every later run would be lost too
+          g_stop.store(true);
+          return;
+        }
+        if (o->failed) {
+          report_failure(a, s, progress,
+                         fmt::format("{} failed: {}", describe(plan, key), o->summary),
+                         counts.failed);
+          ++counts.failed;
+        }
+        ++counts.done;
+      };
   std::function<void(size_t)> tick = [&](size_t) { progress.update(counts.done, counts.failed); };
-  run_ordered<RunOutcome>(todo.size(), jobs, work, sink, tick, &g_interrupted);
+  run_ordered<std::optional<RunOutcome>>(items, jobs, work, sink, tick, &g_stop);
+  progress.update(counts.done, counts.failed);
   progress.finish();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (!out.close(s) || !write_ok) return kUsage;
+  if (!out.close(s) || write_failed) return kUsage;
   std::string where = out.to_stdout() ? "stdout" : "`" + a.output + "`";
-  std::string line =
-      fmt::format("batch: {} of {} runs written to {}", counts.done, todo.size(), where);
+  std::string line = fmt::format("batch: {} of {} runs written to {}", counts.done, todo, where);
   if (counts.failed) line += fmt::format(", {} failed", counts.failed);
-  if (counts.skipped) line += fmt::format("; {} already there (resumed)", counts.skipped);
+  if (resumed.runs) line += fmt::format("; {} already there (resumed)", resumed.runs);
+  if (resumed.dropped) line += "; the table's last run was cut short, so it was run again";
   if (g_interrupted.load()) line += "; interrupted: run again with --resume to finish";
   std::fprintf(stderr, "%s\n", line.c_str());
   if (g_interrupted.load()) return 130;
-  return counts.failed || counts.skipped_failed ? kNotConverged : kOk;
+  return counts.failed || resumed.failed ? kNotConverged : kOk;
 }
 
 }  // namespace
@@ -163,7 +219,13 @@ CLI::App* add_batch(CLI::App& app, BatchArgs& args) {
   sub->add_option("-j,--jobs", args.jobs, "threads (default: every core)");
   sub->add_option("--shard", args.shard, "K/N: run only the runs whose number is K modulo N");
   sub->add_flag("--resume", args.resume, "keep the runs already in -o and run only the others");
-  sub->add_flag("--no-progress", args.no_progress, "no progress bar even on a terminal");
+  sub->add_option("--progress", args.progress,
+                  "auto (a bar on a terminal, else a line every interval), bar, log, json, none");
+  sub->add_option("--progress-interval", args.progress_interval,
+                  "seconds between progress lines off a terminal (10)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--no-progress", args.no_progress, "no progress at all (--progress none)");
+  sub->add_flag("--dry-run", args.dry_run, "plan the batch, print its size, run nothing");
   add_common_options(*sub, args.common);
   args.app = sub;
   return sub;

@@ -23,6 +23,9 @@ struct BatchArgs {
   std::string shard;           ///< K/N
   bool resume = false;
   bool no_progress = false;
+  std::string progress = "auto";  ///< auto | bar | log | json | none
+  double progress_interval = 10;  ///< seconds between log/json lines
+  bool dry_run = false;
   std::string spec;         ///< a JSON batch spec file
   CLI::App* app = nullptr;  ///< to tell options given on the command line from defaults
 };

@@ -137,7 +137,7 @@ std::string plan_json(const Plan& plan) {
   Json j;
   j["files"] = Json::array();
   for (const auto& f : plan.files) {
-    Json jf{{"path", f.path}, {"variants", Json::array()}};
+    Json jf{{"path", f.path}, {"digest", f.digest}, {"variants", Json::array()}};
     for (const auto& v : f.variants)
       jf["variants"].push_back({{"name", v.name}, {"choices", v.choices}});
     j["files"].push_back(jf);
@@ -169,7 +169,7 @@ std::optional<Plan> plan_from_json(const std::string& text) {
     Json j = Json::parse(text);
     Plan plan;
     for (const auto& jf : j.at("files")) {
-      FilePlan f{jf.at("path").get<std::string>(), {}};
+      FilePlan f{jf.at("path").get<std::string>(), {}, jf.value("digest", std::string())};
       for (const auto& jv : jf.at("variants"))
         f.variants.push_back(
             {jv.at("name").get<std::string>(), jv.at("choices").get<std::vector<std::string>>()});
@@ -203,14 +203,28 @@ std::optional<Plan> plan_from_json(const std::string& text) {
 }
 
 std::string plan_hash(const Plan& plan) {
-  // FNV-1a over the canonical JSON and the version: stable across runs and machines.
-  std::string text = plan_json(plan) + "|sinew " + std::string(version());
-  uint64_t h = 0xcbf29ce484222325ULL;
+  // Over the canonical JSON (with each file's content digest) and the version.
+  return fmt::format("{:016x}", fnv1a(plan_json(plan) + "|sinew " + std::string(version())));
+}
+
+std::string plan_difference(const Plan& old, const Plan& now) {
+  if (old.files.size() == now.files.size())
+    for (size_t i = 0; i < old.files.size(); ++i)
+      if (old.files[i].path == now.files[i].path && old.files[i].digest != now.files[i].digest)
+        return fmt::format(
+            "`{}` (or a file it imports) was edited since the table was written, so its runs "
+            "would mix results of two models",
+            now.files[i].path);
+  if (plan_json(old) == plan_json(now)) return "it was written by another version of sinew";
+  return "it was written by a different batch plan";
+}
+
+uint64_t fnv1a(std::string_view text, uint64_t h) {
   for (unsigned char c : text) {
     h ^= c;
     h *= 0x100000001b3ULL;
   }
-  return fmt::format("{:016x}", h);
+  return h;
 }
 
 }  // namespace sinew::cli::batch

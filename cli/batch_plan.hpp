@@ -7,12 +7,13 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace sinew::cli::batch {
 
-inline constexpr int kBatchTableVersion = 1;
+inline constexpr int kBatchTableVersion = 2;  ///< 2: the run_rows column
 
 enum class Dist { none, uniform, normal };
 
@@ -37,6 +38,10 @@ struct VariantAxis {
 struct FilePlan {
   std::string path;
   std::vector<VariantAxis> variants;  ///< the variants this file's runs enumerate
+  /// 16 hex digits over the text of the file and of every file its default compile loaded
+  /// (imports, the stdlib): part of the plan, so a table of an edited model is not resumed
+  /// or merged with tables of the old one. Empty when the file could not be read.
+  std::string digest;
 };
 
 struct Plan {
@@ -85,5 +90,12 @@ std::optional<Plan> plan_from_json(const std::string& json);
 
 /// 16 hex digits identifying the plan (and the sinew version that ran it).
 std::string plan_hash(const Plan& plan);
+
+/// Why a table written by plan `old` does not belong to `now`, for messages: a file whose
+/// text (or an import's) changed, else a generic reason.
+std::string plan_difference(const Plan& old, const Plan& now);
+
+/// FNV-1a (64 bits) of `text` continuing from `h`: stable across runs and machines.
+uint64_t fnv1a(std::string_view text, uint64_t h = 0xcbf29ce484222325ULL);
 
 }  // namespace sinew::cli::batch

@@ -159,15 +159,34 @@ void check_names(const ir::Model& m, const std::string& file, const Request& req
     }
 }
 
+// The digest of every file that `probe` loaded, in load order (which the text determines):
+// the model and its imports. Command-line buffers are left out (the plan holds them), and so
+// are paths, so that machines with the stdlib elsewhere agree.
+std::string sources_digest(Session& probe) {
+  uint64_t h = fnv1a("sinew sources");
+  bool any = false;
+  for (size_t i = 0; i < probe.sources().size(); ++i) {
+    const auto& f = probe.sources().file(support::FileId{static_cast<int32_t>(i)});
+    if (f.path() == "<command line>") continue;
+    h = fnv1a(fmt::format("|{}|", f.text().size()), h);
+    h = fnv1a(f.text(), h);
+    any = true;
+  }
+  return any ? fmt::format("{:016x}", h) : std::string();
+}
+
 // Compiles `file` with the fixed --set values only; nullopt if it does not compile (its runs
-// will then fail one by one and say why).
-std::optional<ir::Model> discover(const std::string& file, const Request& req) {
+// will then fail one by one and say why). `digest` receives sources_digest() either way.
+std::optional<ir::Model> discover(const std::string& file, const Request& req,
+                                  std::string& digest) {
   Session probe;
   CommonOptions common;
   for (const auto& t : req.sets) common.sets.push_back(t.value);
   auto options = compile_options(common, probe);
   if (!options) return std::nullopt;
-  return compile_and_verify(file, *options, probe);
+  auto model = compile_and_verify(file, *options, probe);
+  digest = sources_digest(probe);
+  return model;
 }
 
 }  // namespace
@@ -189,8 +208,8 @@ std::optional<Plan> make_plan(const Request& req, Session& s) {
   bool ok = true;
   std::map<std::string, bool> seen;
   for (const auto& f : req.files) {
-    FilePlan fp{f.value, {}};
-    if (auto model = discover(f.value, req)) {
+    FilePlan fp{f.value, {}, {}};
+    if (auto model = discover(f.value, req, fp.digest)) {
       fp.variants = file_variants(*model, f.value, *sel, seen, s, ok);
       check_names(*model, f.value, req, plan.params, s, ok);
     } else {

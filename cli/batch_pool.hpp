@@ -2,6 +2,10 @@
 // results are handed to `sink` on the calling thread strictly in item order, each as soon as
 // it and every item before it are done ("ordered flush of the finished prefix"). So output
 // order never depends on the number of threads or on timing.
+//
+// Memory does not grow with `count`: only items in a window ahead of the flushed prefix run
+// or wait to be flushed (a slow item holds the others back instead of piling up results),
+// so a plan of 10^8 runs costs no more than one of 10.
 #pragma once
 #include <algorithm>
 #include <atomic>
@@ -9,6 +13,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -16,60 +21,71 @@
 
 namespace sinew::cli::batch {
 
-/// `work` must not throw. When `*stop` turns true, no new item starts; items already running
-/// finish and the finished prefix is still flushed. Returns the number of items flushed.
-/// `tick(flushed)` runs on the calling thread after each flush and about every 100 ms.
+/// `work` must not throw. When `*stop` turns true (it may be set by `sink`), no new item
+/// starts; items already running finish and the finished prefix is still flushed. Returns the
+/// number of items flushed. `tick(flushed)` runs on the calling thread after each flush and
+/// about every 100 ms.
 template <class T>
 size_t run_ordered(size_t count, unsigned jobs, const std::function<T(size_t)>& work,
                    const std::function<void(size_t, T&&)>& sink,
                    const std::function<void(size_t)>& tick, const std::atomic<bool>* stop) {
-  std::vector<std::optional<T>> slots(count);
+  std::map<size_t, T> done;  // finished, not yet flushed
   std::mutex mutex;
-  std::condition_variable ready;
-  size_t next = 0, finished = 0;  // guarded by mutex: items claimed, items done
+  std::condition_variable ready, room;
+  size_t next = 0, finished = 0, flushed = 0;  // guarded by mutex
+  bool closing = false;
+  unsigned n =
+      std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(count, 1))));
+  const size_t window = std::max<size_t>(64, 16 * size_t{n});
   auto stopped = [&] { return stop && stop->load(); };
   auto worker = [&] {
     for (;;) {
       size_t i = 0;
       {
-        std::lock_guard lock(mutex);
-        if (stopped() || next >= count) return;
+        std::unique_lock lock(mutex);
+        room.wait(lock, [&] { return closing || stopped() || next < flushed + window; });
+        if (closing || stopped() || next >= count) return;
         i = next++;
       }
       T result = work(i);
       {
         std::lock_guard lock(mutex);
-        slots[i] = std::move(result);
+        done.emplace(i, std::move(result));
         ++finished;
       }
       ready.notify_all();
     }
   };
   std::vector<std::thread> threads;
-  unsigned n =
-      std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(count, 1))));
   for (unsigned t = 0; t < n; ++t) threads.emplace_back(worker);
-  size_t flushed = 0;
   for (;;) {
     std::optional<T> item;
+    size_t index = 0;
     {
       std::unique_lock lock(mutex);
       ready.wait_for(lock, std::chrono::milliseconds(100), [&] {
-        return (flushed < count && slots[flushed].has_value()) || finished == next;
+        return (!done.empty() && done.begin()->first == flushed) || finished == next;
       });
-      if (flushed < count && slots[flushed]) {
-        item = std::move(slots[flushed]);
-        slots[flushed].reset();
+      if (!done.empty() && done.begin()->first == flushed) {
+        index = flushed;
+        item = std::move(done.begin()->second);
+        done.erase(done.begin());
       } else if (finished == next && (next >= count || stopped())) {
+        closing = true;
         break;  // nothing running and nothing more will start
       }
     }
     if (item) {
-      sink(flushed, std::move(*item));
-      ++flushed;
+      sink(index, std::move(*item));
+      {
+        std::lock_guard lock(mutex);
+        ++flushed;
+      }
+      room.notify_all();
     }
     tick(flushed);
   }
+  room.notify_all();
   for (auto& t : threads) t.join();
   return flushed;
 }

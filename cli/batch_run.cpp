@@ -35,21 +35,6 @@ frontend::CompileOptions run_overrides(const Plan& plan, const RunKey& key, Sess
   return options;
 }
 
-// The first diagnostic of `severity`, as `E0206 file:line:col: message`, for the message column.
-std::string first_error(Session& session, support::Severity severity = support::Severity::error) {
-  for (const auto& d : session.diags().sorted()) {
-    if (d.severity != severity || d.suppressed) continue;
-    std::string where;
-    if (const support::Label* p = d.primary(); p && p->span.valid()) {
-      const auto& file = session.sources().file(p->span.file);
-      support::LineCol lc = file.line_col(p->span.begin);
-      where = fmt::format("{}:{}:{}: ", file.path(), lc.line, lc.column);
-    }
-    return fmt::format("{} {}{}", support::code_info(d.code).code, where, d.message);
-  }
-  return "failed without a diagnostic";
-}
-
 Row failure_row(std::string case_name, std::string status, std::string message) {
   Row r;
   r.case_name = std::move(case_name);
@@ -135,7 +120,7 @@ void solve_cases(const Plan& plan, const ir::Model& model, Session& session, Run
       // S7004 (exact tensions, undetermined positions), S7005 (stopped at the rounding floor)
       if (!c.report.unloaded.empty() || c.report.floor > 0) {
         report_unsolved(model, c, options, session.diags());
-        const std::string note = first_error(session, support::Severity::warning);
+        const std::string note = first_diagnostic(session, support::Severity::warning);
         for (size_t i = first_row; i < out.rows.size(); ++i) out.rows[i].message = note;
         session.diags().clear();
       }
@@ -144,7 +129,7 @@ void solve_cases(const Plan& plan, const ir::Model& model, Session& session, Run
     size_t before = session.diags().diagnostics().size();
     report_unsolved(model, c, options, session.diags());
     std::string msg = session.diags().diagnostics().size() > before
-                          ? first_error(session)
+                          ? first_diagnostic(session)
                           : std::string(status_name(c.report.status));
     Row row = failure_row(name, std::string(status_name(c.report.status)), msg);
     row.residual = c.report.residual;
@@ -157,6 +142,20 @@ void solve_cases(const Plan& plan, const ir::Model& model, Session& session, Run
 
 }  // namespace
 
+std::string first_diagnostic(Session& session, support::Severity severity) {
+  for (const auto& d : session.diags().sorted()) {
+    if (d.severity != severity || d.suppressed) continue;
+    std::string where;
+    if (const support::Label* p = d.primary(); p && p->span.valid()) {
+      const auto& file = session.sources().file(p->span.file);
+      support::LineCol lc = file.line_col(p->span.begin);
+      where = fmt::format("{}:{}:{}: ", file.path(), lc.line, lc.column);
+    }
+    return fmt::format("{} {}{}", support::code_info(d.code).code, where, d.message);
+  }
+  return "failed without a diagnostic";
+}
+
 RunOutcome execute_run(const Plan& plan, const RunKey& key) {
   RunOutcome out;
   try {
@@ -164,7 +163,7 @@ RunOutcome execute_run(const Plan& plan, const RunKey& key) {
     frontend::CompileOptions options = run_overrides(plan, key, session);
     auto model = compile_and_verify(plan.files.at(key.file).path, options, session);
     if (!model) {
-      std::string msg = first_error(session);
+      std::string msg = first_diagnostic(session);
       out.rows.push_back(failure_row("", "compile_error", msg));
       fail(out, "compile_error: " + msg);
       return out;

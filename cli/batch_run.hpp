@@ -7,6 +7,7 @@
 
 #include "cli/batch_plan.hpp"
 #include "cli/batch_table.hpp"
+#include "cli/session.hpp"
 
 namespace sinew::cli::batch {
 
@@ -15,6 +16,11 @@ struct RunOutcome {
   bool failed = false;    ///< a compile error, an unknown case or a case not solved
   std::string summary;    ///< one line for stderr when it failed: `compile_error: E0206 ...`
 };
+
+/// The first diagnostic of `severity` in `session`, on one line as `E0206 file:line:col:
+/// message`: the reason a batch run or a compare sample failed, for its row and for stderr.
+std::string first_diagnostic(Session& session,
+                             support::Severity severity = support::Severity::error);
 
 /// Executes run `key` of `plan`. Never throws: an exception becomes an `internal_error` row.
 RunOutcome execute_run(const Plan& plan, const RunKey& key);

@@ -43,7 +43,7 @@ std::vector<std::string> columns(const Plan& plan) {
   for (const auto& v : plan.variant_columns()) cols.push_back("variant." + v);
   for (const auto& p : plan.params) cols.push_back("param." + p.column());
   for (const char* c : {"case", "element", "kind", "tension_N", "slack", "converged", "residual_N",
-                        "iterations", "status", "message"})
+                        "iterations", "status", "message", "run_rows"})
     cols.emplace_back(c);
   return cols;
 }
@@ -60,19 +60,19 @@ std::vector<std::string> variant_cells(const Plan& plan, const RunKey& key) {
   return cells;
 }
 
-std::string csv_row(const Plan& plan, const RunKey& key, const Row& r) {
+std::string csv_row(const Plan& plan, const RunKey& key, const Row& r, size_t run_rows) {
   std::string line = fmt::format("{},{}", key.run, csv_text(plan.files[key.file].path));
   for (const auto& cell : variant_cells(plan, key)) line += "," + csv_text(cell);
   for (double v : key.params) line += "," + csv_num(v);
-  line +=
-      fmt::format(",{},{},{},{},{},{},{},{},{},{}\n", csv_text(r.case_name), csv_text(r.element),
-                  r.kind, csv_num(r.tension), r.slack ? (*r.slack ? "true" : "false") : "",
-                  r.converged ? "true" : "false", csv_num(r.residual),
-                  r.iterations ? std::to_string(*r.iterations) : "", r.status, csv_text(r.message));
+  line += fmt::format(",{},{},{},{},{},{},{},{},{},{},{}\n", csv_text(r.case_name),
+                      csv_text(r.element), r.kind, csv_num(r.tension),
+                      r.slack ? (*r.slack ? "true" : "false") : "", r.converged ? "true" : "false",
+                      csv_num(r.residual), r.iterations ? std::to_string(*r.iterations) : "",
+                      r.status, csv_text(r.message), run_rows);
   return line;
 }
 
-std::string jsonl_row(const Plan& plan, const RunKey& key, const Row& r) {
+std::string jsonl_row(const Plan& plan, const RunKey& key, const Row& r, size_t run_rows) {
   Json j{{"run", key.run}, {"file", plan.files[key.file].path}};
   Json variants = Json::object();
   auto cells = variant_cells(plan, key);
@@ -94,6 +94,7 @@ std::string jsonl_row(const Plan& plan, const RunKey& key, const Row& r) {
   j["iterations"] = r.iterations ? Json(*r.iterations) : Json(nullptr);
   j["status"] = r.status;
   j["message"] = one_line(r.message);
+  j["run_rows"] = run_rows;
   return j.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
@@ -152,21 +153,38 @@ bool parse_header(const std::string& json_text, Table& t, std::string& why) {
   }
 }
 
-// Reads the run number and status of one row; false if the line is not a row.
-bool parse_row(std::string_view line, Format format, size_t status_column, size_t& run,
-               bool& failed) {
+bool whole_number(const std::string& field, size_t& n) {
+  auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), n);
+  return ec == std::errc() && end == field.data() + field.size();
+}
+
+// What one row says of its run.
+struct RowInfo {
+  size_t run = 0;
+  size_t run_rows = 0;  ///< the number of rows its run has
+  bool failed = false;
+};
+
+// Column positions of a CSV table (from its column line).
+struct Columns {
+  size_t status = 0, run_rows = 0;
+};
+
+// Reads the run number, row count and status of one row; false if the line is not a row.
+bool parse_row(std::string_view line, Format format, const Columns& cols, RowInfo& info) {
   try {
     if (format == Format::jsonl) {
       Json j = Json::parse(line);
-      run = j.at("run").get<size_t>();
-      failed = j.at("status").get<std::string>() != "converged";
+      info.run = j.at("run").get<size_t>();
+      info.run_rows = j.at("run_rows").get<size_t>();
+      info.failed = j.at("status").get<std::string>() != "converged";
       return true;
     }
     auto fields = csv_fields(line);
-    if (fields.size() <= status_column) return false;
-    auto [end, ec] = std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), run);
-    if (ec != std::errc() || end != fields[0].data() + fields[0].size()) return false;
-    failed = fields[status_column] != "converged";
+    if (fields.size() <= std::max(cols.status, cols.run_rows)) return false;
+    if (!whole_number(fields[0], info.run) || !whole_number(fields[cols.run_rows], info.run_rows))
+      return false;
+    info.failed = fields[cols.status] != "converged";
     return true;
   } catch (const nlohmann::json::exception&) {
     return false;
@@ -187,19 +205,6 @@ std::vector<std::string_view> lines_of(std::string_view text, bool& torn) {
     start = nl + 1;
   }
   return lines;
-}
-
-// The run number at the start of a torn last line (`12,...` or `{"run":12,...`), if it is
-// whole; SIZE_MAX when it cannot be read (then the last run is dropped to be safe).
-size_t torn_run(std::string_view text, Format format) {
-  std::string_view line = text.substr(text.rfind('\n') + 1);
-  std::string_view prefix = format == Format::csv ? "" : "{\"run\":";
-  if (!line.starts_with(prefix)) return SIZE_MAX;
-  line.remove_prefix(prefix.size());
-  size_t run = 0;
-  auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), run);
-  if (ec != std::errc() || end == line.data() + line.size() || *end != ',') return SIZE_MAX;
-  return run;
 }
 
 }  // namespace
@@ -225,7 +230,8 @@ std::string render_run(const Plan& plan, const RunKey& key, const std::vector<Ro
                        Format format) {
   std::string out;
   for (const auto& r : rows)
-    out += format == Format::csv ? csv_row(plan, key, r) : jsonl_row(plan, key, r);
+    out += format == Format::csv ? csv_row(plan, key, r, rows.size())
+                                 : jsonl_row(plan, key, r, rows.size());
   return out;
 }
 
@@ -250,29 +256,42 @@ std::optional<Table> read_table(const std::string& text, std::string& why) {
     why = "it has no column line";
     return std::nullopt;
   }
-  size_t status_column = 0;
+  Columns cols;
   if (t.format == Format::csv) {
-    auto cols = csv_fields(lines[1].substr(0, lines[1].size() - 1));
-    status_column =
-        static_cast<size_t>(std::find(cols.begin(), cols.end(), "status") - cols.begin());
+    auto names = csv_fields(lines[1].substr(0, lines[1].size() - 1));
+    auto at = [&](std::string_view name) {
+      return static_cast<size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+    };
+    cols = {at("status"), at("run_rows")};
   }
   for (size_t i = 0; i < body; ++i) t.header += lines[i];
+  std::vector<size_t> declared;  // per group: the rows its run has
   for (size_t i = body; i < lines.size(); ++i) {
-    size_t run = 0;
-    bool failed = false;
+    RowInfo row;
     std::string_view line = lines[i].substr(0, lines[i].size() - 1);
-    if (!parse_row(line, t.format, status_column, run, failed)) {
+    if (!parse_row(line, t.format, cols, row)) {
       why = fmt::format("line {} is not a row of the table", i + 1);
       return std::nullopt;
     }
-    if (t.groups.empty() || t.groups.back().run != run) t.groups.push_back({run, {}, false});
-    t.groups.back().text += lines[i];
-    t.groups.back().failed = t.groups.back().failed || failed;
+    if (t.groups.empty() || t.groups.back().run != row.run) {
+      if (!t.groups.empty() && t.groups.back().rows != declared.back()) {
+        why = fmt::format("run {} before line {} has {} of its {} rows", t.groups.back().run, i + 1,
+                          t.groups.back().rows, declared.back());
+        return std::nullopt;
+      }
+      t.groups.push_back({row.run, {}, false, 0});
+      declared.push_back(row.run_rows);
+    }
+    RunGroup& g = t.groups.back();
+    g.text += lines[i];
+    g.failed = g.failed || row.failed;
+    ++g.rows;
   }
-  // A torn write may have cut the last run short: drop that run; it will be run again.
-  if (t.torn && !t.groups.empty()) {
-    size_t run = torn_run(text, t.format);
-    if (run == SIZE_MAX || run == t.groups.back().run) t.groups.pop_back();
+  // A write cut short (a kill, a full disk, a file-size limit, a torn last line) can only have
+  // cut the last run: it has fewer rows than its rows say. Drop it; it will be run again.
+  if (!t.groups.empty() && t.groups.back().rows != declared.back()) {
+    t.groups.pop_back();
+    t.dropped = 1;
   }
   t.complete_bytes = t.header.size();
   for (const auto& g : t.groups) t.complete_bytes += g.text.size();

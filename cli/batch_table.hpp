@@ -1,8 +1,9 @@
 // The batch table: one header, then one row per (run, case, reported element). Two formats:
 //   csv    line 1 `# sinew-batch {header JSON}`, line 2 the column names, then rows;
 //   jsonl  line 1 the header JSON object, then one JSON object per row.
-// Every row starts with its run number, and each run's rows are written together, so a
-// table can be read back run by run (resume, merge). Text fields never hold a newline.
+// Every row starts with its run number and ends with its run's row count, and each run's rows
+// are written together, so a table can be read back run by run (resume, merge) and a run cut
+// short is told from a whole one. Text fields never hold a newline.
 #pragma once
 #include <optional>
 #include <string>
@@ -42,6 +43,7 @@ struct RunGroup {
   size_t run = 0;
   std::string text;     ///< the run's lines, each ending in '\n'
   bool failed = false;  ///< any row's status is not `converged`
+  size_t rows = 0;      ///< lines in `text`
 };
 struct Table {
   Format format = Format::csv;
@@ -53,10 +55,12 @@ struct Table {
   std::vector<RunGroup> groups;
   size_t complete_bytes = 0;  ///< length of the header and the complete groups
   bool torn = false;          ///< the last line had no newline (an interrupted write)
+  size_t dropped = 0;         ///< 1 when the last run was cut short (and is not in `groups`)
 };
 
 /// Parses `text` (a whole table file). On failure returns nullopt and says why in `why`.
-/// A torn last line is dropped together with its run's other lines.
+/// Every row carries its run's row count (`run_rows`), so a last run with fewer rows (a write
+/// cut short, a torn last line) is dropped; a cut run anywhere else is not a table.
 std::optional<Table> read_table(const std::string& text, std::string& why);
 
 }  // namespace sinew::cli::batch

@@ -32,10 +32,10 @@ std::optional<Table> load(const std::string& path, Session& s) {
   if (!table)
     s.diags().emit_global(support::Code::merge_mismatch,
                           fmt::format("`{}` is not a sinew batch table: {}", path, why));
-  else if (table->torn)
+  else if (table->torn || table->dropped)
     s.diags()
         .emit_global(support::Code::merge_missing_run,
-                     fmt::format("`{}` ends in a torn line (an interrupted write)", path))
+                     fmt::format("`{}` ends in a run cut short (an interrupted write)", path))
         .help("finish that shard with `sinew batch ... --resume` and merge again");
   return table;
 }
@@ -46,7 +46,8 @@ bool same_batch(const Table& a, const std::string& a_path, const Table& b,
   if (a.format != b.format)
     why = fmt::format("{} vs {}", format_name(a.format), format_name(b.format));
   else if (a.plan_hash != b.plan_hash)
-    why = fmt::format("plan {} vs {}", a.plan_hash, b.plan_hash);
+    why =
+        fmt::format("plan {} vs {}: {}", a.plan_hash, b.plan_hash, plan_difference(a.plan, b.plan));
   else if (a.total_runs != b.total_runs)
     why = fmt::format("{} vs {} runs", a.total_runs, b.total_runs);
   else if (a.shard.count != b.shard.count)

@@ -33,7 +33,7 @@ std::vector<fs::path> models() {
 
 void run_batch(benchmark::State& state, const fs::path& model) {
   Plan plan;
-  plan.files.assign(kRuns, FilePlan{model.string(), {}});
+  plan.files.assign(kRuns, FilePlan{model.string(), {}, {}});
   auto jobs = static_cast<unsigned>(state.range(0));
   size_t failed = 0, bytes = 0;
   for (auto _ : state) {

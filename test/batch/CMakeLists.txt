@@ -11,4 +11,9 @@ if(TARGET sinew)
     DEPS nlohmann_json::nlohmann_json)
   target_compile_definitions(batch_cli_tests PRIVATE SINEW_BINARY="$<TARGET_FILE:sinew>")
   add_dependencies(batch_cli_tests sinew)
+  # The batch against a file-size limit, a locked table, a FIFO, /dev/null; progress off a tty.
+  sinew_test(NAME batch_fault_tests
+    SOURCES faults_test.cpp)
+  target_compile_definitions(batch_fault_tests PRIVATE SINEW_BINARY="$<TARGET_FILE:sinew>")
+  add_dependencies(batch_fault_tests sinew)
 endif()

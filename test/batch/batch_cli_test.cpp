@@ -64,7 +64,7 @@ TEST_CASE("the table is the same for --jobs 1 and 2, in csv and jsonl", "[batch]
   auto table = lines(slurp(path("j1.csv")));
   CHECK(table[1] ==
         "run,file,param.tendon_L_mm,param.muscle_L_mm,case,element,kind,tension_N,"
-        "slack,converged,residual_N,iterations,status,message");
+        "slack,converged,residual_N,iterations,status,message,run_rows");
   CHECK(table[2].rfind("0," + kModel + ",43,44,default,PL,tendon,", 0) == 0);
   CHECK(table.back().rfind("7," + kModel + ",46,45,default,QM,muscle,", 0) == 0);
   auto run = sinew("run " + kModel + " --set tendon_L=46mm --set muscle_L=45mm --format json");
@@ -112,17 +112,47 @@ TEST_CASE("--resume keeps the finished runs and computes only the others", "[bat
   std::string expected = whole;
   expected.replace(0, partial.size(), marked);
   CHECK(slurp(path("resume.csv")) == expected);
-  // Everything done: nothing runs, even with the model now broken.
+  // Everything done: nothing runs.
   fs::create_directories(scratch() / "m");
   fs::copy_file(kModel, scratch() / "m" / "r.sinew", fs::copy_options::overwrite_existing);
   std::string sweep = path("m/r.sinew") + " --param tendon_L=43mm,44mm";
   REQUIRE(sinew("batch " + sweep + " -o " + path("done.csv")).exit == 0);
   std::string before = slurp(path("done.csv"));
-  write(scratch() / "m" / "r.sinew", "this is not a model\n");
   auto again = sinew("batch " + sweep + " --resume -o " + path("done.csv"));
   CHECK(again.exit == 0);
   CHECK(has(again.err, "0 of 0 runs"));
   CHECK(slurp(path("done.csv")) == before);
+}
+
+TEST_CASE("--resume and merge refuse tables of a model edited since", "[batch][cli]") {
+  // 12 runs; keep 6, change a modulus of the model, resume: a refusal, the table untouched.
+  fs::create_directories(scratch() / "edit");
+  const fs::path model = scratch() / "edit" / "r.sinew";
+  fs::copy_file(kModel, model, fs::copy_options::overwrite_existing);
+  std::string sweep =
+      model.string() + " --param tendon_L=43mm:46mm:4 --param muscle_L=44mm,45mm,46mm";
+  REQUIRE(sinew("batch " + sweep + " -o " + path("edit.csv")).exit == 0);
+  REQUIRE(sinew("batch " + sweep + " --shard 0/2 -o " + path("edit0.csv")).exit == 0);
+  auto ls = lines(slurp(path("edit.csv")));
+  std::string kept;
+  for (size_t i = 0; i < 2 + 6 * 7; ++i) kept += ls[i] + "\n";
+  write(path("edit.csv"), kept);
+  std::string text = slurp(model);
+  size_t at = text.find("PL = TENDON P L tendon_L 1e+009");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, 31, "PL = TENDON P L tendon_L 2e+009");
+  write(model, text);
+  auto r = sinew("batch " + sweep + " --resume -o " + path("edit.csv"));
+  CHECK(r.exit == 2);
+  CHECK(has(r.err, "E0023"));
+  CHECK(has(r.err, "`" + model.string() + "` (or a file it imports) was edited"));
+  CHECK(slurp(path("edit.csv")) == kept);
+  // A shard of the edited model does not merge with one of the old.
+  REQUIRE(sinew("batch " + sweep + " --shard 1/2 -o " + path("edit1.csv")).exit == 0);
+  auto m = sinew("merge " + path("edit_m.csv") + " " + path("edit0.csv") + " " + path("edit1.csv"));
+  CHECK(m.exit == 1);
+  CHECK(has(m.err, "E0024"));
+  CHECK(has(m.err, "was edited"));
 }
 
 TEST_CASE("--resume refuses a table of another batch", "[batch][cli]") {

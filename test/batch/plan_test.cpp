@@ -11,7 +11,7 @@ namespace {
 
 Plan two_files() {
   Plan p;
-  p.files = {{"a.sinew", {{"topology", {"rhombus", "v"}}}}, {"b.sinew", {}}};
+  p.files = {{"a.sinew", {{"topology", {"rhombus", "v"}}}, {}}, {"b.sinew", {}, {}}};
   ParamAxis L{"L", "mm", {10, 15, 20}, Dist::none, 0, 0};
   ParamAxis n{"n", "", {1, 2}, Dist::none, 0, 0};
   p.params = {L, n};
@@ -60,7 +60,7 @@ TEST_CASE("the variant columns are the union of the files' variants", "[batch]")
 
 TEST_CASE("sampled values depend on the seed, the axis and the sample number only", "[batch]") {
   Plan p;
-  p.files = {{"a.sinew", {}}};
+  p.files = {{"a.sinew", {}, {}}};
   p.params = {{"x", "", {}, Dist::uniform, 1, 2}, {"E", "MPa", {}, Dist::normal, 1000, 50}};
   p.samples = 2000;
   p.seed = 7;
@@ -89,7 +89,7 @@ TEST_CASE("sampled values depend on the seed, the axis and the sample number onl
 
 TEST_CASE("a grid axis times samples: samples are the fastest index", "[batch]") {
   Plan p;
-  p.files = {{"a.sinew", {}}};
+  p.files = {{"a.sinew", {}, {}}};
   p.params = {{"L", "mm", {1, 2}, Dist::none, 0, 0}, {"x", "", {}, Dist::uniform, 0, 1}};
   p.samples = 3;
   REQUIRE(p.total() == 6);
@@ -114,6 +114,13 @@ TEST_CASE("the plan's JSON round-trips and its hash changes with the plan", "[ba
   Plan q = p;
   q.params[0].values[1] = 16;
   CHECK(plan_hash(q) != plan_hash(p));
+  // The same paths with other contents: another plan, and the message names the file.
+  p.files[1].digest = "0123456789abcdef";
+  Plan edited = p;
+  edited.files[1].digest = "fedcba9876543210";
+  CHECK(plan_from_json(plan_json(p))->files[1].digest == "0123456789abcdef");
+  CHECK(plan_hash(edited) != plan_hash(p));
+  CHECK(plan_difference(p, edited).find("`b.sinew` (or a file it imports) was edited") == 0);
   CHECK_FALSE(plan_from_json("{\"files\": 3}"));
   CHECK_FALSE(plan_from_json("not json"));
 }

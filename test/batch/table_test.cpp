@@ -11,7 +11,7 @@ namespace {
 
 Plan plan() {
   Plan p;
-  p.files = {{"m.sinew", {{"topology", {"a", "b"}}}}};
+  p.files = {{"m.sinew", {{"topology", {"a", "b"}}}, {}}};
   p.params = {{"L", "mm", {10, 20}, Dist::none, 0, 0}};
   return p;
 }
@@ -54,13 +54,13 @@ TEST_CASE("csv: a header line, the columns, one line per row", "[batch][table]")
   std::string t = table(Format::csv, {0, 2});
   CHECK(t.rfind("# sinew-batch {", 0) == 0);
   CHECK(t.find("\nrun,file,variant.topology,param.L_mm,case,element,kind,tension_N,slack,converged,"
-               "residual_N,iterations,status,message\n") != std::string::npos);
-  CHECK(t.find("\n0,m.sinew,a,10,I,PL,tendon,5.25,false,true,1e-10,7,converged,\n") !=
+               "residual_N,iterations,status,message,run_rows\n") != std::string::npos);
+  CHECK(t.find("\n0,m.sinew,a,10,I,PL,tendon,5.25,false,true,1e-10,7,converged,,2\n") !=
         std::string::npos);
   CHECK(t.find("\"x,\"\"y\"\"\"") != std::string::npos);
   // Run 2 is (b, 10): a failure row with no element and the message on one line.
   CHECK(t.find("\n2,m.sinew,b,10,,,,,,false,,,compile_error,E0206 m.sinew:3:4: rest length must be "
-               "positive\n") != std::string::npos);
+               "positive,1\n") != std::string::npos);
 }
 
 TEST_CASE("jsonl: a header object, then one object per row", "[batch][table]") {
@@ -69,7 +69,7 @@ TEST_CASE("jsonl: a header object, then one object per row", "[batch][table]") {
   std::string line;
   std::getline(in, line);
   auto h = nlohmann::json::parse(line);
-  CHECK(h["sinew_batch_version"] == 1);
+  CHECK(h["sinew_batch_version"] == 2);
   CHECK(h["total_runs"] == 4);
   CHECK(h["shard"] == nlohmann::json::array({0, 1}));
   std::getline(in, line);
@@ -79,6 +79,7 @@ TEST_CASE("jsonl: a header object, then one object per row", "[batch][table]") {
   CHECK(r["params"]["L_mm"] == 20);
   CHECK(r["tension_N"] == 5.25);
   CHECK(r["slack"] == false);
+  CHECK(r["run_rows"] == 2);
 }
 
 TEST_CASE("a table reads back run by run, in both formats", "[batch][table]") {
@@ -116,10 +117,31 @@ TEST_CASE("a torn last line drops its whole run", "[batch][table]") {
   REQUIRE(next);
   CHECK(next->groups.size() == 2);
   CHECK(next->complete_bytes == whole.size());
-  // A torn line whose run cannot be read: the last whole run is dropped, to be safe.
+  // A torn line whose run cannot be read: every whole run is still told by its row count.
   auto unknown = read_table(whole + "2", why);
   REQUIRE(unknown);
-  CHECK(unknown->groups.size() == 1);
+  CHECK(unknown->groups.size() == 2);
+}
+
+TEST_CASE("a last run with fewer rows than it says is dropped; one inside is refused",
+          "[batch][table]") {
+  for (Format f : {Format::csv, Format::jsonl}) {
+    std::string whole = table(f, {0, 1});
+    std::string prefix = table(f, {0});
+    // Cut after a whole line of run 1 (a write stopped by a full disk at a line's end).
+    std::string cut = whole.substr(0, whole.rfind('\n', whole.size() - 2) + 1);
+    std::string why;
+    auto t = read_table(cut, why);
+    REQUIRE(t);
+    CHECK_FALSE(t->torn);
+    CHECK(t->dropped == 1);
+    REQUIRE(t->groups.size() == 1);
+    CHECK(t->complete_bytes == prefix.size());
+    // The same cut run followed by another run: not a table this sinew wrote.
+    Plan p = plan();
+    CHECK_FALSE(read_table(cut + render_run(p, run_key(p, 2), failed(), f), why));
+    CHECK(why.find("has 1 of its 2 rows") != std::string::npos);
+  }
 }
 
 TEST_CASE("what is not a batch table is refused with a reason", "[batch][table]") {
