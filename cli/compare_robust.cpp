@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <random>
 
+#include "cli/batch_run.hpp"
 #include "cli/compare_run.hpp"
 #include "cli/extensor_commands.hpp"
 #include "cli/output.hpp"
 #include "cli/pipeline.hpp"
+#include "cli/solve_report.hpp"
 #include "support/json_writer.hpp"
 
 namespace sinew::cli {
@@ -44,6 +46,32 @@ std::optional<double> param_value(const ir::Model& m, const std::string& name, S
   return std::nullopt;
 }
 
+// Why a sample failed, on one line (`S7001 ...: no equilibrium ...`), for its row and stderr:
+// the compile error, or the diagnostic of the first case that did not solve.
+std::string failure_reason(const CompareArgs& args,
+                           const std::optional<std::array<compare::ModelRun, 2>>& runs,
+                           Session& quiet) {
+  if (runs) {
+    runtime::SolverOptions solver = solver_options(args.common, args.solver);
+    for (const auto& run : *runs)
+      for (const auto& r : run.results)
+        if (!r.report.converged()) {
+          report_unsolved(run.model, r, solver, quiet.diags());
+          return fmt::format("model `{}`, case {}: {}", run.model.source, r.name,
+                             batch::first_diagnostic(quiet));
+        }
+  }
+  return batch::first_diagnostic(quiet);
+}
+
+// A CSV field: quoted when it holds a comma or a quote (RFC 4180).
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
 }  // namespace
 
 int run_robustness(const CompareArgs& args, const std::vector<compare::ReferenceRow>& ref,
@@ -61,7 +89,7 @@ int run_robustness(const CompareArgs& args, const std::vector<compare::Reference
   int failed = 0;
   std::string rows = "sample,converged,m1_case2_ac_slack,case1_bc_over_ac,bc_ac_ratio,effect_order";
   for (const auto& p : args.perturb) rows += "," + p + "_mm";
-  rows += "\n";
+  rows += ",reason\n";
   for (int s = 0; s < args.samples; ++s) {
     std::vector<std::string> sets;
     std::vector<double> values;
@@ -75,6 +103,14 @@ int run_robustness(const CompareArgs& args, const std::vector<compare::Reference
     compare::Findings f;
     if (ok) f = compare::findings(compare::compare_runs(ref, (*runs)[0], (*runs)[1]));
     failed += ok ? 0 : 1;
+    std::string reason = ok ? std::string() : failure_reason(args, runs, quiet);
+    if (!ok) {  // as it happens, not only as a 0 in the table
+      std::string at;
+      for (size_t i = 0; i < values.size(); ++i)
+        at += fmt::format("{}{}={:.3f}mm", i ? ", " : "", args.perturb[i], values[i]);
+      std::fprintf(stderr, "compare: sample %d (%s) failed: %s\n", s, at.c_str(), reason.c_str());
+      std::fflush(stderr);
+    }
     tally[0].add(f.m1_case2_ac_slack);
     tally[1].add(f.case1_bc_over_ac);
     tally[2].add(f.effect_order);
@@ -83,7 +119,7 @@ int run_robustness(const CompareArgs& args, const std::vector<compare::Reference
         "{},{},{},{},{},{}", s, ok ? 1 : 0, b(f.m1_case2_ac_slack), b(f.case1_bc_over_ac),
         f.bc_ac_ratio ? fmt::format("{:.3f}", *f.bc_ac_ratio) : "", b(f.effect_order));
     for (double v : values) rows += fmt::format(",{:.3f}", v);
-    rows += "\n";
+    rows += "," + csv_field(reason) + "\n";
   }
   std::string text;
   if (args.format == "json") {

@@ -176,3 +176,25 @@ TEST_CASE("--dry-run plans without running or writing", "[batch][faults]") {
   CHECK(has(r.err, "10000000 runs planned, 2500000 in shard 3/4"));
   CHECK_FALSE(fs::exists(path("dry.csv")));
 }
+
+TEST_CASE("a failed compare sample says why, in its row and on stderr", "[compare][faults]") {
+  // One iteration cannot reach equilibrium: every sample fails, each with its reason.
+  const std::string compare =
+      "\"$SINEW\" compare " + fs::absolute("examples/extensor/finger.sinew").string() +
+      " --reference " + fs::absolute("examples/extensor/paper_table.csv").string() +
+      " --samples 2 --seed 7 --perturb shift_F --max-iterations 1";
+  Outcome r = shell(compare + " --format csv");
+  INFO(r.err);
+  CHECK(r.exit == 3);
+  std::istringstream rows(r.out);
+  std::string header, first;
+  std::getline(rows, header);
+  std::getline(rows, first);
+  CHECK(header.ends_with(",shift_F_mm,reason"));
+  CHECK(first.rfind("0,0,", 0) == 0);
+  CHECK(has(first, "case "));
+  CHECK(has(first, " S700"));  // the solver's diagnostic code
+  CHECK(has(r.err, "compare: sample 0 (shift_F="));
+  CHECK(has(r.err, "compare: sample 1 (shift_F="));
+  CHECK(has(r.err, "failed: model `"));
+}
