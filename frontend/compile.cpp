@@ -7,9 +7,17 @@
 #include "frontend/lower.hpp"
 #include "grammar/syntax.hpp"
 
+#ifndef SINEW_STDLIB_DIR
+#define SINEW_STDLIB_DIR "stdlib"
+#endif
+
 namespace sinew::frontend {
 
 using support::Code;
+
+std::string stdlib_dir(const CompileOptions& options) {
+  return options.stdlib_path.empty() ? SINEW_STDLIB_DIR : options.stdlib_path;
+}
 
 std::optional<ir::Model> compile_file(const std::string& path, support::SourceManager& sm,
                                       support::DiagnosticEngine& diags,
@@ -41,6 +49,8 @@ std::optional<ir::Model> compile_file(const std::string& path, support::SourceMa
 
 std::optional<ir::Model> compile(support::FileId file, support::SourceManager& sm,
                                  support::DiagnosticEngine& diags, const CompileOptions& options) {
+  // Only this compilation's errors count: `check a b` compiles b after a's errors.
+  const size_t errors_before = diags.error_count();
   try {
     ir::Model model;
     model.source = sm.file(file).path();
@@ -49,7 +59,7 @@ std::optional<ir::Model> compile(support::FileId file, support::SourceManager& s
     Lowerer lower(sm, diags, options, model);
     lower.lower_file(tree);
     lower.finish();
-    if (diags.has_errors()) return std::nullopt;
+    if (diags.error_count() > errors_before) return std::nullopt;
     return model;
   } catch (const std::bad_alloc&) {
     diags.emit_global(Code::internal_error, "out of memory while compiling");

@@ -168,6 +168,8 @@ class Lowerer {
   size_t generated_ = 0;  ///< statements executed, against opt_.expansion_limit
   bool limit_hit_ = false;
   int suggestions_left_ = 0;
+  /// Errors already counted when this file began (an earlier file of `check a b`): not ours.
+  size_t errors_at_start_ = diags_.error_count();
   std::vector<std::string> loop_names_;  ///< enclosing loops, innermost last (for the limit error)
   std::vector<support::Span> loop_spans_;
 };

@@ -114,7 +114,7 @@ void Lowerer::finish() {
     if (auto close = support::closest_name(opt_.sets[i].name, params))
       b.help("did you mean `" + *close + "`?");
   }
-  if (diags_.has_errors()) return;
+  if (diags_.error_count() > errors_at_start_) return;
   for (const auto& e : model_.elements) {
     for (size_t i = 0; i + 1 < e.path.size(); ++i) {
       if (e.path[i] != e.path[i + 1]) continue;

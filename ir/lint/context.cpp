@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <set>
 
 namespace sinew::lint {
 namespace {
+
+namespace fs = std::filesystem;
 
 // Every file that a span of the model points into, in id order.
 std::vector<support::FileId> model_files(const ir::Model& m) {
@@ -27,12 +30,26 @@ bool every_case_holds_bones(const ir::Model& m) {
                      [](const ir::LoadCase& c) { return c.mode == ir::ProblemMode::forces; });
 }
 
+// Imports are loaded by canonical path; compare like with like.
+std::string canonical(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::path(path), ec);
+  return ec ? fs::path(path).lexically_normal().generic_string() : p.generic_string();
+}
+
+bool is_under(const std::string& path, const std::string& dir) {
+  fs::path rel = fs::path(path).lexically_relative(dir);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
 double norm(const ir::Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 }  // namespace
 
-Context::Context(const ir::Model& model, support::DiagnosticEngine& diags)
+Context::Context(const ir::Model& model, support::DiagnosticEngine& diags,
+                 const std::vector<std::string>& library_dirs)
     : model_(model), diags_(diags) {
+  for (const auto& dir : library_dirs) library_dirs_.push_back(canonical(dir));
   size_t n = model.nodes.size();
   held_.assign(n, false);
   loaded_.assign(n, false);
@@ -59,11 +76,37 @@ Context::Context(const ir::Model& model, support::DiagnosticEngine& diags)
   suppressions_.scan(model_files(model), diags.sources(), diags);
 }
 
+bool Context::in_library(support::FileId file) {
+  if (library_dirs_.empty() || !file.valid()) return false;
+  auto [it, fresh] = in_library_.try_emplace(file.value, false);
+  if (fresh) {
+    const std::string& path = diags_.sources().file(file).path();
+    std::string p = canonical(path);
+    it->second = std::any_of(library_dirs_.begin(), library_dirs_.end(),
+                             [&](const std::string& dir) { return is_under(p, dir); });
+  }
+  return it->second;
+}
+
+support::Span Context::user_span(const ir::Provenance& prov) {
+  if (!prov.span.valid() || !in_library(prov.span.file)) return prov.span;
+  // The innermost frame in a user file, but not the `import` that read the library: a finding
+  // reached only through the import is about the library itself.
+  for (const auto& frame : prov.frames) {
+    if (!frame.span.valid() || in_library(frame.span.file)) continue;
+    std::string_view text = diags_.sources().file(frame.span.file).text();
+    if (text.substr(frame.span.begin).starts_with("import")) continue;
+    return frame.span;
+  }
+  return {};
+}
+
 void Context::report(const Finding& f) {
   const ir::Provenance* prov = nullptr;
   if (f.where.valid() && f.where.index() < model_.provenance.size())
     prov = &model_.provenance[f.where.index()];
-  support::Span span = prov ? prov->span : support::Span{};
+  support::Span span = prov ? user_span(*prov) : support::Span{};
+  if (prov && prov->span.valid() && !span.valid()) return;  // the library's own, not the user's
   auto b = span.valid() ? diags_.emit(f.code, span, f.message, f.label)
                         : diags_.emit_global(f.code, f.message);
   if (span.valid()) {

@@ -1,6 +1,7 @@
 // Shared state of one lint run: the model, derived facts that several rules need (which nodes
 // are held, which elements touch each node) and the one way rules report a finding.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,9 @@ struct Finding {
 
 class Context {
  public:
-  Context(const ir::Model& model, support::DiagnosticEngine& diags);
+  /// `library_dirs`: see lint::Options.
+  Context(const ir::Model& model, support::DiagnosticEngine& diags,
+          const std::vector<std::string>& library_dirs = {});
 
   const ir::Model& model() const { return model_; }
   /// Grounded nodes; in a model whose every case is in `forces` mode, also every node a bone
@@ -38,11 +41,19 @@ class Context {
   void report(const Finding& f);
 
  private:
+  /// Is `file` under a library folder? (Even as the root file: the stdlib is not the user's.)
+  bool in_library(support::FileId file);
+  /// Where a finding at `prov` shows in the user's files: its own span, else the innermost
+  /// instantiation in a user file; invalid when there is none.
+  support::Span user_span(const ir::Provenance& prov);
+
   const ir::Model& model_;
   support::DiagnosticEngine& diags_;
   Suppressions suppressions_;
   std::vector<bool> held_, loaded_;
   std::vector<std::vector<ir::ElementId>> incident_;
+  std::vector<std::string> library_dirs_;  ///< canonical
+  std::map<int32_t, bool> in_library_;     ///< by FileId value, computed once
 };
 
 /// The element's axial stiffness EA in N: the law's when set, else modulus (N/mm^2) x pi r^2.

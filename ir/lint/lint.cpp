@@ -5,8 +5,8 @@
 
 namespace sinew::lint {
 
-void run(const ir::Model& model, support::DiagnosticEngine& diags) {
-  Context cx(model, diags);
+void run(const ir::Model& model, support::DiagnosticEngine& diags, const Options& options) {
+  Context cx(model, diags, options.library_dirs);
   // Order does not matter for output (the engine sorts by source position); it follows the codes.
   check_orphan_nodes(cx);
   check_floating_parts(cx);
