@@ -2,6 +2,8 @@
 // Usage errors exit 2; everything else is the sub-command's exit code (CLI.md).
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <string_view>
 
 #include "cli/batch_command.hpp"  // batch, merge
 #include "cli/commands.hpp"
@@ -11,10 +13,22 @@ namespace {
 
 using namespace sinew::cli;
 
-int parse_error(const CLI::App& app, const CLI::ParseError& e) {
+CommonOptions render_options(int argc, char** argv);
+
+int parse_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
   if (e.get_exit_code() == 0) {  // --help, --version
     app.exit(e);
     return kOk;
+  }
+  CommonOptions options = render_options(argc, argv);
+  if (options.diagnostics_format == "json" || options.diagnostics_format == "sarif") {
+    // A pipeline that asked for JSON or SARIF gets a document, not CLI11's text in its file.
+    Session session;
+    session.diags()
+        .emit_global(sinew::support::Code::bad_option_value, e.what())
+        .help("`sinew help` lists the commands and their options");
+    session.render(options);
+    return kUsage;
   }
   std::fprintf(stderr, "error: %s\n", e.what());
   std::fprintf(stderr, "  = help: `sinew help` lists the commands and their options\n");
@@ -44,7 +58,7 @@ int dispatch(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return parse_error(app, e);
+    return parse_error(app, e, argc, argv);
   }
   if (run_cmd->parsed()) return run_run(run);
   if (check_cmd->parsed()) return run_check(check);
@@ -57,17 +71,42 @@ int dispatch(int argc, char** argv) {
   return kUsage;
 }
 
+// The --diagnostics-format and --color of the command line, read again from argv: the parsed
+// options went with the command that threw, and a CI job reading SARIF must still get SARIF.
+CommonOptions render_options(int argc, char** argv) {
+  CommonOptions out;
+  for (int i = 1; i < argc; ++i) {
+    std::string_view arg = argv[i];
+    for (auto [flag, field] :
+         {std::pair{std::string_view("--diagnostics-format"), &out.diagnostics_format},
+          std::pair{std::string_view("--color"), &out.color}}) {
+      if (arg == flag && i + 1 < argc) *field = argv[i + 1];
+      if (arg.starts_with(flag) && arg.size() > flag.size() && arg[flag.size()] == '=')
+        *field = std::string(arg.substr(flag.size() + 1));
+    }
+  }
+  return out;
+}
+
+int internal_error(int argc, char** argv, const std::string& what) {
+  Session session;
+  session.diags()
+      .emit_global(sinew::support::Code::internal_error, "internal error: " + what)
+      .note("this is a bug in sinew");
+  session.render(render_options(argc, argv));
+  return kErrors;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Nothing may escape as a crash: a bug that throws still ends in a message and a code.
+  // Nothing may escape as a crash: a bug that throws still ends in a diagnostic, in the format
+  // asked for, and a code. (Commands catch their own bugs first, keeping what they found.)
   try {
     return dispatch(argc, argv);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error[E0009]: internal error: %s\n  = note: this is a bug in sinew\n",
-                 e.what());
+    return internal_error(argc, argv, e.what());
   } catch (...) {
-    std::fprintf(stderr, "error[E0009]: internal error: unknown exception\n");
+    return internal_error(argc, argv, "unknown exception");
   }
-  return kErrors;
 }

@@ -14,6 +14,10 @@ struct TextOptions {
   size_t max_line_width = 120;
 };
 
+/// `s` with each byte that is not part of a valid UTF-8 sequence replaced by U+FFFD: JSON and
+/// SARIF must be UTF-8 whatever bytes a file name or a source line holds.
+std::string valid_utf8(std::string_view s);
+
 std::string render_text(const Diagnostic& d, const SourceManager& sm, const TextOptions& opt = {});
 /// Every diagnostic (suppressed ones skipped) followed by an "N errors, M warnings" summary.
 std::string render_text_all(const std::vector<Diagnostic>& ds, const SourceManager& sm,

@@ -19,3 +19,12 @@ if(TARGET sinew)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/lint_models
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/lint_models_test.cmake)
 endif()
+
+# sinew check as CI runs it: many files, SARIF validated against test/schema/ (python3 and
+# python3-jsonschema, see scripts/install-deps), -Werror, the stdlib, internal errors.
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_check_ci
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.py
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_ci)
+endif()

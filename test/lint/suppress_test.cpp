@@ -92,6 +92,8 @@ TEST_CASE("lint diagnostics render as text, JSON and SARIF") {
   CHECK(text.find("`X`") == std::string::npos);  // suppressed: not printed
   std::string json = sinew::support::render_json(ds, sm);
   CHECK(json.find("\"code\": \"W1001\"") != std::string::npos);
+  CHECK(json.find("\"suppressed\": true") != std::string::npos);  // kept, flagged, as in SARIF
+  CHECK(json.find("\"suppressed\": false") != std::string::npos);
   std::string sarif = sinew::support::render_sarif(ds, sm, "test");
   CHECK(sarif.find("\"suppressions\"") != std::string::npos);
   CHECK(sarif.find("orphan-node") != std::string::npos);

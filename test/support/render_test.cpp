@@ -91,3 +91,18 @@ TEST_CASE("labels on one source line share it: the line is shown once") {
         "  |         ----- a length\n"
         "  |                 --- a force\n");
 }
+
+TEST_CASE("JSON and SARIF stay UTF-8 and give valid URIs for any file name") {
+  CHECK(valid_utf8("caf\xC3\xA9") == "caf\xC3\xA9");
+  CHECK(valid_utf8("a\xFF" "b") == "a\xEF\xBF\xBD" "b");
+  CHECK(valid_utf8("\xC3") == "\xEF\xBF\xBD");           // truncated sequence
+  CHECK(valid_utf8("\xED\xA0\x80") == "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // a surrogate
+  SourceManager sm;
+  FileId f = sm.add("/abs/my dir/m\xFF.sinew", "J = JOINT 0 0 0 1\n");
+  DiagnosticEngine e(sm);
+  e.emit(Code::lint_orphan_node, {f, 0, 1}, "node `J` in m\xFF.sinew", "here");
+  std::string sarif = render_sarif(e.diagnostics(), sm, "test");
+  CHECK(sarif.find("\"uri\": \"file:///abs/my%20dir/m%FF.sinew\"") != std::string::npos);
+  CHECK(sarif.find("\xFF") == std::string::npos);
+  CHECK(render_json(e.diagnostics(), sm).find("\xFF") == std::string::npos);
+}

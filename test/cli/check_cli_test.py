@@ -1,0 +1,278 @@
+#!/usr/bin/env python3
+"""`sinew check` as CI runs it: several files at once, JSON and SARIF that a code-scanning
+service accepts, -Werror over everything, the stdlib, internal errors, scripts/lint-models.
+
+  check_cli_test.py SINEW ROOT WORK
+
+Every SARIF document (each golden's .sarif and each one made here) is validated against the
+SARIF 2.1.0 schema in test/schema/ and against what GitHub code scanning also requires (a
+location on every result, URIs that are valid RFC 3986 references). Runs from ROOT with
+relative paths, as the goldens do.
+"""
+import json
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+
+import jsonschema
+
+SINEW, ROOT, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
+MODELS = "test/cli/models"
+SCHEMA = json.loads((ROOT / "test/schema/sarif-schema-2.1.0.json").read_text())
+VALIDATOR = jsonschema.Draft4Validator(SCHEMA)
+# RFC 3986 URI-reference characters, with `%` only as the start of an escape.
+URI = re.compile(r"^(?:[A-Za-z0-9\-._~/!$&'()*+,;=:@?#\[\]]|%[0-9A-F]{2})+$")
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+    return cond
+
+
+def sinew(*args, env=None):
+    full_env = dict(os.environ, **(env or {}))
+    return subprocess.run([str(SINEW), *map(os.fsdecode, args)], cwd=ROOT, capture_output=True,
+                          env=full_env)
+
+
+def parse(stream, what):
+    """JSON from bytes that must be UTF-8 (a document with invalid UTF-8 is no document)."""
+    try:
+        return json.loads(stream.decode("utf-8", errors="strict"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        failures.append(f"{what}: not a UTF-8 JSON document: {e}\n{stream[:400]!r}")
+        return None
+
+
+def validate_sarif(doc, what):
+    if doc is None:
+        return
+    for err in VALIDATOR.iter_errors(doc):
+        failures.append(f"{what}: schema: {err.message} at {list(err.absolute_path)}")
+    run = doc["runs"][0]
+    bases = run.get("originalUriBaseIds", {})
+    for i, r in enumerate(run.get("results", [])):
+        check(r.get("locations"), f"{what}: result {i} ({r.get('ruleId')}) has no location")
+        for loc in r.get("locations", []) + r.get("relatedLocations", []):
+            art = loc["physicalLocation"]["artifactLocation"]
+            check(URI.match(art["uri"]), f"{what}: invalid URI {art['uri']!r}")
+            if art["uri"].startswith("/"):
+                failures.append(f"{what}: absolute path {art['uri']!r} is not a file:// URI")
+            if "uriBaseId" in art:
+                check(art["uriBaseId"] in bases, f"{what}: {art['uriBaseId']} is not declared")
+    for rule in run["tool"]["driver"].get("rules", []):
+        check("helpUri" not in rule or rule["helpUri"].startswith("https://"),
+              f"{what}: rule {rule['id']} has a relative helpUri")
+        check(rule.get("help", {}).get("text"), f"{what}: rule {rule['id']} has no help text")
+
+
+def sarif_of(*args, env=None, what=None):
+    p = sinew("check", "--diagnostics-format", "sarif", *args, env=env)
+    doc = parse(p.stderr, what or " ".join(map(os.fsdecode, args)))
+    validate_sarif(doc, what or " ".join(map(os.fsdecode, args)))
+    return p.returncode, doc
+
+
+def findings(doc):
+    """(ruleId, file, suppressed) of every result, and the ids of the notifications."""
+    if doc is None:
+        return set(), set()
+    run = doc["runs"][0]
+    out = set()
+    for r in run["results"]:
+        uri = r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"]
+        out.add((r["ruleId"], uri.rsplit("/", 1)[-1], bool(r.get("suppressions"))))
+    notes = {n["descriptor"]["id"] for inv in run.get("invocations", [])
+             for n in inv.get("toolExecutionNotifications", [])}
+    return out, notes
+
+
+def test_goldens_are_valid_sarif():
+    goldens = sorted((ROOT / "test/golden").rglob("*.sarif"))
+    check(goldens, "no SARIF goldens found")
+    for g in goldens:
+        validate_sarif(parse(g.read_bytes(), str(g)), str(g.relative_to(ROOT)))
+
+
+def test_every_file_checked_on_its_own():
+    rc, doc = sarif_of(f"{MODELS}/unknown_joint.sinew", f"{MODELS}/orphan.sinew",
+                       f"{MODELS}/syntax_error.sinew", f"{MODELS}/suppressed.sinew")
+    got, _ = findings(doc)
+    check(rc == 1, f"multi-file check: exit {rc}, expected 1")
+    for want in [("E0201", "unknown_joint.sinew", False), ("W1001", "orphan.sinew", False),
+                 ("E0100", "syntax_error.sinew", False), ("W1001", "suppressed.sinew", True),
+                 ("W1003", "suppressed.sinew", False)]:
+        check(want in got, f"multi-file check: {want} missing from {sorted(got)}")
+    # -Werror: every file's warnings are errors, not only the first file's.
+    rc, doc = sarif_of("-Werror", f"{MODELS}/orphan.sinew", f"{MODELS}/suppressed.sinew")
+    got, _ = findings(doc)
+    levels = {(r["ruleId"], r["level"]) for r in doc["runs"][0]["results"]} if doc else set()
+    check(("W1003", "suppressed.sinew", False) in got, f"-Werror: W1003 of the 2nd file: {got}")
+    check({lv for _, lv in levels} == {"error"} and ("W1001", "error") in levels,
+          f"-Werror levels: {levels}")
+
+
+def test_unlocated_diagnostics_are_notifications():
+    rc, doc = sarif_of("no_such_model.sinew", f"{MODELS}/orphan.sinew")
+    got, notes = findings(doc)
+    check(rc == 2, f"missing file: exit {rc}, expected 2")
+    check("E0001" in notes, f"missing file: no E0001 notification: {notes}")
+    check(("W1001", "orphan.sinew", False) in got, f"missing file: later file unchecked: {got}")
+    if doc:
+        inv = doc["runs"][0]["invocations"][0]
+        check(inv["executionSuccessful"] is False, "missing file: executionSuccessful")
+
+
+def test_uris_of_awkward_paths():
+    odd = WORK / "a dir with spaces"
+    shutil.rmtree(odd, ignore_errors=True)
+    odd.mkdir(parents=True)
+    shutil.copy(ROOT / MODELS / "orphan.sinew", odd / "or phan#1.sinew")
+    raw = os.fsencode(WORK) + b"/bad\xffname.sinew"
+    shutil.copy(ROOT / MODELS / "orphan.sinew", raw)
+    for path in [odd / "or phan#1.sinew", os.path.relpath(odd / "or phan#1.sinew", ROOT), raw]:
+        what = f"path {path!r}"
+        rc, doc = sarif_of(path, what=what)
+        check(rc == 0, f"{what}: exit {rc}")
+        if doc and check(doc["runs"][0]["results"], f"{what}: no results"):
+            uri = doc["runs"][0]["results"][0]["locations"][0]["physicalLocation"][
+                "artifactLocation"]["uri"]
+            if os.path.isabs(path):
+                check(uri.startswith("file:///"), f"{what}: {uri} is not a file:// URI")
+            check("%20" in uri or b"\xff" in os.fsencode(path), f"{what}: space not encoded")
+        p = sinew("check", "--diagnostics-format", "json", path)
+        parse(p.stderr, f"{what} (json)")
+    p = sinew("check", "--diagnostics-format", "json", b"missing\xfe.sinew")
+    parse(p.stderr, "missing non-UTF-8 file (json)")
+    sarif_of(b"missing\xfe.sinew", what="missing non-UTF-8 file")
+
+
+def test_json_keeps_suppressed_findings():
+    p = sinew("check", "--diagnostics-format", "json", f"{MODELS}/suppressed.sinew")
+    doc = parse(p.stderr, "json suppressed")
+    if doc:
+        got = {(d["code"], d["suppressed"]) for d in doc["diagnostics"]}
+        check(("W1001", True) in got and ("W1003", False) in got and ("W1001", False) not in got,
+              f"json suppressed: {got}")
+
+
+def test_werror_covers_the_lint_config():
+    model = "test/cli/bad_config/clean.sinew"
+    rc, doc = sarif_of(model)
+    check(rc == 0, f"bad config: exit {rc} without -Werror")
+    check(("W1018", ".sinew-lint.json", False) in findings(doc)[0], "bad config: no W1018")
+    rc, _ = sarif_of("-Werror", model)
+    check(rc == 1, f"bad config under -Werror: exit {rc}, expected 1")
+
+
+def test_stdlib_is_not_linted():
+    rc, doc = sarif_of("-Werror", f"{MODELS}/import_bands.sinew")
+    check(rc == 0, f"import bands under -Werror: exit {rc}")
+    check(doc is None or doc["runs"][0]["results"] == [], "import bands: findings")
+
+
+def test_internal_error_keeps_format_and_findings():
+    env = {"SINEW_TEST_THROW": "syntax_error.sinew"}
+    rc, doc = sarif_of(f"{MODELS}/orphan.sinew", f"{MODELS}/syntax_error.sinew",
+                       f"{MODELS}/suppressed.sinew", env=env, what="internal error")
+    got, notes = findings(doc)
+    check(rc == 1, f"internal error: exit {rc}")
+    check("E0009" in notes, f"internal error: no E0009 notification: {notes}")
+    check(("W1001", "orphan.sinew", False) in got and ("W1003", "suppressed.sinew", False) in got,
+          f"internal error: findings before and after it lost: {got}")
+    for fmt in ["json", "sarif"]:
+        p = sinew("check", "--diagnostics-format", fmt, f"{MODELS}/orphan.sinew",
+                  env={"SINEW_TEST_THROW": "@start"})
+        doc = parse(p.stderr, f"escaped internal error ({fmt})")
+        if fmt == "sarif":
+            validate_sarif(doc, "escaped internal error")
+        check(p.returncode == 1, f"escaped internal error ({fmt}): exit {p.returncode}")
+
+
+def test_usage_error_in_sarif_mode():
+    rc, doc = sarif_of("--no-such-option", f"{MODELS}/orphan.sinew", what="usage error")
+    check(rc == 2, f"usage error: exit {rc}")
+    check(doc is None or "E0005" in findings(doc)[1], "usage error: no E0005 notification")
+
+
+def lint_models(*args):
+    out = WORK / "lint-models.sarif"
+    out.unlink(missing_ok=True)
+    p = subprocess.run(["bash", "scripts/lint-models", "-b", str(SINEW), "-o", str(out), *args],
+                       cwd=ROOT, capture_output=True)
+    doc = parse(out.read_bytes(), f"lint-models {args}") if out.exists() else None
+    validate_sarif(doc, f"lint-models {args}")
+    return p, doc
+
+
+def test_lint_models_finds_every_expected_finding():
+    p, doc = lint_models(MODELS)
+    check(p.returncode == 1, f"lint-models {MODELS}: exit {p.returncode}, expected 1")
+    got, _ = findings(doc)
+    for model in sorted((ROOT / MODELS).glob("*.sinew")):
+        first = model.read_text().splitlines()[0]
+        check(first.startswith("% expect:"), f"{model.name}: no `% expect:` line")
+        for code in first.split(":", 1)[1].split():
+            check(any(c == code and f == model.name for c, f, _ in got),
+                  f"lint-models: {code} in {model.name} not found in {sorted(got)}")
+    p, doc = lint_models(MODELS, "--", "--bogus-flag")
+    check(p.returncode == 2, f"lint-models -- --bogus-flag: exit {p.returncode}")
+    check(doc is not None, "lint-models -- --bogus-flag: the .sarif is not SARIF")
+
+
+def test_ci_md_command_passes_here():
+    """docs/ci.md's lint step, as written there, on this repository."""
+    text = (ROOT / "docs/ci.md").read_text()
+    m = re.search(r"run: (scripts/lint-models .*)", text)
+    if not check(m, "docs/ci.md: no `run: scripts/lint-models` line"):
+        return
+    args = m.group(1).split()[1:]
+    args = [a.strip("'") for a in args]
+    i = args.index("-b")
+    args[i + 1] = str(SINEW)
+    i = args.index("-o")
+    args[i + 1] = str(WORK / "ci-md.sarif")
+    p = subprocess.run(["bash", "scripts/lint-models", *args], cwd=ROOT, capture_output=True)
+    check(p.returncode == 0, f"docs/ci.md's command: exit {p.returncode}\n{p.stdout[-2000:]!r}")
+    validate_sarif(parse((WORK / "ci-md.sarif").read_bytes(), "ci-md.sarif"), "ci-md.sarif")
+
+
+def test_lint_md_comment_styles_work():
+    """Every comment style docs/lint.md offers for a suppression is accepted and suppresses."""
+    text = (ROOT / "docs/lint.md").read_text()
+    section = text[text.index("**In-source suppressions**"):text.index("## How the mechanism")]
+    claimed = {"%"} | {m for m in ["//", "#"] if f"`{m}` comments work" in section}
+    model = (ROOT / MODELS / "orphan.sinew").read_text()
+    for style in sorted(claimed):
+        path = WORK / f"comment_{len(style)}{'h' if style == '#' else ''}.sinew"
+        path.write_text(model.replace("J9 = JOINT 40 0 0 1",
+                                      f"J9 = JOINT 40 0 0 1 {style} sinew: allow(orphan-node)"))
+        p = sinew("check", "--diagnostics-format", "json", path)
+        doc = parse(p.stderr, f"comment style {style}")
+        got = {(d["code"], d.get("suppressed")) for d in doc["diagnostics"]} if doc else None
+        check(p.returncode == 0 and got == {("W1001", True)},
+              f"docs/lint.md offers `{style}` suppressions: exit {p.returncode}, {got}")
+
+
+def main():
+    WORK.mkdir(parents=True, exist_ok=True)
+    tests = [v for k, v in globals().items() if k.startswith("test_")]
+    for t in tests:
+        before = len(failures)
+        try:
+            t()
+        except Exception as e:  # a crash in one test must not hide the others
+            failures.append(f"{t.__name__}: {type(e).__name__}: {e}")
+        print(f"{'FAIL' if len(failures) > before else 'ok  '} {t.__name__}")
+    for f in failures:
+        print("  " + f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
