@@ -68,23 +68,28 @@ int run_explain(const ExplainArgs& args) {
 
 CLI::App* add_help(CLI::App& app, HelpArgs& args) {
   CLI::App* sub = app.add_subcommand("help", "show the commands, or one command's options");
-  sub->add_option("COMMAND", args.command, "run, check, ir, explain");
+  sub->add_option("COMMAND", args.command, "a command (sinew help lists them)");
   return sub;
 }
 
 int run_help(const CLI::App& app, const HelpArgs& args) {
-  if (args.command.empty()) {
-    std::fputs(app.help().c_str(), stdout);
-    return kOk;
-  }
+  std::string names;
   for (const CLI::App* sub : app.get_subcommands({})) {
     if (sub->get_name() == args.command) {
       std::fputs(sub->help().c_str(), stdout);
       return kOk;
     }
+    names += (names.empty() ? "" : ", ") + sub->get_name();
   }
-  std::fprintf(stderr, "error: no command `%s`; the commands are run, check, ir, explain, help\n",
-               args.command.c_str());
+  if (args.command.empty()) {
+    // app.help() would show the selected sub-command, `help` itself: format the top level.
+    std::fputs(
+        app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal).c_str(),
+        stdout);
+    return kOk;
+  }
+  std::fprintf(stderr, "error: no command `%s`; the commands are %s\n", args.command.c_str(),
+               names.c_str());
   return kUsage;
 }
 

@@ -259,6 +259,16 @@ def test_lint_md_comment_styles_work():
               f"docs/lint.md offers `{style}` suppressions: exit {p.returncode}, {got}")
 
 
+def test_help_lists_every_command():
+    commands = ["run", "check", "ir", "explain", "help", "batch", "merge", "compare", "svg"]
+    p = subprocess.run([str(SINEW), "help"], capture_output=True, text=True)
+    check(p.returncode == 0 and all(f"\n  {c} " in p.stdout for c in commands),
+          f"sinew help: exit {p.returncode}, not every command listed:\n{p.stdout}")
+    p = subprocess.run([str(SINEW), "help", "nope"], capture_output=True, text=True)
+    check(p.returncode == 2 and all(c in p.stderr for c in commands),
+          f"sinew help nope: exit {p.returncode}: {p.stderr}")
+
+
 def main():
     WORK.mkdir(parents=True, exist_ok=True)
     tests = [v for k, v in globals().items() if k.startswith("test_")]
