@@ -174,6 +174,9 @@ def test_stdlib_is_not_linted():
     rc, doc = sarif_of("-Werror", f"{MODELS}/import_bands.sinew")
     check(rc == 0, f"import bands under -Werror: exit {rc}")
     check(doc is None or doc["runs"][0]["results"] == [], "import bands: findings")
+    stdlib = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "stdlib").glob("*.sinew"))
+    rc, doc = sarif_of("-Werror", *stdlib)
+    check(rc == 0 and doc and doc["runs"][0]["results"] == [], f"stdlib under -Werror: exit {rc}")
 
 
 def test_internal_error_keeps_format_and_findings():
