@@ -25,7 +25,8 @@ std::optional<support::SeverityPolicy> policy_for(const CheckArgs& args, Session
 // while checking each file whose path ends with SUFFIX (`@start`: before any file).
 void test_fault(std::string_view where) {
   const char* want = std::getenv("SINEW_TEST_THROW");
-  if (want && where.ends_with(want)) throw std::logic_error("injected by SINEW_TEST_THROW");
+  if (want && *want && where.ends_with(want))
+    throw std::logic_error("injected by SINEW_TEST_THROW");
 }
 
 void check_one(const std::string& file, const frontend::CompileOptions& options, Session& session) {

@@ -94,8 +94,8 @@ TEST_CASE("labels on one source line share it: the line is shown once") {
 
 TEST_CASE("JSON and SARIF stay UTF-8 and give valid URIs for any file name") {
   CHECK(valid_utf8("caf\xC3\xA9") == "caf\xC3\xA9");
-  CHECK(valid_utf8("a\xFF" "b") == "a\xEF\xBF\xBD" "b");
-  CHECK(valid_utf8("\xC3") == "\xEF\xBF\xBD");           // truncated sequence
+  CHECK(valid_utf8("a\xFF-b") == "a\xEF\xBF\xBD-b");
+  CHECK(valid_utf8("\xC3") == "\xEF\xBF\xBD");  // truncated sequence
   CHECK(valid_utf8("\xED\xA0\x80") == "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // a surrogate
   SourceManager sm;
   FileId f = sm.add("/abs/my dir/m\xFF.sinew", "J = JOINT 0 0 0 1\n");
