@@ -1,6 +1,9 @@
 // `sinew explain CODE` and `sinew help [COMMAND]`.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -66,9 +69,16 @@ int run_explain(const ExplainArgs& args) {
   return kOk;
 }
 
+// The user guides of docs/ that `sinew help TOPIC` prints (the others are for developers).
+constexpr std::array<std::string_view, 5> kTopics = {"language", "tutorial", "lint", "ci",
+                                                     "extensor"};
+
+std::string topics() { return fmt::format("{}", fmt::join(kTopics, ", ")); }
+
 CLI::App* add_help(CLI::App& app, HelpArgs& args) {
-  CLI::App* sub = app.add_subcommand("help", "show the commands, or one command's options");
-  sub->add_option("COMMAND", args.command, "a command (sinew help lists them)");
+  CLI::App* sub =
+      app.add_subcommand("help", "show the commands, one command's options, or a guide");
+  sub->add_option("COMMAND", args.command, "a command, or a topic: " + topics());
   return sub;
 }
 
@@ -86,10 +96,23 @@ int run_help(const CLI::App& app, const HelpArgs& args) {
     std::fputs(
         app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal).c_str(),
         stdout);
+    std::fputs(fmt::format("\nGuides: sinew help TOPIC, TOPIC one of {}\n", topics()).c_str(),
+               stdout);
     return kOk;
   }
-  std::fprintf(stderr, "error: no command `%s`; the commands are %s\n", args.command.c_str(),
-               names.c_str());
+  if (std::find(kTopics.begin(), kTopics.end(), args.command) != kTopics.end()) {
+    std::ifstream in(fmt::format("{}/{}.md", SINEW_DOCS_DIR, args.command));
+    if (in) {
+      std::ostringstream ss;
+      ss << in.rdbuf();
+      std::fputs(ss.str().c_str(), stdout);
+      return kOk;
+    }
+  }
+  std::fputs(fmt::format("error: no command or topic `{}`; the commands are {}; the topics {}\n",
+                         args.command, names, topics())
+                 .c_str(),
+             stderr);
   return kUsage;
 }
 

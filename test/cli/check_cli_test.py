@@ -267,6 +267,10 @@ def test_help_lists_every_command():
     p = subprocess.run([str(SINEW), "help"], capture_output=True, text=True)
     check(p.returncode == 0 and all(f"\n  {c} " in p.stdout for c in commands),
           f"sinew help: exit {p.returncode}, not every command listed:\n{p.stdout}")
+    for topic in ["language", "tutorial", "lint", "ci", "extensor"]:
+        p = subprocess.run([str(SINEW), "help", topic], capture_output=True, text=True)
+        first = (ROOT / "docs" / f"{topic}.md").read_text().splitlines()[0]
+        check(p.returncode == 0 and p.stdout.startswith(first), f"sinew help {topic}")
     p = subprocess.run([str(SINEW), "help", "nope"], capture_output=True, text=True)
     check(p.returncode == 2 and all(c in p.stderr for c in commands),
           f"sinew help nope: exit {p.returncode}: {p.stderr}")
