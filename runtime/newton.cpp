@@ -55,6 +55,8 @@ struct NewtonSolver::Impl {
   int best_iteration = 0;               ///< when the residual last halved
   bool stalled = false;  ///< stopped: the residual did not halve in kStall iterations
   static constexpr int kStall = 25;
+  bool stalled_far = false;  ///< stopped: the residual did not halve in kStallFar iterations
+  static constexpr int kStallFar = 150;
   bool done = false;
   Status status = Status::converged;
   Residual residual;
@@ -95,7 +97,7 @@ struct NewtonSolver::Impl {
     iterations = 0;
     best_residual = progress_residual = INFINITY;
     best_iteration = 0;
-    stalled = done = corrected = false;
+    stalled = stalled_far = done = corrected = false;
     status = Status::converged;
     residual = {};
     exact = true;
@@ -373,6 +375,11 @@ struct NewtonSolver::Impl {
       // No progress at a residual that doubles barely resolve: stop early, not converged.
       stalled = true;
       return finish(Status::max_iterations);
+    } else if (iterations - best_iteration >= kStallFar) {
+      // No halving in kStallFar iterations at any level: the cap would not change the end
+      // (a 1e5-node chain falling slack took 80 s to reach it); the next strategy may.
+      stalled_far = true;
+      return finish(Status::max_iterations);
     }
     ++iterations;
     assemble();
@@ -597,6 +604,20 @@ struct NewtonSolver::Impl {
         u.x(), u.y(), u.z());
   }
 
+  /// Why the solve stopped short of the cap, or that it reached it.
+  std::string cap_detail() const {
+    if (stalled)
+      return fmt::format(
+          "stalled: the residual ({:.3g} N at best) did not halve in {} iterations (rounding "
+          "floor above the tolerance {:.3g} N)",
+          best_residual, kStall, options.tolerance);
+    if (stalled_far)
+      return fmt::format("stalled: the residual ({:.3g} N at best) did not halve in {} iterations",
+                         best_residual, kStallFar);
+    return fmt::format("stopped after {} iterations, residual {:.3g} N", iterations,
+                       residual.value);
+  }
+
   SolveReport run() {
     while (iterate()) {
     }
@@ -612,13 +633,7 @@ struct NewtonSolver::Impl {
         check_mechanism(report);
         break;
       case Status::max_iterations:
-        report.detail = stalled
-                            ? fmt::format(
-                                  "stalled: the residual ({:.3g} N at best) did not halve in {} "
-                                  "iterations (rounding floor above the tolerance {:.3g} N)",
-                                  best_residual, kStall, options.tolerance)
-                            : fmt::format("stopped after {} iterations, residual {:.3g} N",
-                                          iterations, residual.value);
+        report.detail = cap_detail();
         if (!stalled) explain_cap(report);
         break;
       case Status::diverged:
