@@ -36,6 +36,11 @@ void Lowerer::submodel_def(const Stmt& s) {
   model_.submodels.push_back(ir::Submodel{s.name, provenance(s.span), false});
 }
 
+namespace {
+/// Instances inside instances, at most this deep.
+constexpr size_t kMaxInstanceDepth = 64;
+}  // namespace
+
 void Lowerer::instance(const Stmt& s, const NameRef& name) {
   const Stmt& def = *submodels_.at(s.head);
   model_.submodels[submodel_index_.at(s.head)].used = true;
@@ -49,6 +54,18 @@ void Lowerer::instance(const Stmt& s, const NameRef& name) {
               "submodel `" + s.head + "` instantiates itself", "recursive instance")
         .note("the cycle is " + cycle)
         .label(def.name_span, "`" + s.head + "` is defined here");
+    return;
+  }
+  if (instantiating_.size() >= kMaxInstanceDepth) {
+    // Elaboration recurses once per level: a deeper chain could exhaust the stack. The
+    // context notes of the diagnostic name every instance of the chain.
+    diags_
+        .emit(
+            Code::expansion_limit, s.head_span,
+            "instances are nested more than " + std::to_string(kMaxInstanceDepth) + " levels deep",
+            "one level too many")
+        .note("a submodel's body may instantiate submodels, at most " +
+              std::to_string(kMaxInstanceDepth) + " levels down from the model");
     return;
   }
   std::vector<const syntax::SubItem*> ports, params;

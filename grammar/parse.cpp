@@ -49,6 +49,33 @@ size_t count_lines(std::string_view text) {
   return lines;
 }
 
+bool is_operator(int32_t rule) {
+  return rule == kRuleId<rules::op_pow> || rule == kRuleId<rules::op_mul> ||
+         rule == kRuleId<rules::op_add> || rule == kRuleId<rules::op_cmp> ||
+         rule == kRuleId<rules::op_and> || rule == kRuleId<rules::op_or> ||
+         rule == kRuleId<rules::op_neg> || rule == kRuleId<rules::index_suffix> ||
+         rule == kRuleId<rules::member_suffix>;
+}
+
+// A unit with more operators than kMaxOperators is reported and dropped before it becomes a
+// syntax tree whose depth could exhaust the stack of the passes that walk it.
+bool too_many_operators(const FlatTree& tree, support::FileId file,
+                        support::DiagnosticEngine& diags) {
+  int count = 0;
+  for (const FlatNode& n : tree.nodes) {
+    if (!is_operator(n.rule) || ++count <= syntax::kMaxOperators) continue;
+    const std::string limit = std::to_string(syntax::kMaxOperators);
+    diags
+        .emit(Code::syntax_error, Span{file, n.begin, n.end},
+              "this statement has more than " + limit + " operators", "operator limit reached here")
+        .note("a chain of operators nests as deep as it is long; at most " + limit +
+              " operators, indexes and members are allowed in one statement")
+        .help("split the expression with `let`: `let a = ...` then `let x = a + ...`");
+    return true;
+  }
+  return false;
+}
+
 struct Block {
   syntax::Stmt stmt;
   bool in_else = false;
@@ -88,7 +115,9 @@ class Driver {
   FlatTree tree_;           // reused by every unit
   FailureTracker tracker_;  // reused by every unit
   size_t pos_ = 0;
-  size_t checked_line_end_ = 0;  // lines before this offset passed the nesting pre-check
+  size_t checked_line_end_ = 0;
+  size_t dropped_blocks_ = 0;  // open blocks beyond kMaxBlockDepth  // lines before this offset
+                               // passed the nesting pre-check
   bool ok_ = true;
 };
 
@@ -96,6 +125,9 @@ bool Driver::run() {
   out_.file = file_;
   out_.stmts.reserve(count_lines(text_));
   LineChecker lines(text_);
+  // A UTF-8 byte-order mark is not text (SourceManager::load drops it from files; a buffer
+  // added in memory may still hold one).
+  if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
   while (pos_ < text_.size()) {
     if (pos_ >= checked_line_end_) {
       LineProblem problem = lines.check(pos_, &checked_line_end_);
@@ -129,6 +161,7 @@ void Driver::parse_unit() {
   tree_.tracker = &tracker_;
   size_t end = pos_;
   bool matched = fast_path_enabled() && scan_plain_decl(text_, pos_, tree_, &end);
+  const bool fast = matched;  // a plain netlist line has no operators
   if (!matched) {
     try {
       matched = pegtl::parse<rules::unit_rule, pegtl::nothing, flat_control>(in, tree_);
@@ -143,6 +176,10 @@ void Driver::parse_unit() {
     return;
   }
   pos_ = end;
+  if (!fast && too_many_operators(tree_, file_, diags_)) {
+    ok_ = false;
+    return;
+  }
   TreeConverter conv(file_);
   for (NodeRef child : top_level(tree_)) {
     if (child.is<rules::block_close>()) {
@@ -196,9 +233,14 @@ void Driver::add(syntax::Stmt s) {
 
 void Driver::open_block(syntax::Stmt s) {
   if (static_cast<int>(blocks_.size()) >= syntax::kMaxBlockDepth) {
-    diags_.emit(Code::syntax_error, s.span, "blocks are nested too deeply", "this block")
-        .note("at most " + std::to_string(syntax::kMaxBlockDepth) + " nested blocks are allowed");
+    // Reported once; deeper blocks are only counted (their `}` match), never nested, so the
+    // tree stays as shallow as the limit and no later pass can run out of stack.
+    if (dropped_blocks_++ == 0) {
+      diags_.emit(Code::syntax_error, s.span, "blocks are nested too deeply", "this block")
+          .note("at most " + std::to_string(syntax::kMaxBlockDepth) + " nested blocks are allowed");
+    }
     ok_ = false;
+    return;
   }
   blocks_.push_back(Block{std::move(s), false});
 }
@@ -207,6 +249,10 @@ void Driver::close_block(NodeRef n) {
   TreeConverter conv(file_);
   Span close = conv.span(n);
   bool has_else = n.has_children();
+  if (dropped_blocks_ > 0) {  // closes (or continues with `else`) a block that was dropped
+    if (!has_else) --dropped_blocks_;
+    return;
+  }
   if (blocks_.empty()) {
     diags_.emit(Code::syntax_error, Span{file_, close.begin, close.begin + 1}, "unexpected `}`",
                 "no block is open here");
@@ -268,6 +314,7 @@ syntax::ExprPtr parse_expression(support::FileId file, const support::SourceMana
   } catch (const std::exception&) {
     matched = false;
   }
+  if (matched && too_many_operators(tree, file, diags)) return nullptr;
   if (!matched || tree.nodes.empty()) {
     diags.emit(Code::syntax_error, Span{file, 0, static_cast<uint32_t>(text.size())}, "not a value",
                "expected a value such as `12 mm`");

@@ -70,3 +70,61 @@ TEST_CASE("10^5 statements parse") {
   CHECK(p.ok);
   CHECK(p.file.stmts.size() == 100000);
 }
+
+// Issue 14: a left-deep chain of 6000 `+` overflowed the stack of the passes after the parser.
+TEST_CASE("a chain of 10^5 operators is one syntax error with a caret") {
+  std::string text = "let x = 1";
+  for (int i = 0; i < 100000; ++i) text += "+1";
+  Parsed p(text + "\nA = JOINT 0 0 0 1\n");
+  CHECK_FALSE(p.ok);
+  REQUIRE(p.diags.error_count() == 1);
+  const auto& d = p.diags.diagnostics().front();
+  CHECK(d.code == support::Code::syntax_error);
+  REQUIRE_FALSE(d.labels.empty());
+  CHECK(d.labels[0].span.begin == 9 + 2 * 1000);  // the 1001st `+`
+  CHECK(p.file.stmts.size() == 1);                // the statement after it still parses
+}
+
+TEST_CASE("indexes and members count toward the operator limit") {
+  std::string index = "let x = a";
+  for (int i = 0; i < 2000; ++i) index += "[0]";
+  Parsed p(index + "\n");
+  CHECK(p.has(support::Code::syntax_error));
+  std::string member = "A = JOINT 0 0 0 1 /HINGE axis=a";
+  for (int i = 0; i < 2000; ++i) member += ".b";
+  Parsed q(member + "\n");
+  CHECK(q.has(support::Code::syntax_error));
+}
+
+TEST_CASE("65,500 nested blocks: one error, a tree no deeper than the limit") {
+  const int depth = 65500;
+  std::string text;
+  for (int i = 0; i < depth; ++i) text += (i % 2 ? "for i in 1..2 {\n" : "if true {\n} else {\n");
+  text += "A = JOINT 0 0 0 1\n";
+  for (int i = 0; i < depth; ++i) text += "}\n";
+  text += "B = JOINT 0 0 0 1\n";
+  Parsed p(std::move(text));
+  CHECK_FALSE(p.ok);
+  CHECK(p.diags.error_count() == 1);
+  REQUIRE(p.file.stmts.size() == 2);  // the outer block and B: every `}` matched its block
+  int levels = 0;
+  for (const syntax::Stmt* s = &p.file.stmts[0]; s; ++levels) {
+    const auto& body = s->has_else ? s->else_body : s->body;
+    s = (!body.empty() && body[0].kind != syntax::StmtKind::decl) ? &body[0] : nullptr;
+  }
+  CHECK(levels == syntax::kMaxBlockDepth);
+}
+
+TEST_CASE("a byte-order mark at the start is not text") {
+  Parsed p(
+      "\xEF\xBB\xBF"
+      "A = JOINT 0 0 0 1\nB = JOINT 1 0 0 1\n");
+  for (const auto& d : p.diags.diagnostics())
+    UNSCOPED_INFO(d.message << " at " << d.labels.at(0).span.begin);
+  CHECK(p.ok);
+  CHECK(p.file.stmts.size() == 2);
+  Parsed inside(
+      "A = JOINT 0 0 0 1\n\xEF\xBB\xBF"
+      "B = JOINT 1 0 0 1\n");
+  CHECK_FALSE(inside.ok);  // only a leading one is a mark; elsewhere it is a stray character
+}
