@@ -2,20 +2,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "frontend/direction.hpp"
 #include "frontend/lower.hpp"
 
 namespace sinew::frontend {
 
 using support::Code;
 using syntax::Stmt;
-
-namespace {
-ir::Vec3 normalized(ir::Vec3 v) {
-  double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return {v[0] / n, v[1] / n, v[2] / n};
-}
-bool is_zero(const ir::Vec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
-}  // namespace
 
 // S = SPHERE (x, y, z) R | SPHERE R anchor=J
 // C = CYLINDER (x, y, z) (ax, ay, az) R | CYLINDER R anchor=(A, B) | CYLINDER R bone=B1
@@ -51,11 +44,12 @@ void Lowerer::surface(const Stmt& s, const NameRef& name, bool sphere) {
     if (!sphere) {
       auto ax = eval_.vector(*pos[1]->value, dims::none, "", "a cylinder axis");
       if (!ax) return;
-      if (is_zero(*ax)) {
+      auto unit = unit_direction(*ax);
+      if (!unit) {
         diags_.emit(Code::non_positive, pos[1]->value->span, "an axis must not be zero", "zero");
         return;
       }
-      surf.axis = normalized(*ax);
+      surf.axis = *unit;
     }
   }
   int32_t id = static_cast<int32_t>(model_.surfaces.size());
@@ -70,14 +64,24 @@ void Lowerer::surface(const Stmt& s, const NameRef& name, bool sphere) {
           "wrong number of nodes");
       return;
     }
+    if (need == 2 && anchors[0].key == anchors[1].key) {
+      diags_
+          .emit(Code::self_loop, anchor->value->span,
+                "a cylinder's axis needs two different nodes: both anchors are `" + anchors[0].key +
+                    "`",
+                "the same node twice")
+          .help("anchor it to the two ends of its axis: `anchor=(A, B)`");
+      return;
+    }
   }
+  std::optional<NameRef> bone_ref;
   if (bone) {
     // A cylinder along a bone: anchored to the bone's end nodes, resolved with the bone.
-    auto ref = node_ref(*bone->value, "`bone`");
-    if (!ref) return;
-    bone_cylinders_.push_back({id, *ref});
+    bone_ref = node_ref(*bone->value, "`bone`");
+    if (!bone_ref) return;
   }
   if (!define(surfaces_, name, id, "surface")) return;
+  if (bone_ref) bone_cylinders_.push_back({id, std::move(*bone_ref)});
   for (size_t i = 0; i < anchors.size(); ++i)
     defer(Pending::surface_anchor, anchors[i], id, static_cast<int32_t>(i));
   surf.prov = provenance(s.span);

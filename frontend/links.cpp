@@ -38,11 +38,8 @@ bool Lowerer::via_refs(const syntax::Arg& a, std::vector<NameRef>& path) {
   return node_refs(a, "a via point", path);
 }
 
-void Lowerer::contact_refs(const syntax::Arg& a, int32_t node) {
-  int32_t i = 0;
-  for (const Expr* e : items(*a.value)) {
-    if (auto ref = node_ref(*e, "a contact surface")) defer(Pending::node_contact, *ref, node, i++);
-  }
+bool Lowerer::contact_refs(const syntax::Arg& a, std::vector<NameRef>& out) {
+  return node_refs(a, "a contact surface", out);
 }
 
 void Lowerer::wrap_refs(const syntax::Arg& a, ir::Element& el, int32_t element) {
@@ -59,10 +56,17 @@ void Lowerer::wrap_refs(const syntax::Arg& a, ir::Element& el, int32_t element) 
       if (e->operands.size() > 1) {
         auto seg = eval_.integer(*e->operands[1], "a segment index");
         if (!seg) continue;
-        if (*seg < 0 || *seg + 2 > static_cast<long long>(el.path.size() + 2)) {
-          // checked against the final path in finish(); keep it
+        // The path (ends and via points) is known here: segment k joins path[k] to path[k+1].
+        const auto segments = static_cast<long long>(el.path.size()) - 1;
+        if (*seg < 0 || *seg >= segments) {
+          diags_
+              .emit(Code::bad_index, e->operands[1]->span,
+                    "`" + el.name + "` has no segment " + std::to_string(*seg), "out of range")
+              .note("its segments are numbered 0 to " + std::to_string(segments - 1) +
+                    " from its first joint, one per via point plus one");
+          continue;
         }
-        w.segment = static_cast<uint32_t>(std::max<long long>(0, *seg));
+        w.segment = static_cast<uint32_t>(*seg);
       }
       if (e->operands.size() > 2) {
         auto side = eval_.integer(*e->operands[2], "a wrap side");

@@ -3,6 +3,7 @@
 // elements and surfaces are resolved at the end, so a netlist may name a joint before the line
 // that defines it; values (let, param) must be defined before use.
 #pragma once
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -78,6 +79,11 @@ struct MirrorRequest {
   std::vector<support::Child> prov_frames;
 };
 
+/// The canonical form of a path, or its lexical normal form when it has none (imports.cpp).
+std::string canonical_path(const std::filesystem::path& p);
+/// ": <strerror>" for a failed read, or "" when the reason is unknown (compile.cpp).
+std::string read_error_reason(int error_number);
+
 class Lowerer {
  public:
   Lowerer(support::SourceManager& sm, support::DiagnosticEngine& diags, const CompileOptions& opt,
@@ -114,7 +120,7 @@ class Lowerer {
   /// `x` or `(x, y, ...)`: names of nodes (resolved later), each described as `what`.
   bool node_refs(const syntax::Arg& a, std::string_view what, std::vector<NameRef>& out);
   bool via_refs(const syntax::Arg& a, std::vector<NameRef>& path);
-  void contact_refs(const syntax::Arg& a, int32_t node);
+  bool contact_refs(const syntax::Arg& a, std::vector<NameRef>& out);
   void wrap_refs(const syntax::Arg& a, ir::Element& e, int32_t element);
   bool apply_law(const syntax::Arg& a, ir::Element& e);
   const NameRef* port_binding(const std::string& name) const;
@@ -130,6 +136,9 @@ class Lowerer {
   ir::ProvId provenance(support::Span span);
   void defer(Pending::Slot slot, NameRef ref, int32_t owner, int32_t index);
   void resolve(const Pending& p);
+  /// Whether `element` is a BONE; an error at `ref` otherwise (`what` lies along it).
+  bool is_bone(int32_t element, const NameRef& ref, std::string_view what);
+  void check_insertions();
   /// `form` is the statement's form for the error note; `{KIND}` in it stands for the kind
   /// word in upper case (built only when there is an error).
   bool check_args(const syntax::Stmt& s, size_t min_positional, size_t max_positional,

@@ -7,6 +7,7 @@
 // recorded so that lint W1013 checks the partner really is the reflection.
 #include <cmath>
 
+#include "frontend/direction.hpp"
 #include "frontend/lower.hpp"
 
 namespace sinew::frontend {
@@ -50,8 +51,8 @@ void Lowerer::mirror(const Stmt& s, const NameRef& name) {
     point = *v;
   }
   if (!n) return;
-  double len = std::sqrt(dot(*n, *n));
-  if (len == 0) {
+  auto unit = unit_direction(*n);
+  if (!unit) {
     diags_.emit(Code::cannot_mirror, normal->value->span, "a mirror plane needs a non-zero normal",
                 "zero vector");
     return;
@@ -70,7 +71,7 @@ void Lowerer::mirror(const Stmt& s, const NameRef& name) {
   }
   r.image = name;
   r.source = *src;
-  r.normal = {(*n)[0] / len, (*n)[1] / len, (*n)[2] / len};
+  r.normal = *unit;
   r.point = point;
   r.span = s.span;
   r.prov_frames = context_;

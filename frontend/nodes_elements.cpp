@@ -1,8 +1,10 @@
 // JOINT / NODE and the link kinds (BONE, MUSCLE, TENDON, PULLEY, LIGAMENT).
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include "frontend/direction.hpp"
 #include "frontend/lower.hpp"
 
 namespace sinew::frontend {
@@ -23,10 +25,19 @@ bool positive(support::DiagnosticEngine& d, const syntax::Expr& e, double v, con
          "is " + (v == 0 ? std::string("zero") : std::string("negative")));
   return false;
 }
-
-ir::Vec3 unit_vector(ir::Vec3 v) {
-  double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return {v[0] / n, v[1] / n, v[2] / n};
+// The solver works with EA = K * pi * R^2 (N): a modulus or radius so extreme that EA
+// overflows or underflows is a mistake the user must see, not an internal error later.
+bool stiffness_in_range(support::DiagnosticEngine& d, const syntax::Expr& k_expr, double k,
+                        const syntax::Expr& r_expr, double r) {
+  const double ea = k * std::numbers::pi * r * r;
+  if (std::isfinite(ea) && ea >= std::numeric_limits<double>::min()) return true;
+  d.emit(Code::bad_number, r_expr.span,
+         std::string("the stiffness EA = K * pi * R^2 is too ") + (ea > 1 ? "large" : "small") +
+             " to compute with",
+         "this radius")
+      .label(k_expr.span, "and this modulus")
+      .note("EA must be a finite, normal number of newtons; check the units of K and R");
+  return false;
 }
 }  // namespace
 
@@ -95,12 +106,11 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
   ok = apply_node_flags(s, n) && ok;
   if (const syntax::Arg* ax = keyword(s, "axis")) {
     auto v = eval_.vector(*ax->value, dims::none, "", "an axis");
-    if (v && (*v)[0] == 0 && (*v)[1] == 0 && (*v)[2] == 0) {
+    std::optional<ir::Vec3> unit = v ? unit_direction(*v) : std::nullopt;
+    if (v && !unit)
       diags_.emit(Code::non_positive, ax->value->span, "an axis must not be zero", "zero vector");
-      v.reset();
-    }
-    ok = ok && v.has_value();
-    if (v) n.axis = unit_vector(*v);
+    ok = ok && unit.has_value();
+    if (unit) n.axis = *unit;
     if (n.kind != ir::NodeKind::hinge && n.kind != ir::NodeKind::slider) {
       diags_.emit(Code::unknown_argument, ax->key_span, "`axis` needs `/HINGE` or `/SLIDER`",
                   "this joint is " + std::string(ir::to_string(n.kind)));
@@ -113,13 +123,11 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
     ok = false;
   }
   int32_t id = static_cast<int32_t>(model_.nodes.size());
+  std::optional<NameRef> bone_ref;
   if (bone) {
     n.kind = ir::NodeKind::insertion;
-    if (auto ref = node_ref(*bone->value, "`bone`")) {
-      defer(Pending::insertion_bone, *ref, id, -1);
-    } else {
-      ok = false;
-    }
+    bone_ref = node_ref(*bone->value, "`bone`");
+    ok = ok && bone_ref.has_value();
     const syntax::Arg* t = keyword(s, "t");
     if (!t) {
       diags_.emit(Code::missing_argument, s.span, "an insertion needs `t=` (0..1 along the bone)",
@@ -136,10 +144,17 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
       ok = false;
     }
   }
-  if (const syntax::Arg* c = keyword(s, "contact")) contact_refs(*c, id);
+  // References that write into the node are deferred only once it exists: a joint with an
+  // error is not added, and a reference to its id would point past the end.
+  std::vector<NameRef> contacts;
+  if (const syntax::Arg* c = keyword(s, "contact"))
+    contact_refs(*c, contacts);  // a bad one: just dropped
   if (!define(nodes_, name, id, "joint") || !ok) return;
   n.prov = provenance(s.span);
   model_.nodes.push_back(std::move(n));
+  if (bone_ref) defer(Pending::insertion_bone, std::move(*bone_ref), id, -1);
+  for (size_t i = 0; i < contacts.size(); ++i)
+    defer(Pending::node_contact, std::move(contacts[i]), id, static_cast<int32_t>(i));
 }
 
 // NAME = KIND Ja Jb L K R [via=(..)] [law=..]: L rest length (mm), K modulus (Pa), R radius (mm).
@@ -161,6 +176,7 @@ void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
   if (L) ok = positive(diags_, *pos[2]->value, *L, "a rest length") && ok;
   if (K) ok = positive(diags_, *pos[3]->value, *K, "a modulus") && ok;
   if (R) ok = positive(diags_, *pos[4]->value, *R, "a radius") && ok;
+  if (ok) ok = stiffness_in_range(diags_, *pos[3]->value, *K, *pos[4]->value, *R);
   std::vector<NameRef> path{};
   path.reserve(2);
   if (a) path.push_back(*a);

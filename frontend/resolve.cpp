@@ -50,6 +50,7 @@ void Lowerer::resolve(const Pending& p) {
           ir::NodeId(id);
       break;
     case Pending::insertion_bone:
+      if (!is_bone(id, p.ref, "an insertion")) break;
       model_.nodes[static_cast<size_t>(p.owner)].bone = ir::ElementId(id);
       break;
     case Pending::wrap_surface:
@@ -78,6 +79,35 @@ void Lowerer::resolve(const Pending& p) {
   }
 }
 
+bool Lowerer::is_bone(int32_t element, const NameRef& ref, std::string_view what) {
+  const ir::Element& e = model_.elements[static_cast<size_t>(element)];
+  if (e.kind == ir::ElementKind::bone) return true;
+  diags_
+      .emit(
+          Code::wrong_type, ref.span,
+          "`bone=` must name a BONE: `" + ref.key + "` is a " + std::string(ir::to_string(e.kind)),
+          "not a bone")
+      .note(std::string(what) + " lies along a bone, the rigid link between two joints");
+  return false;
+}
+
+// An insertion is placed along its bone: it cannot be one of the bone's own ends.
+void Lowerer::check_insertions() {
+  for (size_t i = 0; i < model_.nodes.size(); ++i) {
+    const ir::Node& n = model_.nodes[i];
+    if (n.kind != ir::NodeKind::insertion || !n.bone) continue;
+    const ir::Element& bone = model_.element(*n.bone);
+    if (std::find(bone.path.begin(), bone.path.end(), ir::NodeId(static_cast<int32_t>(i))) ==
+        bone.path.end())
+      continue;
+    diags_
+        .emit(Code::self_loop, model_.prov(n.prov).span,
+              "`" + n.name + "` is placed on `" + bone.name + "`, which ends at `" + n.name + "`",
+              "inserts on its own bone")
+        .help("an insertion lies on a bone between two other joints");
+  }
+}
+
 void Lowerer::finish() {
   suggestions_left_ = kSuggestionBudget;
   for (const MirrorRequest& r : mirrors_) apply_mirror(r);
@@ -89,6 +119,7 @@ void Lowerer::finish() {
                   "not defined");
       continue;
     }
+    if (!is_bone(it->second.id, bone, "a cylinder")) continue;
     const auto& e = model_.elements[static_cast<size_t>(it->second.id)];
     auto& s = model_.surfaces[static_cast<size_t>(surface)];
     s.anchor_a = e.path.front();
@@ -114,6 +145,8 @@ void Lowerer::finish() {
     if (auto close = support::closest_name(opt_.sets[i].name, params))
       b.help("did you mean `" + *close + "`?");
   }
+  if (diags_.has_errors()) return;
+  check_insertions();
   if (diags_.has_errors()) return;
   for (const auto& e : model_.elements) {
     for (size_t i = 0; i + 1 < e.path.size(); ++i) {
