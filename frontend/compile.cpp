@@ -2,6 +2,7 @@
 // mistake is a diagnostic, and an internal failure becomes E0009.
 #include "frontend/compile.hpp"
 
+#include <cstring>
 #include <exception>
 
 #include "frontend/lower.hpp"
@@ -10,6 +11,10 @@
 namespace sinew::frontend {
 
 using support::Code;
+
+std::string read_error_reason(int error_number) {
+  return error_number == 0 ? std::string() : std::string(": ") + std::strerror(error_number);
+}
 
 std::optional<ir::Model> compile_file(const std::string& path, support::SourceManager& sm,
                                       support::DiagnosticEngine& diags,
@@ -26,7 +31,8 @@ std::optional<ir::Model> compile_file(const std::string& path, support::SourceMa
       diags.emit_global(Code::file_is_directory, "`" + path + "` is a directory, not a model file");
       return std::nullopt;
     case support::LoadError::unreadable:
-      diags.emit_global(Code::file_unreadable, "cannot read `" + path + "`");
+      diags.emit_global(Code::file_unreadable,
+                        "cannot read `" + path + "`" + read_error_reason(sm.last_load_errno()));
       return std::nullopt;
     case support::LoadError::too_large:
       diags.emit_global(Code::file_too_large, "`" + path + "` is larger than 4 GiB");

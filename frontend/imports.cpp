@@ -16,13 +16,12 @@ using support::Code;
 using syntax::Stmt;
 namespace fs = std::filesystem;
 
-namespace {
+// Never throws: /dev/stdin and `<(...)` resolve to `pipe:[N]`, which has no canonical form.
 std::string canonical_path(const fs::path& p) {
   std::error_code ec;
   fs::path c = fs::weakly_canonical(p, ec);
   return ec ? p.lexically_normal().string() : c.string();
 }
-}  // namespace
 
 std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Expr& what) {
   std::vector<fs::path> candidates;
@@ -82,7 +81,9 @@ void Lowerer::import(const Stmt& s) {
   support::LoadError error = support::LoadError::none;
   support::FileId f = sm_.load(*path, &error);
   if (error != support::LoadError::none || !f.valid()) {
-    diags_.emit(Code::import_not_found, s.span, "cannot read `" + *path + "`", "import failed");
+    diags_.emit(Code::import_not_found, s.span,
+                "cannot read `" + *path + "`" + read_error_reason(sm_.last_load_errno()),
+                "import failed");
     return;
   }
   auto file = std::make_unique<syntax::File>();

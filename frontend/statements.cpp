@@ -73,7 +73,7 @@ void Lowerer::lower_file(const syntax::File& file) {
   nodes_.reserve(joints);
   elements_.reserve(links);
   file_stack_.push_back(file.file);
-  imported_.insert(std::filesystem::weakly_canonical(sm_.file(file.file).path()).string());
+  imported_.insert(canonical_path(sm_.file(file.file).path()));
   lower_stmts_of(file);
   file_stack_.pop_back();
 }

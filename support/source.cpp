@@ -1,9 +1,12 @@
 #include "support/source.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 namespace sinew::support {
@@ -27,42 +30,73 @@ LineCol SourceFile::line_col(uint32_t offset) const {
 std::string_view SourceFile::line_text(uint32_t line) const {
   if (line == 0 || line > line_starts_.size()) return {};
   uint32_t start = line_starts_[line - 1];
-  uint32_t end = line < line_starts_.size() ? line_starts_[line] : static_cast<uint32_t>(text_.size());
+  uint32_t end =
+      line < line_starts_.size() ? line_starts_[line] : static_cast<uint32_t>(text_.size());
   std::string_view s = std::string_view(text_).substr(start, end - start);
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
   return s;
 }
 
+namespace {
+constexpr std::string_view kBom = "\xEF\xBB\xBF";
+
+/// Reads all of `fd` into `text` with read(2), so that pipes, FIFOs, /dev/stdin and process
+/// substitution work like files, and a read error is an error, never an early end of file.
+LoadError read_all(int fd, std::string& text, int* error_number) {
+  struct stat st {};
+  if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    if (static_cast<uint64_t>(st.st_size) > SourceManager::kMaxFileBytes)
+      return LoadError::too_large;
+    text.reserve(static_cast<size_t>(st.st_size));
+  }
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n == 0) return LoadError::none;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      *error_number = errno;
+      return LoadError::unreadable;
+    }
+    text.append(buffer, static_cast<size_t>(n));
+    if (text.size() > SourceManager::kMaxFileBytes) return LoadError::too_large;
+  }
+}
+}  // namespace
+
 FileId SourceManager::load(const std::string& path, LoadError* error) {
   *error = LoadError::none;
-  if (auto id = find(path)) return *id;
-  std::error_code ec;
-  auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) {
-    *error = LoadError::not_found;
-    return {};
+  last_errno_ = 0;
+  const bool stdin_path = path == "-";
+  const std::string name = stdin_path ? std::string(kStdinName) : path;
+  if (auto id = find(name)) return *id;
+  std::string text;
+  if (stdin_path) {
+    *error = read_all(STDIN_FILENO, text, &last_errno_);
+  } else {
+    std::error_code ec;
+    auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) {
+      *error = LoadError::not_found;
+      return {};
+    }
+    if (std::filesystem::is_directory(status)) {
+      *error = LoadError::is_directory;
+      return {};
+    }
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+      last_errno_ = errno;
+      *error = LoadError::unreadable;
+      return {};
+    }
+    *error = read_all(fd, text, &last_errno_);
+    ::close(fd);
   }
-  if (std::filesystem::is_directory(status)) {
-    *error = LoadError::is_directory;
-    return {};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = LoadError::unreadable;
-    return {};
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = std::move(buffer).str();
-  if (in.bad()) {
-    *error = LoadError::unreadable;
-    return {};
-  }
-  if (text.size() > kMaxFileBytes) {
-    *error = LoadError::too_large;
-    return {};
-  }
-  return add(path, std::move(text));
+  if (*error != LoadError::none) return {};
+  // A UTF-8 byte-order mark (some Windows editors write one) is not part of the text.
+  if (std::string_view(text).substr(0, kBom.size()) == kBom) text.erase(0, kBom.size());
+  return add(name, std::move(text));
 }
 
 FileId SourceManager::add(std::string path, std::string text) {

@@ -56,8 +56,15 @@ class SourceManager {
   /// Largest file accepted: offsets are 32-bit.
   static constexpr uint64_t kMaxFileBytes = 0xFFFFFFF0u;
 
-  /// Reads `path` once; a second call with the same path returns the same id.
+  /// The name of the file read from standard input.
+  static constexpr std::string_view kStdinName = "<stdin>";
+
+  /// Reads `path` once (`-`: standard input, named kStdinName); a second call with the same
+  /// path returns the same id. Any readable path works (a pipe, /dev/stdin, `<(...)`); a
+  /// leading UTF-8 byte-order mark is dropped.
   FileId load(const std::string& path, LoadError* error);
+  /// errno of the last load() that failed with `unreadable` (0 when unknown).
+  int last_load_errno() const { return last_errno_; }
   /// Adds an in-memory buffer (tests, `--set` values, stdin).
   FileId add(std::string path, std::string text);
   const SourceFile& file(FileId id) const { return *files_.at(static_cast<size_t>(id.value)); }
@@ -66,6 +73,7 @@ class SourceManager {
 
  private:
   std::vector<std::unique_ptr<SourceFile>> files_;
+  int last_errno_ = 0;
 };
 
 /// Number of Unicode code points in `s` (invalid UTF-8 bytes count one each).

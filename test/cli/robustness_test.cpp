@@ -138,3 +138,80 @@ TEST_CASE("bad --set, --case and -o are usage errors", "[cli][robust]") {
   CHECK(o.exit == 2);
   CHECK(has(o.err, "error[E0006]"));
 }
+
+namespace {
+const char* const kVCable =
+    "A = JOINT -10 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1 /GROUNDED\nC = JOINT 0 -5 0 1\n"
+    "AC = TENDON A C 11 1e9 0.5\nBC = TENDON B C 11 1e9 0.5\n";
+
+/// `cat INPUT | sinew ARGS`: standard input is a pipe, as in a shell pipeline.
+Outcome pipe_into_sinew(const fs::path& input, const std::string& args) {
+  const auto out = scratch() / "stdout", err = scratch() / "stderr";
+  const std::string cmd = "cat '" + input.string() + "' | '" + SINEW_BINARY + "' " + args + " >'" +
+                          out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  Outcome o;
+  o.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  o.out = slurp(out);
+  o.err = slurp(err);
+  return o;
+}
+}  // namespace
+
+// Issue 13: `-` was E0001 and a pipe path (/dev/stdin, `<(...)`) an internal error E0009.
+TEST_CASE("a model from standard input: `-`, /dev/stdin through a pipe", "[cli][robust]") {
+  write(scratch() / "stdin.sinew", kVCable);
+  const fs::path model = scratch() / "stdin.sinew";
+  Outcome dash = pipe_into_sinew(model, "run --color=never -");
+  CHECK(dash.exit == 0);
+  CHECK(has(dash.out, "AC"));
+  CHECK_FALSE(has(dash.err, "error["));
+  Outcome dev = pipe_into_sinew(model, "run --color=never /dev/stdin");
+  CHECK(dev.exit == 0);
+  CHECK(dev.out == dash.out);
+  Outcome check = pipe_into_sinew(model, "check --color=never -");
+  CHECK(check.exit == 0);
+  // A mistake read from stdin is shown with its caret under the name <stdin>.
+  write(scratch() / "stdin_bad.sinew", "A = JOINT 0 0 0 1\nAB = TENDON A Q 10 1e9 0.5\n");
+  Outcome bad = pipe_into_sinew(scratch() / "stdin_bad.sinew", "check --color=never -");
+  CHECK(bad.exit == 1);
+  CHECK(has(bad.err, "<stdin>:2:"));
+  CHECK(has(bad.err, "error[E0201]"));
+}
+
+TEST_CASE("a read error is E0003, not an empty file", "[cli][robust]") {
+  Outcome o = sinew("check --color=never /proc/self/mem");
+  CHECK(o.exit == 2);
+  CHECK(has(o.err, "error[E0003]"));
+  write(scratch() / "imports_mem.sinew", "import \"/proc/self/mem\"\n");
+  o = sinew("check --color=never '" + (scratch() / "imports_mem.sinew").string() + "'");
+  CHECK(o.exit == 1);
+  CHECK(has(o.err, "error[E0350]"));
+  CHECK(has(o.err, "cannot read"));
+}
+
+TEST_CASE("a byte-order mark is accepted; JSON output stays UTF-8", "[cli][robust]") {
+  write(scratch() / "bom.sinew", std::string("\xEF\xBB\xBF") + kVCable);
+  Outcome o = sinew("check --color=never '" + (scratch() / "bom.sinew").string() + "'");
+  CHECK(o.exit == 0);
+  CHECK_FALSE(has(o.err, "error"));
+  // A Latin-1 byte in a comment is E0101, and the JSON that quotes the line is still UTF-8.
+  write(scratch() / "latin1.sinew", "A = JOINT 0 0 0 1 % caf\xE9\n");
+  o = sinew("check --diagnostics-format json '" + (scratch() / "latin1.sinew").string() + "'");
+  CHECK(o.exit == 1);
+  CHECK(has(o.err, "E0101"));
+  CHECK_FALSE(has(o.err, "\xE9"));
+}
+
+TEST_CASE("non-finite or out-of-range solver options are rejected", "[cli][robust]") {
+  write(scratch() / "opts.sinew", kVCable);
+  const std::string file = "'" + (scratch() / "opts.sinew").string() + "'";
+  for (const char* bad : {"--threshold nan", "--threshold inf", "--threshold -1", "--threshold 0",
+                          "--under-relaxation nan", "--under-relaxation 2"}) {
+    Outcome o = sinew("run --solver relax --color=never " + file + " " + bad);
+    INFO(bad << "\n" << o.err);
+    CHECK(o.exit == 2);
+    CHECK(o.out.empty());
+  }
+  CHECK(sinew("run --solver relax " + file + " --threshold 0.1").exit == 0);
+}
