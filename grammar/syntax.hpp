@@ -103,7 +103,7 @@ inline constexpr int kMaxBlockDepth = 64;
 inline constexpr int kMaxExprDepth = 64;
 /// Operators, `[i]` and `.member` in one statement: a chain of them makes a tree as deep as it
 /// is long (`1 + 1 + ...`), which every later pass walks recursively.
-inline constexpr int kMaxOperators = 1000;
+inline constexpr int kMaxOperators = 256;
 
 }  // namespace sinew::syntax
 

@@ -141,16 +141,16 @@ TEST_CASE("a long sum is an error with a caret, not a stack overflow") {
     INFO(terms);
     CHECK(c.has("E0100"));
     CHECK_FALSE(c.has("E0009"));
-    CHECK(c.text().find("more than 1000 operators") != std::string::npos);
+    CHECK(c.text().find("more than 256 operators") != std::string::npos);
   }
 }
 
 TEST_CASE("a sum at the operator limit compiles") {
   Compiled c;
-  check(c, sum_of_ones(1001) + "A = JOINT x 0 0 1\n");  // 1000 operators
+  check(c, sum_of_ones(257) + "A = JOINT x 0 0 1\n");  // 256 operators
   INFO(c.text());
   REQUIRE(c.model);
-  CHECK(c.model->nodes[0].position[0] == Approx(1001));
+  CHECK(c.model->nodes[0].position[0] == Approx(257));
 }
 
 TEST_CASE("65,500 nested blocks are one error, not a stack overflow") {

@@ -81,7 +81,7 @@ TEST_CASE("a chain of 10^5 operators is one syntax error with a caret") {
   const auto& d = p.diags.diagnostics().front();
   CHECK(d.code == support::Code::syntax_error);
   REQUIRE_FALSE(d.labels.empty());
-  CHECK(d.labels[0].span.begin == 9 + 2 * 1000);  // the 1001st `+`
+  CHECK(d.labels[0].span.begin == 9 + 2 * 256);  // the 257th `+`
   CHECK(p.file.stmts.size() == 1);                // the statement after it still parses
 }
 
