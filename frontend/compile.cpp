@@ -2,6 +2,7 @@
 // mistake is a diagnostic, and an internal failure becomes E0009.
 #include "frontend/compile.hpp"
 
+#include <cstring>
 #include <exception>
 
 #include "frontend/lower.hpp"
@@ -19,6 +20,10 @@ std::string stdlib_dir(const CompileOptions& options) {
   return options.stdlib_path.empty() ? SINEW_STDLIB_DIR : options.stdlib_path;
 }
 
+std::string read_error_reason(int error_number) {
+  return error_number == 0 ? std::string() : std::string(": ") + std::strerror(error_number);
+}
+
 std::optional<ir::Model> compile_file(const std::string& path, support::SourceManager& sm,
                                       support::DiagnosticEngine& diags,
                                       const CompileOptions& options) {
@@ -34,7 +39,8 @@ std::optional<ir::Model> compile_file(const std::string& path, support::SourceMa
       diags.emit_global(Code::file_is_directory, "`" + path + "` is a directory, not a model file");
       return std::nullopt;
     case support::LoadError::unreadable:
-      diags.emit_global(Code::file_unreadable, "cannot read `" + path + "`");
+      diags.emit_global(Code::file_unreadable,
+                        "cannot read `" + path + "`" + read_error_reason(sm.last_load_errno()));
       return std::nullopt;
     case support::LoadError::too_large:
       diags.emit_global(Code::file_too_large, "`" + path + "` is larger than 4 GiB");
