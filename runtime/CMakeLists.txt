@@ -1,7 +1,7 @@
 # runtime: packed solver model, laws, wrapping, relax and newton solvers.
 # Depends on support and ir; Eigen stays inside (solve.hpp has none).
 sinew_library(NAME runtime
-  SOURCES laws.cpp packed.cpp wrap.cpp state.cpp relax.cpp newton.cpp unloaded.cpp solve.cpp
+  SOURCES laws.cpp packed.cpp wrap.cpp state.cpp surface_check.cpp relax.cpp newton.cpp unloaded.cpp solve.cpp
           generate.cpp factor.cpp floor.cpp
   DEPS sinew::support sinew::ir Eigen3::Eigen fmt::fmt)
 

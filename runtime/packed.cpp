@@ -1,6 +1,7 @@
 #include "runtime/packed.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -155,11 +156,17 @@ void lower_elements(const ir::Model& model, Model& out) {
     for (ir::NodeId id : e.path) out.path_nodes.push_back(id.value);
     out.path_begin.push_back(static_cast<uint32_t>(out.path_nodes.size()));
     out.seg_wrap.resize(out.path_nodes.size(), -1);
-    for (const ir::Wrap& w : e.wraps) {
-      if (w.segment + 1 >= e.path.size() || !w.surface.valid()) continue;
-      // One wrap per segment: a second one on the same segment is ignored (documented).
-      if (out.seg_wrap[base + w.segment] >= 0) continue;
-      out.seg_wrap[base + w.segment] = static_cast<int32_t>(out.wraps.size());
+    out.seg_wraps.resize(out.path_nodes.size(), 0);
+    // A segment's wraps are kept consecutive, in the order written (the order the path meets
+    // them). verify() guarantees segments in range and valid surfaces.
+    std::vector<ir::Wrap> wraps = e.wraps;
+    std::stable_sort(wraps.begin(), wraps.end(),
+                     [](const ir::Wrap& x, const ir::Wrap& y) { return x.segment < y.segment; });
+    for (const ir::Wrap& w : wraps) {
+      if (w.segment + 1 >= e.path.size() || !w.surface.valid()) continue;  // verify() rejects
+      if (out.seg_wrap[base + w.segment] < 0)
+        out.seg_wrap[base + w.segment] = static_cast<int32_t>(out.wraps.size());
+      ++out.seg_wraps[base + w.segment];
       out.wraps.push_back(
           {static_cast<int32_t>(ei), static_cast<int32_t>(w.segment), w.surface.value, w.side});
     }

@@ -28,7 +28,7 @@ struct PackedSurface {
 
 struct PackedWrap {
   int32_t element = 0, segment = 0, surface = 0;
-  int8_t side = 0;  ///< 0 shortest; +1 / -1 positive / negative sense about the cylinder axis
+  int8_t side = 0;  ///< 0 shortest; cylinder: +1 / -1 sense about its axis; sphere: -1 long way
 };
 
 struct Contact {
@@ -49,7 +49,8 @@ struct Model {
   // ---- elements: m = element count --------------------------------------------------------
   std::vector<uint32_t> path_begin;  ///< m + 1 offsets into path_nodes
   std::vector<int32_t> path_nodes;   ///< node indices of every element's path, concatenated
-  std::vector<int32_t> seg_wrap;     ///< per path index p (segment p -> p + 1): wrap index, -1
+  std::vector<int32_t> seg_wrap;     ///< per path index p (segment p -> p + 1): first wrap, -1
+  std::vector<uint32_t> seg_wraps;   ///< per path index p: how many wraps (consecutive, in order)
   std::vector<PackedLaw> laws;       ///< m, with the case's settings applied
   std::vector<double> nominal_ea;    ///< m: EA (N) used by relax's node stiffness
   std::vector<uint8_t> compresses;   ///< m: 1 for laws that carry compression

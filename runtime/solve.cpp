@@ -6,6 +6,7 @@
 
 #include "runtime/packed.hpp"
 #include "runtime/solvers.hpp"
+#include "runtime/surface_check.hpp"
 
 namespace sinew::runtime {
 namespace {
@@ -73,9 +74,7 @@ void fill_surfaces(const Model& model, const Workspace& ws, CaseResult& out) {
   for (size_t s = 0; s < model.surfaces.size(); ++s)
     out.surfaces[s].reaction = to_vec(ws.surface_force.col(col(s)));
   for (const PackedWrap& w : model.wraps) {
-    const size_t p =
-        model.path_begin[static_cast<size_t>(w.element)] + static_cast<size_t>(w.segment);
-    const SegmentGeometry& g = ws.seg[p];
+    const SegmentGeometry& g = ws.wrap[static_cast<size_t>(&w - model.wraps.data())];
     WrapResult r;
     r.element = ir::ElementId(w.element);
     r.segment = static_cast<uint32_t>(w.segment);
@@ -136,6 +135,7 @@ CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which
   fill_contacts(model, *ws, out);
   fill_elements(ir_model, model, *ws, out);
   fill_surfaces(model, *ws, out);
+  out.surface_findings = check_surfaces(ir_model, model, *ws);
   return out;
 }
 

@@ -74,6 +74,21 @@ struct SurfaceResult {
   ir::Vec3 reaction{};  ///< N, total force the surface applies to the strands
 };
 
+/// What the solved geometry says about a strand and a surface (runtime/surface_check.hpp).
+struct SurfaceFinding {
+  enum class Kind : uint8_t {
+    end_inside,    ///< an end of a wrapped segment is inside that surface: the wrap is ignored
+    pass_through,  ///< a straight part of a segment runs inside a surface the segment does not wrap
+  };
+  Kind kind = Kind::pass_through;
+  ir::ElementId element;
+  uint32_t segment = 0;
+  ir::SurfaceId surface;
+  ir::NodeId node;    ///< end_inside: the end node inside the surface
+  double depth = 0;   ///< mm, how far inside (radius minus distance from centre / axis)
+  double radius = 0;  ///< mm, the surface's radius
+};
+
 /// Results of one case; `elements`, `nodes`, `surfaces` are indexed like the IR's arrays.
 struct CaseResult {
   std::string name;  ///< the case's name, or "default"
@@ -82,6 +97,7 @@ struct CaseResult {
   std::vector<NodeResult> nodes;
   std::vector<SurfaceResult> surfaces;
   std::vector<WrapResult> wraps;
+  std::vector<SurfaceFinding> surface_findings;  ///< at the final positions, any status
 };
 
 /// Solves case `which` (nullopt: the model's default, no case settings) of `model`.

@@ -1,6 +1,7 @@
 #include "runtime/state.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sinew::runtime {
@@ -66,12 +67,16 @@ void apply_tensions(const Model& model, Workspace& ws) {
       const SegmentGeometry& g = ws.seg[p];
       ws.force.col(col(model.path_nodes[p])) += tension * g.dir_a;
       ws.force.col(col(model.path_nodes[p + 1])) += tension * g.dir_b;
-      const int32_t w = model.seg_wrap[p];
-      if (w < 0 || !g.wrapped) continue;
-      const size_t s = static_cast<size_t>(model.wraps[static_cast<size_t>(w)].surface);
-      const Vector3d reaction = tension * (g.dir_a + g.dir_b);
-      ws.surface_force.col(col(s)) += reaction;
-      load_anchors(model, ws, s, reaction, 0.5 * (g.tangent_a + g.tangent_b));
+      if (model.seg_wrap[p] < 0 || !g.wrapped) continue;
+      const size_t first = static_cast<size_t>(model.seg_wrap[p]);
+      for (size_t w = first; w < first + model.seg_wraps[p]; ++w) {
+        const SegmentGeometry& piece = ws.wrap[w];
+        if (!piece.wrapped) continue;
+        const size_t s = static_cast<size_t>(model.wraps[w].surface);
+        const Vector3d reaction = tension * (piece.dir_a + piece.dir_b);
+        ws.surface_force.col(col(s)) += reaction;
+        load_anchors(model, ws, s, reaction, 0.5 * (piece.tangent_a + piece.tangent_b));
+      }
     }
   }
 }
@@ -81,7 +86,7 @@ void element_forces(const Model& model, Workspace& ws) {
     const uint32_t begin = model.path_begin[e], end = model.path_begin[e + 1];
     double l = 0;
     for (uint32_t p = begin; p + 1 < end; ++p) {
-      ws.seg[p] = segment_geometry(model, ws.x, p);
+      ws.seg[p] = segment_geometry(model, ws.x, p, ws.wrap);
       l += ws.seg[p].length;
     }
     const PackedLaw& law = model.laws[e];
@@ -147,6 +152,8 @@ void init_workspace(const Model& model, Workspace& ws) {
   ws.tension.assign(model.elements(), 0);
   ws.tangent.assign(model.elements(), 0);
   ws.seg.assign(model.path_nodes.size(), SegmentGeometry{});
+  ws.wrap.assign(model.wraps.size(), SegmentGeometry{});
+  ws.wrap_scratch.assign(model.wraps.size(), SegmentGeometry{});
   ws.surface_force = Eigen::Matrix3Xd::Zero(3, col(model.surfaces.size()));
   ws.contact_normal.assign(model.contacts.size(), Vector3d::UnitZ());
   ws.contact_force.assign(model.contacts.size(), 0);
@@ -163,6 +170,7 @@ void swap_states(Workspace& a, Workspace& b) {
   a.tension.swap(b.tension);
   a.tangent.swap(b.tangent);
   a.seg.swap(b.seg);
+  a.wrap.swap(b.wrap);
   a.surface_force.swap(b.surface_force);
   a.contact_normal.swap(b.contact_normal);
   a.contact_force.swap(b.contact_force);
@@ -184,17 +192,37 @@ void compute_positions(const Model& model, const Eigen::VectorXd& q, Eigen::Matr
                       model.weight[i][1] * x.col(col(model.source[i][1]));
 }
 
-SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p) {
+SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p,
+                                 std::span<SegmentGeometry> pieces) {
   const Vector3d a = x.col(col(model.path_nodes[p])), b = x.col(col(model.path_nodes[p + 1]));
   const int32_t w = model.seg_wrap[p];
   if (w < 0) return straight_segment(a, b);
-  const PackedWrap& wrap = model.wraps[static_cast<size_t>(w)];
-  const size_t s = static_cast<size_t>(wrap.surface);
-  Vector3d center, axis;
-  surface_frame(model, x, s, center, axis);
-  const PackedSurface& surf = model.surfaces[s];
-  if (surf.kind == ir::SurfaceKind::sphere) return sphere_segment(a, b, center, surf.radius);
-  return cylinder_segment(a, b, center, axis, surf.radius, wrap.side);
+  const size_t first = static_cast<size_t>(w), count = model.seg_wraps[p];
+  // Up to kInline surfaces on the stack; a longer list allocates (never seen in models).
+  constexpr size_t kInline = 8;
+  std::array<Obstacle, kInline> inline_obstacles;
+  std::array<SegmentGeometry, kInline> inline_pieces;
+  std::vector<Obstacle> many_obstacles;
+  std::vector<SegmentGeometry> many_pieces;
+  std::span<Obstacle> obstacles(inline_obstacles.data(), std::min(count, kInline));
+  if (count > kInline) obstacles = many_obstacles = std::vector<Obstacle>(count);
+  for (size_t k = 0; k < count; ++k) {
+    const PackedWrap& wrap = model.wraps[first + k];
+    const size_t s = static_cast<size_t>(wrap.surface);
+    Obstacle& o = obstacles[k];
+    surface_frame(model, x, s, o.center, o.axis);
+    o.cylinder = model.surfaces[s].kind == ir::SurfaceKind::cylinder;
+    o.radius = model.surfaces[s].radius;
+    o.side = wrap.side;
+  }
+  std::span<SegmentGeometry> out;
+  if (pieces.size() >= first + count)
+    out = pieces.subspan(first, count);
+  else if (count <= kInline)
+    out = std::span<SegmentGeometry>(inline_pieces.data(), count);
+  else
+    out = many_pieces = std::vector<SegmentGeometry>(count);
+  return wrap_sequence(a, b, obstacles, out);
 }
 
 void evaluate(const Model& model, Workspace& ws, bool with_energy) {
@@ -226,7 +254,7 @@ double energy_at(const Model& model, const Eigen::VectorXd& q, Workspace& ws) {
   for (size_t e = 0; e < model.elements(); ++e) {
     double l = 0;
     for (uint32_t p = model.path_begin[e]; p + 1 < model.path_begin[e + 1]; ++p)
-      l += segment_geometry(model, ws.x_trial, p).length;
+      l += segment_geometry(model, ws.x_trial, p, ws.wrap_scratch).length;
     energy += law_energy(model.laws[e], l, table_of(model, model.laws[e]));
   }
   return energy;

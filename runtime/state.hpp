@@ -3,6 +3,7 @@
 // A Workspace is sized once by init_workspace(); evaluating never allocates.
 #pragma once
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "runtime/packed.hpp"
@@ -19,8 +20,10 @@ struct Workspace {
   std::vector<double> length;      ///< m: path length, mm
   std::vector<double> tension;     ///< m: N
   std::vector<double> tangent;     ///< m: dT/dl, N/mm
-  std::vector<SegmentGeometry> seg;  ///< per path index: the segment starting there
-  Eigen::Matrix3Xd surface_force;    ///< 3 x s: force each surface applies to strands and nodes, N
+  std::vector<SegmentGeometry> seg;   ///< per path index: the segment starting there
+  std::vector<SegmentGeometry> wrap;  ///< per packed wrap: its surface's piece of the segment
+  std::vector<SegmentGeometry> wrap_scratch;  ///< per packed wrap: energy_at's pieces
+  Eigen::Matrix3Xd surface_force;  ///< 3 x s: force each surface applies to strands and nodes, N
   std::vector<Eigen::Vector3d> contact_normal;  ///< per contact: outward unit normal
   std::vector<double> contact_force;            ///< per contact: normal force, N (>= 0)
   std::vector<uint8_t> contact_active;          ///< per contact: 1 while pressed on
@@ -38,8 +41,10 @@ void swap_states(Workspace& a, Workspace& b);
 /// x = positions for coordinates q.
 void compute_positions(const Model& model, const Eigen::VectorXd& q, Eigen::Matrix3Xd& x);
 
-/// Segment starting at path index `p` for positions x (wrapped when it has a wrap).
-SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p);
+/// Segment starting at path index `p` for positions x (wrapped when it has wraps). `pieces`
+/// (indexed like model.wraps, or empty) receives each of its wraps' own piece.
+SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p,
+                                 std::span<SegmentGeometry> pieces);
 
 /// Evaluates everything at ws.q (positions, tensions, forces, contacts, generalized force,
 /// energy unless `with_energy` is false). Contacts on a surface that the node presses become

@@ -1,7 +1,9 @@
 #include "runtime/wrap.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace sinew::runtime {
@@ -49,19 +51,24 @@ SegmentGeometry straight_segment(const Vector3d& a, const Vector3d& b) {
   return g;
 }
 
-SegmentGeometry sphere_segment(const Vector3d& a, const Vector3d& b, const Vector3d& c, double r) {
+SegmentGeometry sphere_segment(const Vector3d& a, const Vector3d& b, const Vector3d& c, double r,
+                               int side) {
   const Vector3d pa = a - c, pb = b - c;
   const double da = pa.norm(), db = pb.norm();
   if (r <= 0 || da <= r || db <= r) return straight_segment(a, b);
   const Vector3d e1 = pa / da;
   Vector3d normal = pa.cross(pb);
   if (normal.norm() < 1e-12 * da * db) {
-    if (pa.dot(pb) > 0) return straight_segment(a, b);  // same ray from the centre
+    if (pa.dot(pb) > 0) return straight_segment(a, b);  // same ray: no way round is defined
     normal = any_normal(e1);  // opposite sides: every great circle is shortest, pick one
   }
   normal.normalize();
-  const Vector3d e2 = normal.cross(e1);
-  const double theta = std::atan2(pb.dot(e2), pb.dot(e1));  // in [0, pi]
+  // Positive sense about n = (a - c) x (b - c) is the short way (theta in [0, pi]); side -1
+  // goes the other way round the same great circle: angle 2 pi - theta, e2 reversed.
+  const double sense = side < 0 ? -1.0 : 1.0;
+  const Vector3d e2 = sense * normal.cross(e1);
+  double theta = std::atan2(pb.dot(e2), pb.dot(e1));  // in [0, pi] for the short way
+  if (theta < 0) theta += 2 * std::numbers::pi;
   const double alpha_a = std::acos(r / da), alpha_b = std::acos(r / db);
   const double phi = theta - alpha_a - alpha_b;
   if (phi <= 0) return straight_segment(a, b);
@@ -125,6 +132,86 @@ bool cylinder_length_hessian(const SegmentGeometry& g, Eigen::Matrix3d& aa, Eige
               g.dir_b * g.dir_b.transpose());
   ab = inv * (wa * wb.transpose() - uu - g.dir_a * g.dir_b.transpose());
   return true;
+}
+
+SegmentGeometry obstacle_segment(const Vector3d& a, const Vector3d& b, const Obstacle& o) {
+  return o.cylinder ? cylinder_segment(a, b, o.center, o.axis, o.radius, o.side)
+                    : sphere_segment(a, b, o.center, o.radius, o.side);
+}
+
+namespace {
+
+/// Where the path arrives at piece i: the exit of the last touched piece before it, else a.
+Vector3d point_before(std::span<const SegmentGeometry> pieces, size_t i, const Vector3d& a) {
+  for (size_t j = i; j-- > 0;)
+    if (pieces[j].wrapped) return pieces[j].tangent_b;
+  return a;
+}
+
+/// Where the path goes after piece i: the entry of the next touched piece, else b.
+Vector3d point_after(std::span<const SegmentGeometry> pieces, size_t i, const Vector3d& b) {
+  for (size_t j = i + 1; j < pieces.size(); ++j)
+    if (pieces[j].wrapped) return pieces[j].tangent_a;
+  return b;
+}
+
+/// One Gauss-Seidel sweep: each piece re-wrapped between its current neighbours. Returns the
+/// largest move of a tangent point (mm; infinite when a piece switched on or off).
+double sweep(const Vector3d& a, const Vector3d& b, std::span<const Obstacle> obstacles,
+             std::span<SegmentGeometry> pieces) {
+  double change = 0;
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    const SegmentGeometry g =
+        obstacle_segment(point_before(pieces, i, a), point_after(pieces, i, b), obstacles[i]);
+    if (g.wrapped != pieces[i].wrapped)
+      change = std::numeric_limits<double>::infinity();
+    else if (g.wrapped)
+      change = std::max({change, (g.tangent_a - pieces[i].tangent_a).norm(),
+                         (g.tangent_b - pieces[i].tangent_b).norm()});
+    pieces[i] = g;
+  }
+  return change;
+}
+
+}  // namespace
+
+// Gauss-Seidel on the tangent points: at its fixed point every straight part is tangent to
+// the surfaces at both its ends and every arc is a geodesic, which is the shortest path
+// through the sequence (each piece is the shortest path between its neighbours). Sweeps are
+// bounded; the length is stationary in the tangent points, so a last small move changes it
+// only to second order.
+SegmentGeometry wrap_sequence(const Vector3d& a, const Vector3d& b,
+                              std::span<const Obstacle> obstacles,
+                              std::span<SegmentGeometry> pieces) {
+  if (obstacles.size() == 1) return pieces[0] = obstacle_segment(a, b, obstacles[0]);
+  for (SegmentGeometry& p : pieces) p = SegmentGeometry{};  // untouched to start with
+  constexpr int kMaxSweeps = 500;
+  const double tol = 1e-12 * std::max(1.0, 1e-3 * (a.norm() + b.norm()));  // mm
+  for (int k = 0; k < kMaxSweeps; ++k)
+    if (sweep(a, b, obstacles, pieces) <= tol) break;
+  SegmentGeometry out;
+  Vector3d last = a;
+  double length = 0;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    SegmentGeometry& p = pieces[i];
+    if (!p.wrapped) continue;
+    const double arc = std::max(0.0, p.length - p.straight_a - p.straight_b);
+    if (!out.wrapped) out.tangent_a = p.tangent_a;
+    out.wrapped = true;
+    out.angle += p.angle;
+    out.tangent_b = p.tangent_b;
+    length += (p.tangent_a - last).norm() + arc;
+    p.dir_a = unit_or_zero(p.tangent_a - last);
+    p.dir_b = unit_or_zero(p.tangent_b - point_after(pieces, i, b));
+    last = p.tangent_b;
+  }
+  if (!out.wrapped) return straight_segment(a, b);
+  out.length = length + (b - last).norm();
+  out.straight_a = (out.tangent_a - a).norm();
+  out.straight_b = (out.tangent_b - b).norm();
+  out.dir_a = unit_or_zero(out.tangent_a - a);
+  out.dir_b = unit_or_zero(out.tangent_b - b);
+  return out;
 }
 
 }  // namespace sinew::runtime

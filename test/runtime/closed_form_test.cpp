@@ -1,6 +1,7 @@
 // Closed-form statics (issue 2, PHYSICS.md checks 1 and 3): both solvers against the answers.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "build.hpp"
 
@@ -226,4 +227,129 @@ TEST_CASE("relax threshold and under-relaxation are options", "[runtime][relax]"
   CHECK(slower.report.iterations > fine.report.iterations);
   const auto newton = test::solve(b.m, SolverKind::newton);
   CHECK(fine.elements[0].tension == Approx(newton.elements[0].tension).margin(1e-5));
+}
+
+namespace {
+
+/// A tendon (EA 785 N, rest length `rest` mm) between grounded (-+100, 0, z) mm.
+struct Strand {
+  Builder b;
+  ir::ElementId strand;
+  Strand(double z, double rest) {
+    auto a = b.ground("A", {-100, 0, z});
+    auto c = b.ground("B", {100, 0, z});
+    strand = b.tendon("T", {a, c}, 785, rest);
+    b.the_case();
+  }
+  void wrap(ir::SurfaceId s, int8_t side) {
+    b.m.elements[strand.index()].wraps.push_back({0, s, side});
+  }
+};
+
+}  // namespace
+
+TEST_CASE("sphere side -1: the long way under the sphere, 325.99 mm", "[runtime][closed-form]") {
+  // S = SPHERE (0,0,0) 50 mm, ends at (-+100, 0, 70) mm. Independently: tangent lengths
+  // sqrt(d^2 - r^2) and the arc r (2 pi - theta - 2 acos(r / d)), theta between the ends.
+  const double d = std::hypot(100.0, 70.0), r = 50;
+  const double phi = 2 * std::numbers::pi - 2 * std::atan2(100.0, 70.0) - 2 * std::acos(r / d);
+  const double length = 2 * std::sqrt(d * d - r * r) + r * phi;
+  REQUIRE(length == Approx(325.99).margin(0.005));
+  for (int8_t side : {int8_t{-1}, int8_t{0}, int8_t{1}}) {
+    CAPTURE(int{side});
+    Strand s(70, 300);
+    s.wrap(s.b.surface(ir::SurfaceKind::sphere, {0, 0, 0}, r), side);
+    const auto res = test::solve(s.b.m, SolverKind::newton);
+    REQUIRE(res.report.converged());
+    if (side >= 0) {  // the short way: the straight line above the sphere, slack
+      CHECK(res.elements[0].length == Approx(200));
+      CHECK(res.elements[0].tension == 0);
+      CHECK_FALSE(res.wraps[0].in_contact);
+      continue;
+    }
+    const double t = 785 * (length - 300) / 300;
+    CHECK(res.elements[0].length == Approx(length).epsilon(1e-12));
+    CHECK(res.elements[0].tension == Approx(t).epsilon(1e-9));
+    REQUIRE(res.wraps[0].in_contact);
+    CHECK(res.wraps[0].wrap_angle == Approx(phi).epsilon(1e-12));
+    // The sphere pushes the strand down, 2 T sin(phi / 2), straight below its centre.
+    const auto& f = res.surfaces[0].reaction;
+    CHECK(f[2] == Approx(-2 * t * std::sin(phi / 2)).epsilon(1e-9));
+    CHECK(f[0] == Approx(0).margin(1e-9));
+    CHECK(f[1] == Approx(0).margin(1e-9));
+    CHECK(res.surface_findings.empty());  // honest geometry: no warning
+  }
+}
+
+TEST_CASE("two cylinders wrapped in sequence: length and the force on each",
+          "[runtime][closed-form]") {
+  // Y1, Y2: R 20 mm at x = -+30 mm (axis z); ends at x = -+100 mm; side +1 about z passes
+  // below both: tangents sqrt(70^2 - 20^2), arcs asin(20/70) of radius 20, the 60 mm bridge.
+  const double arc = std::asin(20.0 / 70);
+  const double length = 2 * std::sqrt(70.0 * 70 - 20 * 20) + 2 * 20 * arc + 60;
+  Strand s(0, 200);
+  auto y1 = s.b.surface(ir::SurfaceKind::cylinder, {-30, 0, 0}, 20, {0, 0, 1});
+  auto y2 = s.b.surface(ir::SurfaceKind::cylinder, {30, 0, 0}, 20, {0, 0, 1});
+  s.wrap(y1, 1);
+  s.wrap(y2, 1);
+  const double t = 785 * (length - 200) / 200;
+  for (auto kind : {SolverKind::newton, SolverKind::relax}) {
+    CAPTURE(runtime::to_string(kind));
+    const auto res = test::solve(s.b.m, kind);
+    REQUIRE(res.report.converged());
+    CHECK(res.elements[0].length == Approx(length).epsilon(1e-12));
+    CHECK(res.elements[0].tension == Approx(t).epsilon(1e-9));
+    REQUIRE(res.wraps.size() == 2);
+    CHECK(res.wraps[0].in_contact);
+    CHECK(res.wraps[1].in_contact);
+    CHECK(res.wraps[0].wrap_angle == Approx(arc).epsilon(1e-9));
+    CHECK(res.wraps[1].wrap_angle == Approx(arc).epsilon(1e-9));
+    // Force each cylinder applies: T (u_in - u_out), down and toward the middle.
+    const auto& f1 = res.surfaces[0].reaction;
+    const auto& f2 = res.surfaces[1].reaction;
+    CHECK(f1[0] == Approx(t * (std::cos(arc) - 1)).epsilon(1e-9));
+    CHECK(f1[1] == Approx(-t * std::sin(arc)).epsilon(1e-9));
+    CHECK(f2[0] == Approx(-t * (std::cos(arc) - 1)).epsilon(1e-9));
+    CHECK(f2[1] == Approx(-t * std::sin(arc)).epsilon(1e-9));
+    CHECK(test::norm(f1) == Approx(2 * t * std::sin(arc / 2)).epsilon(1e-9));
+    // The grounds hold the ends against the pull toward the first / last tangent point.
+    REQUIRE(res.nodes[0].reaction);
+    CHECK((*res.nodes[0].reaction)[0] == Approx(-t * std::cos(arc)).epsilon(1e-9));
+    CHECK((*res.nodes[0].reaction)[1] == Approx(t * std::sin(arc)).epsilon(1e-9));
+    CHECK(res.surface_findings.empty());
+  }
+}
+
+TEST_CASE("an end inside its wrap surface, and a strand through a surface it does not wrap",
+          "[runtime][closed-form]") {
+  // A 20 mm from the axis of a 50 mm cylinder it wraps: the wrap is ignored (straight), and
+  // found with depth 30 mm. A second strand passes 10 mm from the centre of a 50 mm sphere
+  // it does not wrap: 40 mm deep.
+  Builder b;
+  auto a = b.ground("A", {20, 0, 0});
+  auto c = b.ground("B", {0, 100, 0});
+  auto y = b.surface(ir::SurfaceKind::cylinder, {0, 0, 0}, 50, {0, 0, 1});
+  auto w = b.tendon("W", {a, c}, 785, 90);
+  b.m.elements[w.index()].wraps.push_back({0, y, 0});
+  auto p = b.ground("P", {-100, 300, 10});
+  auto q = b.ground("Q", {100, 300, 10});
+  b.surface(ir::SurfaceKind::sphere, {0, 300, 0}, 50);
+  b.tendon("X", {p, q}, 785, 190);
+  b.the_case();
+  const auto res = test::solve(b.m, SolverKind::newton);
+  REQUIRE(res.report.converged());
+  CHECK(res.elements[0].length == Approx(std::hypot(20.0, 100.0)));
+  REQUIRE(res.surface_findings.size() == 2);
+  const auto& inside = res.surface_findings[0];
+  CHECK(inside.kind == runtime::SurfaceFinding::Kind::end_inside);
+  CHECK(inside.element == w);
+  CHECK(inside.node == a);
+  CHECK(inside.surface == y);
+  CHECK(inside.depth == Approx(30));
+  const auto& through = res.surface_findings[1];
+  CHECK(through.kind == runtime::SurfaceFinding::Kind::pass_through);
+  CHECK(through.element.value == 1);
+  CHECK(through.surface.value == 1);
+  CHECK(through.depth == Approx(40));
+  CHECK(through.radius == 50);
 }

@@ -178,3 +178,116 @@ TEST_CASE("ends inside the obstacle give the straight segment", "[runtime][wrap]
   CHECK(std::isfinite(
       cylinder_segment(Vector3d(0, 0, 0), Vector3d(0, 0, 9), c, Vector3d(0, 0, 1), 5, 0).length));
 }
+
+TEST_CASE("sphere side: -1 goes the long way under, 0 and +1 the short way", "[runtime][wrap]") {
+  // S = SPHERE (0,0,0) 50 mm, ends at (-+100, 0, 70) mm: the straight line passes 20 mm above.
+  const Vector3d c(0, 0, 0), a(-100, 0, 70), b(100, 0, 70);
+  const double r = 50;
+  for (int side : {0, 1}) {
+    const SegmentGeometry g = sphere_segment(a, b, c, r, side);
+    CHECK_FALSE(g.wrapped);
+    CHECK(g.length == Approx(200));
+  }
+  // Independently: two tangents sqrt(d^2 - r^2) and the great-circle arc the long way,
+  // 2 pi minus the angle between the ends minus each tangent's angle acos(r / d).
+  const double d = std::hypot(100.0, 70.0);
+  const double between = 2 * std::atan2(100.0, 70.0);  // a and b are 0.96 rad off +z
+  const double arc = 2 * std::numbers::pi - between - 2 * std::acos(r / d);
+  const double expected = 2 * std::sqrt(d * d - r * r) + r * arc;
+  CHECK(expected == Approx(325.99).margin(0.005));
+  const SegmentGeometry g = sphere_segment(a, b, c, r, -1);
+  REQUIRE(g.wrapped);
+  CHECK(g.length == Approx(expected).epsilon(1e-12));
+  CHECK(g.angle == Approx(arc).epsilon(1e-12));
+  // Tangent points on the sphere, below its centre, each straight part tangent there.
+  for (const Vector3d& t : {g.tangent_a, g.tangent_b}) {
+    CHECK((t - c).norm() == Approx(r).epsilon(1e-12));
+    CHECK(t.z() < 0);
+    CHECK(t.y() == Approx(0).margin(1e-12));
+  }
+  CHECK((g.tangent_a - a).dot(g.tangent_a - c) == Approx(0).margin(1e-9));
+  CHECK((g.tangent_b - b).dot(g.tangent_b - c) == Approx(0).margin(1e-9));
+  // The length's gradient is still minus the end directions.
+  const Vector3d a2(-100, 10, 60);
+  for (int i = 0; i < 3; ++i) {
+    const Vector3d h = 1e-6 * Vector3d::Unit(i);
+    const double da =
+        (sphere_segment(a2 + h, b, c, r, -1).length - sphere_segment(a2 - h, b, c, r, -1).length) /
+        2e-6;
+    CHECK(da == Approx(-sphere_segment(a2, b, c, r, -1).dir_a[i]).margin(1e-6));
+  }
+}
+
+namespace {
+
+Obstacle cylinder_z(double x, double r, int side) {
+  Obstacle o;
+  o.cylinder = true;
+  o.center = Vector3d(x, 0, 0);
+  o.axis = Vector3d::UnitZ();
+  o.radius = r;
+  o.side = side;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("two cylinders in sequence: tangent lines, arcs, a force on each", "[runtime][wrap]") {
+  // Y1, Y2: R 20 mm at x = -+30 mm (axis z); ends at x = -+100 mm; side +1 about z from a to b
+  // passes below both. Closed form: tangents sqrt(70^2 - 20^2) from each end, the common
+  // tangent y = -20 between (-30, -20) and (30, -20), arcs of asin(20 / 70) each.
+  const Vector3d a(-100, 0, 0), b(100, 0, 0);
+  const std::vector<Obstacle> obstacles = {cylinder_z(-30, 20, 1), cylinder_z(30, 20, 1)};
+  std::vector<SegmentGeometry> pieces(2);
+  const SegmentGeometry g = wrap_sequence(a, b, obstacles, pieces);
+  const double tangent = std::sqrt(70.0 * 70 - 20 * 20), arc = std::asin(20.0 / 70);
+  REQUIRE(g.wrapped);
+  REQUIRE(pieces[0].wrapped);
+  REQUIRE(pieces[1].wrapped);
+  CHECK(g.length == Approx(2 * tangent + 2 * 20 * arc + 60).epsilon(1e-12));
+  CHECK(pieces[0].angle == Approx(arc).epsilon(1e-10));
+  CHECK(pieces[1].angle == Approx(arc).epsilon(1e-10));
+  CHECK(pieces[0].tangent_b.x() == Approx(-30).margin(1e-9));
+  CHECK(pieces[0].tangent_b.y() == Approx(-20).margin(1e-9));
+  CHECK(pieces[1].tangent_a.x() == Approx(30).margin(1e-9));
+  // Each surface's force on the strand, T (u_in - u_out) per unit tension: at Y1 the path
+  // turns from its first tangent (angle -arc below +x) onto +x.
+  const Vector3d u_in(std::cos(arc), -std::sin(arc), 0), along(1, 0, 0);
+  const Vector3d f1 = pieces[0].dir_a + pieces[0].dir_b, f2 = pieces[1].dir_a + pieces[1].dir_b;
+  CHECK((f1 - (u_in - along)).norm() < 1e-10);
+  const Vector3d u_out(std::cos(arc), std::sin(arc), 0);
+  CHECK((f2 - (along - u_out)).norm() < 1e-10);
+  CHECK(f1.norm() == Approx(2 * std::sin(arc / 2)).epsilon(1e-10));
+  // The strand balances: the surfaces' pushes equal the ends' pulls on it (dir_a + dir_b).
+  CHECK((f1 + f2 - (g.dir_a + g.dir_b)).norm() < 1e-12);
+  // End directions are the length's gradient, tangent points free to move.
+  for (int i = 0; i < 3; ++i) {
+    const Vector3d h = 1e-6 * Vector3d::Unit(i);
+    std::vector<SegmentGeometry> scratch(2);
+    const double lp = wrap_sequence(a + h, b, obstacles, scratch).length;
+    const double lm = wrap_sequence(a - h, b, obstacles, scratch).length;
+    CHECK((lp - lm) / 2e-6 == Approx(-g.dir_a[i]).margin(1e-6));
+  }
+}
+
+TEST_CASE("a surface in a sequence switches off where the path misses it", "[runtime][wrap]") {
+  // Y2 far above the path: the sequence is the single wrap over Y1, Y2 untouched.
+  const Vector3d a(-100, 0, 0), b(100, -10, 3);
+  Obstacle far = cylinder_z(30, 20, 1);
+  far.center = Vector3d(30, 200, 0);
+  const std::vector<Obstacle> obstacles = {cylinder_z(-30, 20, 1), far};
+  std::vector<SegmentGeometry> pieces(2);
+  const SegmentGeometry g = wrap_sequence(a, b, obstacles, pieces);
+  const SegmentGeometry single = obstacle_segment(a, b, obstacles[0]);
+  REQUIRE(single.wrapped);
+  CHECK(pieces[0].wrapped);
+  CHECK_FALSE(pieces[1].wrapped);
+  CHECK(g.length == Approx(single.length).epsilon(1e-14));
+  // Both missed: the straight line.
+  Obstacle far1 = far;
+  far1.center = Vector3d(-30, 200, 0);
+  const std::vector<Obstacle> none = {far1, far};
+  const SegmentGeometry s = wrap_sequence(a, b, none, pieces);
+  CHECK_FALSE(s.wrapped);
+  CHECK(s.length == Approx((b - a).norm()));
+}

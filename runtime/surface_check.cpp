@@ -1,0 +1,147 @@
+#include "runtime/surface_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace sinew::runtime {
+namespace {
+
+using Eigen::Vector3d;
+
+Eigen::Index col(int32_t i) { return static_cast<Eigen::Index>(i); }
+
+struct Placed {
+  Vector3d center, axis;  ///< mm, unit (axis only for cylinders)
+  bool cylinder = false;
+  double radius = 0;  ///< mm
+  /// mm: a cylinder between two anchors (a bone's) is checked only along the bone, from
+  /// `center` (anchor a) to this far along the axis; infinite (fixed cylinders) otherwise.
+  double extent = std::numeric_limits<double>::infinity();
+};
+
+/// Surface s where it is at positions x (anchored surfaces follow their nodes, as in state.cpp).
+Placed place(const Model& model, const Eigen::Matrix3Xd& x, size_t s) {
+  const PackedSurface& surf = model.surfaces[s];
+  Placed p{surf.center, surf.axis, surf.kind == ir::SurfaceKind::cylinder, surf.radius};
+  if (surf.anchor_a >= 0) p.center = x.col(col(surf.anchor_a));
+  if (surf.anchor_a >= 0 && surf.anchor_b >= 0) {
+    const Vector3d d = x.col(col(surf.anchor_b)) - x.col(col(surf.anchor_a));
+    if (d.norm() > 0) p.axis = d.normalized();
+    if (p.cylinder) p.extent = d.norm();
+  }
+  return p;
+}
+
+/// Distance (mm) of point q from the sphere's centre or the cylinder's axis.
+double distance(const Placed& s, const Vector3d& q) {
+  Vector3d d = q - s.center;
+  if (s.cylinder) d -= d.dot(s.axis) * s.axis;
+  return d.norm();
+}
+
+/// Least distance (mm) of the straight part p -> q from the centre or the axis: the closest
+/// point of a segment to a point, or (cylinder) to a line, in the plane normal to the axis.
+double distance(const Placed& s, const Vector3d& p_in, const Vector3d& q_in) {
+  Vector3d p = p_in, q = q_in;
+  if (s.cylinder && std::isfinite(s.extent)) {  // clip to 0 <= h <= extent along the axis
+    const double hp = (p - s.center).dot(s.axis), hq = (q - s.center).dot(s.axis);
+    double t0 = 0, t1 = 1;
+    if (hp == hq) {
+      if (hp < 0 || hp > s.extent) return std::numeric_limits<double>::infinity();
+    } else {
+      t0 = std::clamp(-hp / (hq - hp), 0.0, 1.0);
+      t1 = std::clamp((s.extent - hp) / (hq - hp), 0.0, 1.0);
+      if (t0 > t1) std::swap(t0, t1);
+      if (t1 <= t0) return std::numeric_limits<double>::infinity();
+    }
+    p = p_in + t0 * (q_in - p_in);
+    q = p_in + t1 * (q_in - p_in);
+  }
+  Vector3d a = p - s.center, d = q - p;
+  if (s.cylinder) {
+    a -= a.dot(s.axis) * s.axis;
+    d -= d.dot(s.axis) * s.axis;
+  }
+  const double dd = d.squaredNorm();
+  const double t = dd > 0 ? std::clamp(-a.dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (a + t * d).norm();
+}
+
+bool is_strand(const ir::Model& m, size_t e) { return m.elements[e].kind != ir::ElementKind::bone; }
+
+/// The points of segment p's path where straight parts meet: a, each touched piece's tangent
+/// points in order, b.
+std::vector<Vector3d> corners(const Model& model, const Workspace& ws, size_t p) {
+  std::vector<Vector3d> pts{ws.x.col(col(model.path_nodes[p]))};
+  if (model.seg_wrap[p] >= 0 && ws.seg[p].wrapped) {
+    const size_t first = static_cast<size_t>(model.seg_wrap[p]);
+    for (size_t w = first; w < first + model.seg_wraps[p]; ++w)
+      if (ws.wrap[w].wrapped) {
+        pts.push_back(ws.wrap[w].tangent_a);
+        pts.push_back(ws.wrap[w].tangent_b);
+      }
+  }
+  pts.push_back(ws.x.col(col(model.path_nodes[p + 1])));
+  return pts;
+}
+
+bool wraps_surface(const Model& model, size_t p, size_t s) {
+  if (model.seg_wrap[p] < 0) return false;
+  const size_t first = static_cast<size_t>(model.seg_wrap[p]);
+  for (size_t w = first; w < first + model.seg_wraps[p]; ++w)
+    if (static_cast<size_t>(model.wraps[w].surface) == s) return true;
+  return false;
+}
+
+void ends_inside(const Model& model, const Workspace& ws, std::vector<SurfaceFinding>& out) {
+  for (const PackedWrap& w : model.wraps) {
+    const size_t p =
+        model.path_begin[static_cast<size_t>(w.element)] + static_cast<size_t>(w.segment);
+    const Placed s = place(model, ws.x, static_cast<size_t>(w.surface));
+    for (size_t k : {p, p + 1}) {
+      const int32_t node = model.path_nodes[k];
+      const double depth = s.radius - distance(s, ws.x.col(col(node)));
+      if (depth <= surface_tolerance(s.radius)) continue;
+      out.push_back({SurfaceFinding::Kind::end_inside, ir::ElementId(w.element),
+                     static_cast<uint32_t>(w.segment), ir::SurfaceId(w.surface), ir::NodeId(node),
+                     depth, s.radius});
+    }
+  }
+}
+
+void passes_through(const ir::Model& ir_model, const Model& model, const Workspace& ws,
+                    std::vector<SurfaceFinding>& out) {
+  std::vector<Placed> placed;
+  for (size_t s = 0; s < model.surfaces.size(); ++s) placed.push_back(place(model, ws.x, s));
+  for (size_t e = 0; e < model.elements(); ++e) {
+    if (!is_strand(ir_model, e)) continue;
+    for (uint32_t p = model.path_begin[e]; p + 1 < model.path_begin[e + 1]; ++p) {
+      const std::vector<Vector3d> pts = corners(model, ws, p);
+      for (size_t s = 0; s < placed.size(); ++s) {
+        if (wraps_surface(model, p, s)) continue;
+        double nearest = placed[s].radius;
+        for (size_t k = 0; k + 1 < pts.size(); k += 2)  // straight parts: a-t1, t2-t3, ..., -b
+          nearest = std::min(nearest, distance(placed[s], pts[k], pts[k + 1]));
+        const double depth = placed[s].radius - nearest;
+        if (depth <= surface_tolerance(placed[s].radius)) continue;
+        out.push_back({SurfaceFinding::Kind::pass_through, ir::ElementId(static_cast<int32_t>(e)),
+                       p - model.path_begin[e], ir::SurfaceId(static_cast<int32_t>(s)),
+                       ir::NodeId(), depth, placed[s].radius});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<SurfaceFinding> check_surfaces(const ir::Model& ir_model, const Model& model,
+                                           const Workspace& ws) {
+  std::vector<SurfaceFinding> out;
+  ends_inside(model, ws, out);
+  passes_through(ir_model, model, ws, out);
+  return out;
+}
+
+}  // namespace sinew::runtime
