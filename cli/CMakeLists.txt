@@ -3,6 +3,7 @@
 # atomic output, solver diagnostics), so they are unit-tested on hand-built IR and results.
 sinew_library(NAME cli
   SOURCES session.cpp warning_flags.cpp results.cpp joints.cpp output.cpp solve_report.cpp
+          surface_report.cpp
   DEPS sinew::ir sinew::support)
 target_compile_definitions(sinew_cli PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
 # batch/merge pieces that need no frontend or runtime: plan, params, table, spec, output, progress.

@@ -8,6 +8,7 @@
 #include "cli/pipeline.hpp"
 #include "cli/results.hpp"
 #include "cli/solve_report.hpp"
+#include "cli/surface_report.hpp"
 #include "cli/warning_flags.hpp"
 
 namespace sinew::cli {
@@ -75,6 +76,7 @@ int solve_and_print(const RunArgs& args, const ir::Model& model, Session& sessio
     if (results.back().name.empty())
       results.back().name = which ? model.cases[which->index()].name : "default";
     report_unsolved(model, results.back(), options, session.diags());
+    report_surfaces(model, results.back(), session.diags());
     all_solved = all_solved && results.back().report.converged();
   }
   if (!write_output(render(args, model, results), args.output, session)) return kUsage;

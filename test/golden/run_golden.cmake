@@ -5,6 +5,7 @@
 #   FILE.sarif   the same with --diagnostics-format sarif (stderr), if the sidecar exists
 #   FILE.ir      `sinew ir FILE` stdout, if the sidecar exists
 #   FILE.out     `sinew run FILE --format table` stdout, then a line `% exit: N`, if it exists
+#   FILE.runerr  the same run's stderr (its run-time diagnostics), if it exists
 # Option lines: see below. The fail_ rule: a file named
 # fail_*.sinew must make check report an error (exit 1 or 2); any other must not (exit 0).
 # With the environment variable SINEW_BLESS=1 the sidecars are rewritten (.stderr is created).
@@ -81,6 +82,9 @@ if(EXISTS "${FILE}.ir")
 endif()
 if(EXISTS "${FILE}.out")
   golden("${FILE}.out" stdout+exit run ${FILE} --format table --color=never ${run_args})
+endif()
+if(EXISTS "${FILE}.runerr")
+  golden("${FILE}.runerr" stderr run ${FILE} --format table --color=never ${run_args})
 endif()
 
 if(failures)
