@@ -78,10 +78,31 @@ void Lowerer::resolve(const Pending& p) {
   }
 }
 
+namespace {
+
+/// A mirror negates every wrap side before the surfaces are resolved; a sphere's side is the
+/// sense about (a - c) x (b - c), which a reflection leaves as it is (docs/physics.md), so
+/// the images of sphere wraps get their originals' sides back. Mirrors apply in order, so an
+/// image of an image copies an already restored side.
+void restore_sphere_sides(ir::Model& m) {
+  for (const ir::Mirror& mirror : m.mirrors)
+    for (const auto& [original, image] : mirror.elements) {
+      const auto& from = m.elements[original.index()].wraps;
+      auto& to = m.elements[image.index()].wraps;
+      for (size_t k = 0; k < to.size() && k < from.size(); ++k)
+        if (to[k].surface.valid() && to[k].surface.index() < m.surfaces.size() &&
+            m.surfaces[to[k].surface.index()].kind == ir::SurfaceKind::sphere)
+          to[k].side = from[k].side;
+    }
+}
+
+}  // namespace
+
 void Lowerer::finish() {
   suggestions_left_ = kSuggestionBudget;
   for (const MirrorRequest& r : mirrors_) apply_mirror(r);
   for (const Pending& p : pending_) resolve(p);
+  restore_sphere_sides(model_);
   for (const auto& [surface, bone] : bone_cylinders_) {
     auto it = elements_.find(bone.key);
     if (it == elements_.end()) {

@@ -198,7 +198,8 @@ TEST_CASE("mirror reflects an instance across a plane") {
   Compiled c;
   compile_text(c,
                "submodel Side(A) {\n  K = JOINT 10 5 3 1 /HINGE axis=(0, 0, 1)\n"
-               "  S = SPHERE (10, 5, 4) 2\n  T = TENDON A K 5 1e9 0.5 wrap=over(S, 0, 1)\n}\n"
+               "  S = SPHERE (10, 5, 4) 2\n  Y = CYLINDER (10, 5, 4) (1, 0, 0) 1\n"
+               "  T = TENDON A K 5 1e9 0.5 wrap=(over(S, 0, 1), over(Y, 0, -1))\n}\n"
                "O = JOINT 0 0 0 1 /GROUNDED\nradial = Side O\n"
                "ulnar = MIRROR radial normal=(0, 0, 1)\n");
   INFO(c.text());
@@ -209,7 +210,10 @@ TEST_CASE("mirror reflects an instance across a plane") {
   CHECK(c.model->node(*k).axis[2] == Approx(-1));
   auto t = c.model->find_element("ulnar.T");
   REQUIRE(t);
-  CHECK(c.model->element(*t).wraps.at(0).side == -1);
+  // A cylinder's side (about its reflected axis) is negated; a sphere's, defined by the
+  // ends, is kept (docs/physics.md).
+  CHECK(c.model->element(*t).wraps.at(0).side == 1);
+  CHECK(c.model->element(*t).wraps.at(1).side == 1);
   CHECK(c.model->surface(c.model->element(*t).wraps[0].surface).name == "ulnar.S");
   CHECK(c.model->node(c.model->element(*t).path[0]).name == "O");
   REQUIRE(c.model->mirrors.size() == 1);
