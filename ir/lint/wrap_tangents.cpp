@@ -15,7 +15,8 @@ Vec3 any_normal(const Vec3& v) {
   return *unit(cross(v, helper));
 }
 
-std::optional<WrapTangents> over_sphere(const Vec3& a, const Vec3& b, const Vec3& c, double r) {
+std::optional<WrapTangents> over_sphere(const Vec3& a, const Vec3& b, const Vec3& c, double r,
+                                        int side) {
   Vec3 pa = sub(a, c), pb = sub(b, c);
   double da = norm(pa), db = norm(pb);
   if (r <= 0 || da <= r || db <= r) return std::nullopt;
@@ -25,8 +26,10 @@ std::optional<WrapTangents> over_sphere(const Vec3& a, const Vec3& b, const Vec3
     if (dot(pa, pb) > 0) return std::nullopt;  // the same ray from the centre
     normal = any_normal(e1);  // opposite sides: every great circle is shortest, pick one
   }
-  Vec3 e2 = cross(scale(normal, 1 / norm(normal)), e1);
+  // Side -1: the long way round, the negative sense about (a - c) x (b - c).
+  Vec3 e2 = scale(cross(scale(normal, 1 / norm(normal)), e1), side < 0 ? -1.0 : 1.0);
   double theta = std::atan2(dot(pb, e2), dot(pb, e1));
+  if (theta < 0) theta += 2 * std::numbers::pi;
   double alpha_a = std::acos(r / da), alpha_b = std::acos(r / db);
   if (theta - alpha_a - alpha_b <= 0) return std::nullopt;
   auto on_circle = [&](double ang) {
@@ -65,7 +68,7 @@ std::optional<WrapTangents> over_cylinder(const Vec3& a, const Vec3& b, const Ve
 std::optional<WrapTangents> wrap_tangents(const ir::Model& m, const ir::Surface& s, int side,
                                           const ir::Vec3& a, const ir::Vec3& b) {
   Vec3 c = s.anchor_a ? m.node(*s.anchor_a).position : s.center;
-  if (s.kind == ir::SurfaceKind::sphere) return over_sphere(a, b, c, s.radius);
+  if (s.kind == ir::SurfaceKind::sphere) return over_sphere(a, b, c, s.radius, side);
   Vec3 axis_dir = s.axis;
   if (s.anchor_a && s.anchor_b) axis_dir = sub(m.node(*s.anchor_b).position, c);
   auto axis = unit(axis_dir);
