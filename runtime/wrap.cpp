@@ -185,7 +185,7 @@ SegmentGeometry wrap_sequence(const Vector3d& a, const Vector3d& b,
                               std::span<SegmentGeometry> pieces) {
   if (obstacles.size() == 1) return pieces[0] = obstacle_segment(a, b, obstacles[0]);
   for (SegmentGeometry& p : pieces) p = SegmentGeometry{};  // untouched to start with
-  constexpr int kMaxSweeps = 500;
+  constexpr int kMaxSweeps = 1000;
   const double tol = 1e-12 * std::max(1.0, 1e-3 * (a.norm() + b.norm()));  // mm
   for (int k = 0; k < kMaxSweeps; ++k)
     if (sweep(a, b, obstacles, pieces) <= tol) break;

@@ -291,3 +291,49 @@ TEST_CASE("a surface in a sequence switches off where the path misses it", "[run
   CHECK_FALSE(s.wrapped);
   CHECK(s.length == Approx((b - a).norm()));
 }
+
+TEST_CASE("two spheres in sequence match the relaxed shortest path", "[runtime][wrap]") {
+  // Independent: a polyline from a to b smoothed with both spheres pushing it out (as
+  // polyline_shortest does for one), against wrap_sequence's tangent-point fixed point.
+  const Vector3d c1(-15, 0, 0), c2(15, 1, 0), none(0, 0, 0);
+  const double r = 5;
+  const auto shortest = [&](const Vector3d& a, const Vector3d& b) {
+    const auto out = [&](const Vector3d& p) {
+      return push_out(push_out(p, c1, none, r), c2, none, r);
+    };
+    std::vector<Vector3d> pts;
+    for (int i = 0; i <= 64; ++i) pts.push_back(out(a + (b - a) * (i / 64.0)));
+    for (int level = 0; level < 4; ++level) {
+      for (int it = 0; it < 3000; ++it)
+        for (size_t i = 1; i + 1 < pts.size(); ++i) pts[i] = out(0.5 * (pts[i - 1] + pts[i + 1]));
+      if (level == 3) break;
+      std::vector<Vector3d> finer;
+      for (size_t i = 0; i + 1 < pts.size(); ++i) {
+        finer.push_back(pts[i]);
+        finer.push_back(out(0.5 * (pts[i] + pts[i + 1])));
+      }
+      finer.push_back(pts.back());
+      pts = std::move(finer);
+    }
+    double l = 0;
+    for (size_t i = 0; i + 1 < pts.size(); ++i) l += (pts[i + 1] - pts[i]).norm();
+    return l;
+  };
+  Obstacle s1, s2;
+  s1.center = c1;
+  s2.center = c2;
+  s1.radius = s2.radius = r;
+  const std::vector<Obstacle> obstacles = {s1, s2};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-4, 4);
+  int both = 0;
+  for (int k = 0; k < 6; ++k) {
+    const Vector3d a(-40, u(rng), u(rng)), b(40, u(rng), u(rng));
+    std::vector<SegmentGeometry> pieces(2);
+    const SegmentGeometry g = wrap_sequence(a, b, obstacles, pieces);
+    CAPTURE(k, pieces[0].wrapped, pieces[1].wrapped);
+    CHECK(g.length == Approx(shortest(a, b)).epsilon(2e-5));
+    if (pieces[0].wrapped && pieces[1].wrapped) ++both;
+  }
+  CHECK(both >= 3);
+}
