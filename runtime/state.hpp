@@ -42,9 +42,10 @@ void swap_states(Workspace& a, Workspace& b);
 void compute_positions(const Model& model, const Eigen::VectorXd& q, Eigen::Matrix3Xd& x);
 
 /// Segment starting at path index `p` for positions x (wrapped when it has wraps). `pieces`
-/// (indexed like model.wraps, or empty) receives each of its wraps' own piece.
+/// (indexed like model.wraps, or empty: pieces on the stack, dropped) receives each of its
+/// wraps' own piece.
 SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p,
-                                 std::span<SegmentGeometry> pieces);
+                                 std::span<SegmentGeometry> pieces = {});
 
 /// Evaluates everything at ws.q (positions, tensions, forces, contacts, generalized force,
 /// energy unless `with_energy` is false). Contacts on a surface that the node presses become
