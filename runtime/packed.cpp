@@ -159,10 +159,15 @@ void lower_elements(const ir::Model& model, Model& out) {
     out.seg_wraps.resize(out.path_nodes.size(), 0);
     // A segment's wraps are kept consecutive, in the order written (the order the path meets
     // them). verify() guarantees segments in range and valid surfaces.
-    std::vector<ir::Wrap> wraps = e.wraps;
-    std::stable_sort(wraps.begin(), wraps.end(),
-                     [](const ir::Wrap& x, const ir::Wrap& y) { return x.segment < y.segment; });
-    for (const ir::Wrap& w : wraps) {
+    const auto by_segment = [](const ir::Wrap& x, const ir::Wrap& y) {
+      return x.segment < y.segment;
+    };
+    std::vector<ir::Wrap> sorted;  // only when written out of segment order
+    if (!std::is_sorted(e.wraps.begin(), e.wraps.end(), by_segment)) {
+      sorted = e.wraps;
+      std::stable_sort(sorted.begin(), sorted.end(), by_segment);
+    }
+    for (const ir::Wrap& w : sorted.empty() ? e.wraps : sorted) {
       if (w.segment + 1 >= e.path.size() || !w.surface.valid()) continue;  // verify() rejects
       if (out.seg_wrap[base + w.segment] < 0)
         out.seg_wrap[base + w.segment] = static_cast<int32_t>(out.wraps.size());

@@ -192,13 +192,25 @@ void compute_positions(const Model& model, const Eigen::VectorXd& q, Eigen::Matr
                       model.weight[i][1] * x.col(col(model.source[i][1]));
 }
 
-SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p,
-                                 std::span<SegmentGeometry> pieces) {
-  const Vector3d a = x.col(col(model.path_nodes[p])), b = x.col(col(model.path_nodes[p + 1]));
-  const int32_t w = model.seg_wrap[p];
-  if (w < 0) return straight_segment(a, b);
-  const size_t first = static_cast<size_t>(w), count = model.seg_wraps[p];
-  // Up to kInline surfaces on the stack; a longer list allocates (never seen in models).
+namespace {
+
+/// Wrap w's surface where it is at positions x, with the wrap's side.
+Obstacle obstacle_of(const Model& model, const Eigen::Matrix3Xd& x, size_t w) {
+  const PackedWrap& wrap = model.wraps[w];
+  const size_t s = static_cast<size_t>(wrap.surface);
+  Obstacle o;
+  surface_frame(model, x, s, o.center, o.axis);
+  o.cylinder = model.surfaces[s].kind == ir::SurfaceKind::cylinder;
+  o.radius = model.surfaces[s].radius;
+  o.side = wrap.side;
+  return o;
+}
+
+/// A segment over wraps first .. first + count - 1 (count >= 2), in order. Up to kInline
+/// surfaces on the stack; a longer list allocates (never seen in models).
+SegmentGeometry over_sequence(const Model& model, const Eigen::Matrix3Xd& x, const Vector3d& a,
+                              const Vector3d& b, size_t first, size_t count,
+                              std::span<SegmentGeometry> pieces) {
   constexpr size_t kInline = 8;
   std::array<Obstacle, kInline> inline_obstacles;
   std::array<SegmentGeometry, kInline> inline_pieces;
@@ -206,15 +218,7 @@ SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, 
   std::vector<SegmentGeometry> many_pieces;
   std::span<Obstacle> obstacles(inline_obstacles.data(), std::min(count, kInline));
   if (count > kInline) obstacles = many_obstacles = std::vector<Obstacle>(count);
-  for (size_t k = 0; k < count; ++k) {
-    const PackedWrap& wrap = model.wraps[first + k];
-    const size_t s = static_cast<size_t>(wrap.surface);
-    Obstacle& o = obstacles[k];
-    surface_frame(model, x, s, o.center, o.axis);
-    o.cylinder = model.surfaces[s].kind == ir::SurfaceKind::cylinder;
-    o.radius = model.surfaces[s].radius;
-    o.side = wrap.side;
-  }
+  for (size_t k = 0; k < count; ++k) obstacles[k] = obstacle_of(model, x, first + k);
   std::span<SegmentGeometry> out;
   if (pieces.size() >= first + count)
     out = pieces.subspan(first, count);
@@ -223,6 +227,20 @@ SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, 
   else
     out = many_pieces = std::vector<SegmentGeometry>(count);
   return wrap_sequence(a, b, obstacles, out);
+}
+
+}  // namespace
+
+SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p,
+                                 std::span<SegmentGeometry> pieces) {
+  const Vector3d a = x.col(col(model.path_nodes[p])), b = x.col(col(model.path_nodes[p + 1]));
+  const int32_t w = model.seg_wrap[p];
+  if (w < 0) return straight_segment(a, b);
+  const size_t first = static_cast<size_t>(w), count = model.seg_wraps[p];
+  if (count > 1) return over_sequence(model, x, a, b, first, count, pieces);
+  const SegmentGeometry g = obstacle_segment(a, b, obstacle_of(model, x, first));
+  if (pieces.size() > first) pieces[first] = g;  // one surface: its piece is the segment
+  return g;
 }
 
 void evaluate(const Model& model, Workspace& ws, bool with_energy) {

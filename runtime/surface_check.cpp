@@ -73,8 +73,8 @@ bool is_strand(const ir::Model& m, size_t e) { return m.elements[e].kind != ir::
 
 /// The points of segment p's path where straight parts meet: a, each touched piece's tangent
 /// points in order, b.
-std::vector<Vector3d> corners(const Model& model, const Workspace& ws, size_t p) {
-  std::vector<Vector3d> pts{ws.x.col(col(model.path_nodes[p]))};
+void corners(const Model& model, const Workspace& ws, size_t p, std::vector<Vector3d>& pts) {
+  pts.assign(1, ws.x.col(col(model.path_nodes[p])));
   if (model.seg_wrap[p] >= 0 && ws.seg[p].wrapped) {
     const size_t first = static_cast<size_t>(model.seg_wrap[p]);
     for (size_t w = first; w < first + model.seg_wraps[p]; ++w)
@@ -84,7 +84,6 @@ std::vector<Vector3d> corners(const Model& model, const Workspace& ws, size_t p)
       }
   }
   pts.push_back(ws.x.col(col(model.path_nodes[p + 1])));
-  return pts;
 }
 
 bool wraps_surface(const Model& model, size_t p, size_t s) {
@@ -114,11 +113,13 @@ void ends_inside(const Model& model, const Workspace& ws, std::vector<SurfaceFin
 void passes_through(const ir::Model& ir_model, const Model& model, const Workspace& ws,
                     std::vector<SurfaceFinding>& out) {
   std::vector<Placed> placed;
+  if (model.surfaces.empty()) return;
   for (size_t s = 0; s < model.surfaces.size(); ++s) placed.push_back(place(model, ws.x, s));
+  std::vector<Vector3d> pts;  // one buffer for every segment's corners
   for (size_t e = 0; e < model.elements(); ++e) {
     if (!is_strand(ir_model, e)) continue;
     for (uint32_t p = model.path_begin[e]; p + 1 < model.path_begin[e + 1]; ++p) {
-      const std::vector<Vector3d> pts = corners(model, ws, p);
+      corners(model, ws, p, pts);
       for (size_t s = 0; s < placed.size(); ++s) {
         if (wraps_surface(model, p, s)) continue;
         double nearest = placed[s].radius;
