@@ -52,11 +52,17 @@ void pass_through(const ir::Model& m, const runtime::CaseResult& r,
                       fmt::format("segment {} runs through `{}`", f.segment, s.name));
   d.note(fmt::format(
       "at the solution, segment {} ({} -> {}) comes within {:.6g} mm of {} (radius {:.6g} mm) "
-      "and does not wrap it: the surface does not act on this strand",
+      "and {}: the surface does not act on this strand",
       f.segment, m.node(e.path.at(f.segment)).name, m.node(e.path.at(f.segment + 1)).name,
-      f.radius - f.depth, from_what(s), f.radius));
-  d.help(fmt::format("wrap it (wrap=over({}, {}, side)), or move the strand's nodes clear of it",
-                     s.name, f.segment));
+      f.radius - f.depth, from_what(s), f.radius,
+      f.listed ? "wraps it, but the path over its surfaces in order does not touch it (it "
+                 "overlaps the surface before it, or a tangent point lies inside it)"
+               : "does not wrap it"));
+  if (f.listed)
+    d.help("keep a segment's wrap surfaces apart, or put a via node between them");
+  else
+    d.help(fmt::format("wrap it (wrap=over({}, {}, side)), or move the strand's nodes clear of it",
+                       s.name, f.segment));
   add_frames(d, m, f.element);
 }
 

@@ -78,7 +78,7 @@ struct SurfaceResult {
 struct SurfaceFinding {
   enum class Kind : uint8_t {
     end_inside,    ///< an end of a wrapped segment is inside that surface: the wrap is ignored
-    pass_through,  ///< a straight part of a segment runs inside a surface the segment does not wrap
+    pass_through,  ///< a straight part of a segment runs inside a surface it does not wrap
   };
   Kind kind = Kind::pass_through;
   ir::ElementId element;
@@ -87,6 +87,9 @@ struct SurfaceFinding {
   ir::NodeId node;    ///< end_inside: the end node inside the surface
   double depth = 0;   ///< mm, how far inside (radius minus distance from centre / axis)
   double radius = 0;  ///< mm, the surface's radius
+  /// pass_through: the segment does list this surface, but the path over its surfaces in
+  /// order did not touch it (e.g. it overlaps the one before): the wrap was not honoured.
+  bool listed = false;
 };
 
 /// Results of one case; `elements`, `nodes`, `surfaces` are indexed like the IR's arrays.

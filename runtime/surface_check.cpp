@@ -86,11 +86,26 @@ void corners(const Model& model, const Workspace& ws, size_t p, std::vector<Vect
   pts.push_back(ws.x.col(col(model.path_nodes[p + 1])));
 }
 
-bool wraps_surface(const Model& model, size_t p, size_t s) {
-  if (model.seg_wrap[p] < 0) return false;
+enum class Listed { no, touched, untouched };
+
+/// Whether segment p wraps surface s, and if so whether its path touches it.
+Listed wraps_surface(const Model& model, const Workspace& ws, size_t p, size_t s) {
+  if (model.seg_wrap[p] < 0) return Listed::no;
+  Listed out = Listed::no;
   const size_t first = static_cast<size_t>(model.seg_wrap[p]);
-  for (size_t w = first; w < first + model.seg_wraps[p]; ++w)
-    if (static_cast<size_t>(model.wraps[w].surface) == s) return true;
+  for (size_t w = first; w < first + model.seg_wraps[p]; ++w) {
+    if (static_cast<size_t>(model.wraps[w].surface) != s) continue;
+    if (ws.wrap[w].wrapped) return Listed::touched;
+    out = Listed::untouched;
+  }
+  return out;
+}
+
+/// True when an end of segment p is inside surface s (S7010's case, reported there).
+bool end_inside(const Model& model, const Workspace& ws, size_t p, const Placed& s) {
+  for (size_t k : {p, p + 1})
+    if (s.radius - distance(s, ws.x.col(col(model.path_nodes[k]))) > surface_tolerance(s.radius))
+      return true;
   return false;
 }
 
@@ -121,7 +136,11 @@ void passes_through(const ir::Model& ir_model, const Model& model, const Workspa
     for (uint32_t p = model.path_begin[e]; p + 1 < model.path_begin[e + 1]; ++p) {
       corners(model, ws, p, pts);
       for (size_t s = 0; s < placed.size(); ++s) {
-        if (wraps_surface(model, p, s)) continue;
+        // A surface the segment wraps is checked only where the path missed it: touched, its
+        // straight parts are tangent to it; with an end inside, S7010 says so.
+        const Listed listed = wraps_surface(model, ws, p, s);
+        if (listed == Listed::touched) continue;
+        if (listed == Listed::untouched && end_inside(model, ws, p, placed[s])) continue;
         double nearest = placed[s].radius;
         for (size_t k = 0; k + 1 < pts.size(); k += 2)  // straight parts: a-t1, t2-t3, ..., -b
           nearest = std::min(nearest, distance(placed[s], pts[k], pts[k + 1]));
@@ -129,7 +148,7 @@ void passes_through(const ir::Model& ir_model, const Model& model, const Workspa
         if (depth <= surface_tolerance(placed[s].radius)) continue;
         out.push_back({SurfaceFinding::Kind::pass_through, ir::ElementId(static_cast<int32_t>(e)),
                        p - model.path_begin[e], ir::SurfaceId(static_cast<int32_t>(s)),
-                       ir::NodeId(), depth, placed[s].radius});
+                       ir::NodeId(), depth, placed[s].radius, listed == Listed::untouched});
       }
     }
   }

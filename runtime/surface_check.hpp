@@ -15,8 +15,9 @@ namespace sinew::runtime {
 inline double surface_tolerance(double r) { return 1e-6 + 1e-6 * r; }
 
 /// end_inside for every wrapped segment with an end inside its surface; pass_through for every
-/// (strand segment, surface it does not wrap) whose straight parts run deeper than
-/// surface_tolerance inside (the deepest part of that segment). Uses ws as last evaluated.
+/// (strand segment, surface it does not wrap, or wraps but did not touch) whose straight parts
+/// run deeper than surface_tolerance inside (the deepest part of that segment). Uses ws as
+/// last evaluated.
 std::vector<SurfaceFinding> check_surfaces(const ir::Model& ir_model, const Model& model,
                                            const Workspace& ws);
 

@@ -353,3 +353,28 @@ TEST_CASE("an end inside its wrap surface, and a strand through a surface it doe
   CHECK(through.depth == Approx(40));
   CHECK(through.radius == 50);
 }
+
+TEST_CASE("a wrapped surface that the sequence cannot touch is found, not dropped",
+          "[runtime][closed-form]") {
+  // S1 (r 10) sits almost inside S2 (r 15, 5 mm along x): the path leaves S1 at a point
+  // inside S2, so no path over S2 starts there and S2 stays untouched while the strand
+  // runs through it. The finding says the listed wrap was not honoured.
+  Strand s(1, 90);
+  auto s1 = s.b.surface(ir::SurfaceKind::sphere, {0, 0, 0}, 10);
+  auto s2 = s.b.surface(ir::SurfaceKind::sphere, {5, 0, 0}, 15);
+  s.b.m.nodes[0].position = {-50, 0, 1};
+  s.b.m.nodes[1].position = {50, 0, 1};
+  s.wrap(s1, 0);
+  s.wrap(s2, 0);
+  const auto res = test::solve(s.b.m, SolverKind::newton);
+  REQUIRE(res.report.converged());
+  REQUIRE(res.wraps.size() == 2);
+  CHECK(res.wraps[0].in_contact);
+  CHECK_FALSE(res.wraps[1].in_contact);
+  REQUIRE(res.surface_findings.size() == 1);
+  const auto& f = res.surface_findings[0];
+  CHECK(f.kind == runtime::SurfaceFinding::Kind::pass_through);
+  CHECK(f.surface == s2);
+  CHECK(f.listed);
+  CHECK(f.depth > 1);
+}
