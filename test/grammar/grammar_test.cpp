@@ -24,8 +24,8 @@ struct Parsed {
 }  // namespace
 
 TEST_CASE("every statement line of the seed paper's text box parses") {
-  std::ifstream in(std::string(SINEW_SOURCE_DIR) + "/../shared/seed/000_1c1baedf5b5bcb62.txt");
-  if (!in) in.open("/work/shared/seed/000_1c1baedf5b5bcb62.txt");
+  // The paper's text box, copied verbatim into the project (test/grammar/data/README.md).
+  std::ifstream in(std::string(SINEW_SOURCE_DIR) + "/test/grammar/data/seed_text_box.txt");
   REQUIRE(in);
   std::string line;
   int statements = 0;
