@@ -81,6 +81,7 @@ class Evaluator {
   std::optional<Value> eval_name(const syntax::Expr& e);
   std::optional<Value> eval_unary(const syntax::Expr& e);
   std::optional<Value> eval_binary(const syntax::Expr& e);
+  bool known_choice(const syntax::Expr& e, const Value& a, const Value& b);
   std::optional<Value> eval_call(const syntax::Expr& e);
   /// `toe_linear(0.02, 0.874)`, `hill(...)`, ...: nullopt with `*known` false for other names.
   std::optional<Value> eval_law(const syntax::Expr& e, bool* known);

@@ -1,4 +1,5 @@
 // Operators, functions and typed accessors of the evaluator.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <unordered_map>
@@ -17,6 +18,32 @@ bool is_vec(const Value& v) { return v.kind == Kind::vector; }
 ir::Vec3 scale(const ir::Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
 }  // namespace
 
+/// `variant == "text"` where the text is none of the variant's choices is always false (true
+/// for `!=`): a typo such as "braced " that would silently pick the other branch. E0361.
+bool Evaluator::known_choice(const Expr& e, const Value& a, const Value& b) {
+  for (size_t side = 0; side < 2; ++side) {
+    const Expr& name = *e.operands[side];
+    const Expr& text = *e.operands[1 - side];
+    if (name.kind != syntax::ExprKind::name || text.kind != syntax::ExprKind::string) continue;
+    const Binding* bound = scopes_.find(name.text);
+    if (!bound || !bound->is_variant || !variants_ || bound->index >= variants_->size()) continue;
+    const ir::Variant& v = (*variants_)[bound->index];
+    const std::string& s = (side == 0 ? b : a).s;
+    if (std::find(v.choices.begin(), v.choices.end(), s) != v.choices.end()) continue;
+    std::string list;
+    for (const auto& c : v.choices) list += (list.empty() ? "`" : ", `") + c + "`";
+    auto d = diags_.emit(Code::unknown_variant_choice, text.span,
+                         "\"" + s + "\" is not a choice of variant `" + v.name + "`",
+                         "never equal to it");
+    d.note("its choices are " + list + ": the comparison would always be " +
+           (e.text == "==" ? "false" : "true"));
+    if (auto close = support::closest_name(s, v.choices))
+      d.help("did you mean \"" + *close + "\"?");
+    return false;
+  }
+  return true;
+}
+
 std::optional<Value> Evaluator::eval_binary(const Expr& e) {
   auto a = eval(*e.operands[0]);
   auto b = eval(*e.operands[1]);
@@ -32,8 +59,10 @@ std::optional<Value> Evaluator::eval_binary(const Expr& e) {
     return Value::boolean(op == "&&" ? (a->b && b->b) : (a->b || b->b));
   }
   if (op == "==" || op == "!=" || op == "<" || op == ">" || op == "<=" || op == ">=") {
-    if (a->kind == Kind::string && b->kind == Kind::string && (op == "==" || op == "!="))
+    if (a->kind == Kind::string && b->kind == Kind::string && (op == "==" || op == "!=")) {
+      if (!known_choice(e, *a, *b)) return std::nullopt;
       return Value::boolean((a->s == b->s) == (op == "=="));
+    }
     if (a->kind == Kind::boolean && b->kind == Kind::boolean && (op == "==" || op == "!="))
       return Value::boolean((a->b == b->b) == (op == "=="));
     if (!is_num(*a) || !is_num(*b)) {

@@ -139,6 +139,7 @@ class Lowerer {
   /// Whether `element` is a BONE; an error at `ref` otherwise (`what` lies along it).
   bool is_bone(int32_t element, const NameRef& ref, std::string_view what);
   void check_insertions();
+  void check_muscle_setting(const ir::MuscleSetting& setting, const NameRef& ref);
   /// `form` is the statement's form for the error note; `{KIND}` in it stands for the kind
   /// word in upper case (built only when there is an error).
   bool check_args(const syntax::Stmt& s, size_t min_positional, size_t max_positional,

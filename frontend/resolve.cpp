@@ -65,10 +65,13 @@ void Lowerer::resolve(const Pending& p) {
       (p.index == 0 ? s.anchor_a : s.anchor_b) = ir::NodeId(id);
       break;
     }
-    case Pending::case_muscle:
-      model_.cases[static_cast<size_t>(p.owner)].muscles[static_cast<size_t>(p.index)].element =
-          ir::ElementId(id);
+    case Pending::case_muscle: {
+      auto& setting =
+          model_.cases[static_cast<size_t>(p.owner)].muscles[static_cast<size_t>(p.index)];
+      setting.element = ir::ElementId(id);
+      check_muscle_setting(setting, p.ref);
       break;
+    }
     case Pending::case_load:
       model_.cases[static_cast<size_t>(p.owner)].loads[static_cast<size_t>(p.index)].node =
           ir::NodeId(id);
@@ -89,6 +92,28 @@ bool Lowerer::is_bone(int32_t element, const NameRef& ref, std::string_view what
           "not a bone")
       .note(std::string(what) + " lies along a bone, the rigid link between two joints");
   return false;
+}
+
+// `force M F` only drives a force-source law and `activation M a` only a Hill law: on any other
+// element the runtime would ignore them, so the answer would silently be the unloaded one.
+void Lowerer::check_muscle_setting(const ir::MuscleSetting& setting, const NameRef& ref) {
+  const ir::Element& e = model_.element(setting.element);
+  const bool force_ok = !setting.force || e.law.kind == ir::LawKind::force_source;
+  const bool activation_ok = !setting.activation || e.law.kind == ir::LawKind::hill;
+  if (force_ok && activation_ok) return;
+  const char* command = force_ok ? "activation" : "force";
+  const char* needs = force_ok ? "a Hill muscle (`law=hill(...)`)"
+                               : "a force-source muscle (`law=force_source(...)`)";
+  diags_
+      .emit(Code::wrong_type, ref.span,
+            "`" + std::string(command) + "` sets " + needs + ": `" + ref.key + "` is a " +
+                std::string(ir::to_string(e.kind)) + " whose law is " +
+                std::string(ir::to_string(e.law.kind)),
+            "its law ignores this setting")
+      .note("the case would be solved as if this line were not there")
+      .help(force_ok ? "give the element a Hill law, or set its rest length with `length`"
+                     : "give the element `law=force_source(F)`, or set its rest length with "
+                       "`length`");
 }
 
 // An insertion is placed along its bone: it cannot be one of the bone's own ends.

@@ -267,8 +267,8 @@ TEST_CASE("cases, reports and variants") {
   const char* text =
       "variant topology = winslow | garcia_elias\n"
       "A = JOINT 0 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1\n"
-      "if topology == \"winslow\" {\n  M = MUSCLE A B 9 1e9 0.5\n} else {\n"
-      "  M = MUSCLE A B 8 1e9 0.5\n}\n"
+      "if topology == \"winslow\" {\n  M = MUSCLE A B 9 1e9 0.5 law=force_source\n} else {\n"
+      "  M = MUSCLE A B 8 1e9 0.5 law=force_source\n}\n"
       "case I {\n  force M 10 N\n}\ncase II {\n  mode forces\n  length M 7 mm\n"
       "  load B (0, -1, 0) N\n}\nreport M\n";
   Compiled c;
