@@ -60,10 +60,12 @@ bool contacts_outside(const Model& model, const Workspace& fresh, EquilibriumChe
 
 }  // namespace
 
-EquilibriumCheck check_equilibrium(const Model& model, const Workspace& solved, double tolerance) {
+EquilibriumCheck check_equilibrium(const Model& model, const Workspace& solved, double tolerance,
+                                   Workspace* scratch) {
   EquilibriumCheck out;
-  Workspace fresh;
-  init_workspace(model, fresh);
+  Workspace own;
+  if (!scratch) init_workspace(model, own);
+  Workspace& fresh = scratch ? *scratch : own;
   fresh.q = solved.q;
   evaluate(model, fresh, /*with_energy=*/false);
   if (!fresh.q.allFinite() || !fresh.gen_force.allFinite()) {

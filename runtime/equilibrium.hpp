@@ -28,7 +28,10 @@ struct EquilibriumCheck {
 };
 
 /// Checks `solved` (an evaluated state of `model`, possibly with corrected tensions) against
-/// `tolerance` (N). Allocates a workspace; costs about one evaluation.
-EquilibriumCheck check_equilibrium(const Model& model, const Workspace& solved, double tolerance);
+/// `tolerance` (N). Everything is recomputed from solved.q in `scratch` (a workspace sized for
+/// `model`, whatever it holds), or in one allocated here when it is null. Costs about one
+/// evaluation.
+EquilibriumCheck check_equilibrium(const Model& model, const Workspace& solved, double tolerance,
+                                   Workspace* scratch = nullptr);
 
 }  // namespace sinew::runtime

@@ -651,6 +651,7 @@ NewtonSolver::NewtonSolver(const Model& model, const SolverOptions& options)
     : impl_(std::make_unique<Impl>(model, options)) {}
 NewtonSolver::~NewtonSolver() = default;
 Workspace& NewtonSolver::workspace() { return impl_->ws; }
+Workspace& NewtonSolver::scratch() { return impl_->trial; }
 void NewtonSolver::restart(const Eigen::VectorXd& q) { impl_->restart(q); }
 bool NewtonSolver::iterate() { return impl_->iterate(); }
 SolveReport NewtonSolver::run() { return impl_->run(); }

@@ -26,6 +26,9 @@ class NewtonSolver {
   NewtonSolver& operator=(const NewtonSolver&) = delete;
 
   Workspace& workspace();
+  /// The line search's scratch state, free between iterations (the independent check uses it
+  /// rather than allocating a workspace of its own).
+  Workspace& scratch();
   /// Starts again from coordinates q (mm), forgetting the iteration count, the damping and
   /// the stop state: the pattern and ordering are kept. The model may have changed its loads
   /// and laws since (load continuation), not its structure.

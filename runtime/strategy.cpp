@@ -27,9 +27,12 @@ Attempt attempt_of(std::string strategy, const SolveReport& r, int relax_iterati
   return {std::move(strategy), r.status, r.iterations, relax_iterations, r.residual, r.detail};
 }
 
-Outcome finish(NewtonSolver& solver, SolveReport report, const Model& model, double tol) {
-  Outcome out{std::move(report), solver.workspace()};
-  check_report(model, out.state, tol, out.report);
+/// The solver's final state moved out (copied when the solver goes on: `reuse`) and checked
+/// in its scratch.
+Outcome finish(NewtonSolver& solver, SolveReport report, const Model& model, double tol,
+               bool reuse = false) {
+  Outcome out{std::move(report), reuse ? solver.workspace() : std::move(solver.workspace())};
+  check_report(model, out.state, tol, out.report, &solver.scratch());
   return out;
 }
 
@@ -105,7 +108,7 @@ Outcome relaxed(const Model& model, const SolverOptions& options, int& relax_ite
       break;
     }
     polish.restart(rws.q);
-    out = finish(polish, polish.run(), model, options.tolerance);
+    out = finish(polish, polish.run(), model, options.tolerance, /*reuse=*/true);
     if (out.ok() || !r.converged()) break;
   }
   return out;
@@ -187,9 +190,10 @@ void name_result(SolveReport& report, std::string strategy, std::vector<Attempt>
 
 }  // namespace
 
-bool check_report(const Model& model, const Workspace& ws, double tolerance, SolveReport& report) {
+bool check_report(const Model& model, const Workspace& ws, double tolerance, SolveReport& report,
+                  Workspace* scratch) {
   if (!report.converged()) return false;
-  const EquilibriumCheck check = check_equilibrium(model, ws, tolerance);
+  const EquilibriumCheck check = check_equilibrium(model, ws, tolerance, scratch);
   report.checked_residual = check.residual;
   report.checked = check.ok;
   if (check.ok) return true;

@@ -15,6 +15,8 @@ SolveReport solve_newton(const Model& model, const SolverOptions& options, Works
 
 /// The independent check applied to a report that says converged: on failure the status
 /// becomes `unverified` and the detail says why. Returns whether it passed.
-bool check_report(const Model& model, const Workspace& ws, double tolerance, SolveReport& report);
+/// `scratch`: as check_equilibrium's.
+bool check_report(const Model& model, const Workspace& ws, double tolerance, SolveReport& report,
+                  Workspace* scratch = nullptr);
 
 }  // namespace sinew::runtime
