@@ -65,7 +65,8 @@ void Progress::update(size_t done, size_t failed, bool force) {
   if (!force) {  // the bar at once, then at most 10 times a second; lines every interval
     if (mode_ == ProgressMode::bar && drawn_ && now - last_draw_ < std::chrono::milliseconds(100))
       return;
-    if (mode_ != ProgressMode::bar && now - last_draw_ < interval_) return;
+    // Lines: the first at once (a log shows the batch has started), then every interval.
+    if (mode_ != ProgressMode::bar && drawn_ && now - last_draw_ < interval_) return;
   }
   last_draw_ = now;
   double seconds = std::chrono::duration<double>(now - start_).count();
@@ -75,8 +76,10 @@ void Progress::update(size_t done, size_t failed, bool force) {
     drawn_ = true;
   } else if (mode_ == ProgressMode::log) {
     std::fprintf(stderr, "batch: %s\n", progress_line(done, total_, failed, seconds, 0).c_str());
+    drawn_ = true;
   } else {
     std::fputs(json_line(seconds).c_str(), stderr);
+    drawn_ = true;
   }
   std::fflush(stderr);
 }
