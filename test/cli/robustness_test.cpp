@@ -146,15 +146,7 @@ const char* const kVCable =
 
 /// `cat INPUT | sinew ARGS`: standard input is a pipe, as in a shell pipeline.
 Outcome pipe_into_sinew(const fs::path& input, const std::string& args) {
-  const auto out = scratch() / "stdout", err = scratch() / "stderr";
-  const std::string cmd = "cat '" + input.string() + "' | '" + SINEW_BINARY + "' " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Outcome o;
-  o.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  o.out = slurp(out);
-  o.err = slurp(err);
-  return o;
+  return sinew_test::run_captured("cat '" + input.string() + "' | '" + SINEW_BINARY + "' " + args);
 }
 }  // namespace
 

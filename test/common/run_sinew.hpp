@@ -39,17 +39,22 @@ inline void write(const std::filesystem::path& p, const std::string& text) {
   out << text;
 }
 
-/// Runs `sinew ARGS` through the shell; a death by signal shows up as an exit code >= 128.
-inline Outcome run(const std::string& args) {
-  const auto out = scratch() / "stdout", err = scratch() / "stderr";
-  const std::string cmd = std::string("'") + SINEW_BINARY + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
+/// Runs the shell command `cmd` with its stdout and stderr captured (in files named after
+/// `tag` in the scratch folder); a death by signal shows up as an exit code >= 128.
+inline Outcome run_captured(const std::string& cmd, const std::string& tag = "") {
+  const auto out = scratch() / (tag + "stdout"), err = scratch() / (tag + "stderr");
+  const std::string full = cmd + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(full.c_str());
   Outcome o;
   o.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
   o.out = slurp(out);
   o.err = slurp(err);
   return o;
+}
+
+/// Runs `sinew ARGS` through the shell.
+inline Outcome run(const std::string& args) {
+  return run_captured(std::string("'") + SINEW_BINARY + "' " + args);
 }
 
 }  // namespace sinew_test
