@@ -5,6 +5,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every library may end up in libsinew.so or the Python module: position-independent, and
+# nothing visible beyond what include/sinew/ marks SINEW_API.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+include(GNUInstallDirs)
 
 option(SINEW_WERROR "Treat warnings as errors" OFF)
 option(SINEW_BUILD_TESTS "Build the test suite" ON)
@@ -26,6 +32,7 @@ add_subdirectory(grammar)
 add_subdirectory(ir)
 add_subdirectory(frontend)
 add_subdirectory(runtime)
+add_subdirectory(engine)
 add_subdirectory(cli)
 
 if(SINEW_BUILD_TESTS)

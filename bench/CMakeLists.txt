@@ -35,3 +35,11 @@ target_compile_definitions(bench_sweep PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURC
 # The lint passes on a 1e5-strand star and a 1e5-node chain (issue 14: n log n at most).
 sinew_bench(bench_lint lint_bench.cpp)
 target_link_libraries(bench_lint PRIVATE sinew::lint)
+
+# The public API's kept Solver against a solve and a compile per change (issue 20).
+if(TARGET sinew_api)
+  add_executable(bench_api api_bench.cpp)
+  target_link_libraries(bench_api PRIVATE sinew::sinew benchmark::benchmark)
+  target_compile_definitions(bench_api PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  sinew_warnings(bench_api)
+endif()

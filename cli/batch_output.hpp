@@ -15,7 +15,8 @@
 #include "cli/batch_plan.hpp"
 #include "cli/batch_table.hpp"
 #include "cli/output.hpp"
-#include "cli/session.hpp"
+#include "engine/session.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli::batch {
 

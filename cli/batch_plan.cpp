@@ -7,7 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "cli/session.hpp"
+#include "engine/session.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli::batch {
 namespace {

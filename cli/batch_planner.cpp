@@ -6,7 +6,8 @@
 #include <map>
 
 #include "cli/batch_params.hpp"
-#include "cli/pipeline.hpp"
+#include "engine/pipeline.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli::batch {
 namespace {

@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "cli/batch_plan.hpp"
-#include "cli/session.hpp"
+#include "engine/session.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli::batch {
 

@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <exception>
 
-#include "cli/pipeline.hpp"
+#include "engine/pipeline.hpp"
 #include "cli/results.hpp"
-#include "cli/session.hpp"
-#include "cli/solve_report.hpp"
+#include "engine/session.hpp"
+#include "engine/solve_report.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli::batch {
 namespace {
@@ -117,9 +118,10 @@ void solve_cases(const Plan& plan, const ir::Model& model, Session& session, Run
     if (c.report.converged()) {
       const size_t first_row = out.rows.size();
       add_case_rows(model, c, out);
-      // S7004 (exact tensions, undetermined positions), S7005 (stopped at the rounding floor)
-      if (!c.report.unloaded.empty() || c.report.floor > 0) {
-        report_unsolved(model, c, options, session.diags());
+      // S7004 (exact tensions, undetermined positions), S7005 (stopped at the rounding floor),
+      // S7010 / S7011 (a wrap ignored, a strand through a surface)
+      if (!c.report.unloaded.empty() || c.report.floor > 0 || !c.surface_findings.empty()) {
+        report_result(model, c, options, session.diags());
         const std::string note = first_diagnostic(session, support::Severity::warning);
         for (size_t i = first_row; i < out.rows.size(); ++i) out.rows[i].message = note;
         session.diags().clear();

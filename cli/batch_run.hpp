@@ -7,7 +7,8 @@
 
 #include "cli/batch_plan.hpp"
 #include "cli/batch_table.hpp"
-#include "cli/session.hpp"
+#include "engine/session.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli::batch {
 

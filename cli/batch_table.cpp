@@ -8,7 +8,8 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
-#include "cli/session.hpp"
+#include "engine/session.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli::batch {
 namespace {

@@ -9,9 +9,10 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
-#include "cli/lint_config.hpp"
-#include "cli/pipeline.hpp"
-#include "cli/warning_flags.hpp"
+#include "engine/lint_config.hpp"
+#include "engine/pipeline.hpp"
+#include "engine/warning_flags.hpp"
+#include "cli/engine.hpp"
 #include "ir/lint/lint.hpp"
 
 namespace sinew::cli {

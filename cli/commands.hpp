@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/session.hpp"
+#include "engine/session.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli {
 

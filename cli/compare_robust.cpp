@@ -9,8 +9,9 @@
 #include "cli/compare_run.hpp"
 #include "cli/extensor_commands.hpp"
 #include "cli/output.hpp"
-#include "cli/pipeline.hpp"
-#include "cli/solve_report.hpp"
+#include "engine/pipeline.hpp"
+#include "engine/solve_report.hpp"
+#include "cli/engine.hpp"
 #include "support/json_writer.hpp"
 
 namespace sinew::cli {

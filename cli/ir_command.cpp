@@ -1,7 +1,8 @@
 // `sinew ir FILE`: print the verified IR as text (stable, diffable) or JSON.
 #include "cli/commands.hpp"
 #include "cli/output.hpp"
-#include "cli/pipeline.hpp"
+#include "engine/pipeline.hpp"
+#include "cli/engine.hpp"
 #include "frontend/compile.hpp"
 #include "ir/json.hpp"
 #include "ir/print.hpp"

@@ -5,7 +5,8 @@
 #pragma once
 #include <string>
 
-#include "cli/session.hpp"
+#include "engine/session.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli {
 

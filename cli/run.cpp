@@ -5,11 +5,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/output.hpp"
-#include "cli/pipeline.hpp"
+#include "engine/pipeline.hpp"
 #include "cli/results.hpp"
-#include "cli/solve_report.hpp"
-#include "cli/surface_report.hpp"
-#include "cli/warning_flags.hpp"
+#include "engine/warning_flags.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -72,11 +71,7 @@ int solve_and_print(const RunArgs& args, const ir::Model& model, Session& sessio
   std::vector<runtime::CaseResult> results;
   bool all_solved = true;
   for (const auto& which : *selected) {
-    results.push_back(runtime::solve_case(model, which, options));
-    if (results.back().name.empty())
-      results.back().name = which ? model.cases[which->index()].name : "default";
-    report_unsolved(model, results.back(), options, session.diags());
-    report_surfaces(model, results.back(), session.diags());
+    results.push_back(solve_and_report(model, which, options, session.diags()));
     all_solved = all_solved && results.back().report.converged();
   }
   if (!write_output(render(args, model, results), args.output, session)) return kUsage;

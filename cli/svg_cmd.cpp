@@ -5,10 +5,11 @@
 #include "cli/compare_run.hpp"
 #include "cli/extensor_commands.hpp"
 #include "cli/output.hpp"
-#include "cli/pipeline.hpp"
-#include "cli/solve_report.hpp"
+#include "engine/pipeline.hpp"
+#include "engine/solve_report.hpp"
 #include "cli/svg_picture.hpp"
-#include "cli/warning_flags.hpp"
+#include "engine/warning_flags.hpp"
+#include "cli/engine.hpp"
 
 namespace sinew::cli {
 namespace {

@@ -2,7 +2,7 @@
 # Depends on support and ir; Eigen stays inside (solve.hpp has none).
 sinew_library(NAME runtime
   SOURCES laws.cpp packed.cpp wrap.cpp state.cpp surface_check.cpp relax.cpp newton.cpp unloaded.cpp
-          solve.cpp generate.cpp factor.cpp floor.cpp equilibrium.cpp strategy.cpp
+          solve.cpp kept.cpp generate.cpp factor.cpp floor.cpp equilibrium.cpp strategy.cpp
   DEPS sinew::support sinew::ir Eigen3::Eigen fmt::fmt)
 
 # CHOLMOD (SuiteSparse 5, Debian's libsuitesparse-dev: no CMake package, so found by hand):

@@ -18,7 +18,7 @@
 // and runs its parallelism in batch's thread pool, so this definition, which the executable
 // exports in place of libgomp's, runs every OpenMP region of the process on the calling thread
 // (worksharing inside it sees a team of one, as for an orphaned construct).
-extern "C" void GOMP_parallel(void (*fn)(void*), void* data, unsigned /*threads*/,
+extern "C" __attribute__((visibility("default"))) void GOMP_parallel(void (*fn)(void*), void* data, unsigned /*threads*/,
                               unsigned /*flags*/) {
   fn(data);
 }

@@ -112,28 +112,35 @@ void check_collapsed(const ir::Model& ir_model, const Model& model, const Worksp
 
 }  // namespace
 
+CaseResult collect_result(const ir::Model& ir_model, const Model& model, const Workspace& ws,
+                          SolveReport report, double min_tension) {
+  CaseResult out;
+  out.report = std::move(report);
+  check_collapsed(ir_model, model, ws, min_tension, out.report);
+  fill_nodes(ir_model, model, ws, out);
+  fill_contacts(model, ws, out);
+  fill_elements(ir_model, model, ws, out);
+  fill_surfaces(model, ws, out);
+  out.surface_findings = check_surfaces(ir_model, model, ws);
+  return out;
+}
+
 CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which,
                       const SolverOptions& options) {
-  CaseResult out;
-  out.name = which ? ir_model.cases.at(which->index()).name : "default";
   const Model model = lower(ir_model, which);
   Workspace state;
+  SolveReport report;
   if (options.solver == SolverKind::relax) {
     init_workspace(model, state);
-    out.report = relax(model, state, options);
-    check_report(model, state, options.threshold, out.report);
+    report = relax(model, state, options);
+    check_report(model, state, options.threshold, report);
   } else {
-    out.report = solve_newton(model, options, state);
+    report = solve_newton(model, options, state);
   }
-  const Workspace* ws = &state;
-  check_collapsed(ir_model, model, *ws,
-                  options.solver == SolverKind::relax ? options.threshold : options.tolerance,
-                  out.report);
-  fill_nodes(ir_model, model, *ws, out);
-  fill_contacts(model, *ws, out);
-  fill_elements(ir_model, model, *ws, out);
-  fill_surfaces(model, *ws, out);
-  out.surface_findings = check_surfaces(ir_model, model, *ws);
+  const double min_tension =
+      options.solver == SolverKind::relax ? options.threshold : options.tolerance;
+  CaseResult out = collect_result(ir_model, model, state, std::move(report), min_tension);
+  out.name = which ? ir_model.cases.at(which->index()).name : "default";
   return out;
 }
 

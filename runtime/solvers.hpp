@@ -16,6 +16,12 @@ inline constexpr int kNewtonDefaultCap = 500;
 /// generalized force / its stiffness, then contacts are pushed out. ws must be initialised.
 SolveReport relax(const Model& model, Workspace& ws, const SolverOptions& options);
 
+/// The results of the state `ws` of `model` (lowered from `ir_model`) with its report: the
+/// zero-length-pull check (tensions above `min_tension`, N), node / element / surface / wrap
+/// results and the surface findings. `name` is left empty.
+CaseResult collect_result(const ir::Model& ir_model, const Model& model, const Workspace& ws,
+                          SolveReport report, double min_tension);
+
 /// Damped Newton on the total potential energy. Set-up (pattern, ordering, workspace)
 /// allocates; iterate() does not.
 class NewtonSolver {

@@ -2,8 +2,8 @@
 # threads, in one process. Compiles the run executor with the driver's pipeline directly.
 if(TARGET sinew_frontend AND TARGET sinew_runtime AND TARGET sinew_cli_batch)
   add_executable(bench_batch batch_bench.cpp
-                 ${PROJECT_SOURCE_DIR}/cli/batch_run.cpp ${PROJECT_SOURCE_DIR}/cli/pipeline.cpp)
-  target_link_libraries(bench_batch PRIVATE sinew::cli_batch sinew::cli sinew::frontend
+                 ${PROJECT_SOURCE_DIR}/cli/batch_run.cpp)
+  target_link_libraries(bench_batch PRIVATE sinew::cli_batch sinew::cli sinew::engine sinew::frontend
                         sinew::runtime sinew::ir sinew::support benchmark::benchmark)
   target_compile_definitions(bench_batch PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   sinew_warnings(bench_batch)

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/joints.hpp"
-#include "cli/solve_report.hpp"
+#include "engine/solve_report.hpp"
 
 using namespace sinew;
 using nlohmann::json;
@@ -132,9 +132,9 @@ TEST_CASE("an unsolved case becomes S7001 at the worst node's statement", "[cli]
   ir::Model m = two_strands(sm);
   support::DiagnosticEngine diags(sm);
   runtime::SolverOptions options;
-  cli::report_unsolved(m, solved("I"), options, diags);
+  engine::report_unsolved(m, solved("I"), options, diags);
   CHECK(diags.diagnostics().empty());
-  cli::report_unsolved(m, unsolved("II"), options, diags);
+  engine::report_unsolved(m, unsolved("II"), options, diags);
   REQUIRE(diags.diagnostics().size() == 1);
   const auto& d = diags.diagnostics()[0];
   CHECK(d.code == support::Code::not_converged);
@@ -153,7 +153,7 @@ TEST_CASE("a mechanism becomes S7002 naming the node and its free direction", "[
   runtime::CaseResult r = unsolved("default");
   r.report.status = runtime::Status::mechanism;
   r.report.free_direction = {0, 0, 1};
-  cli::report_unsolved(m, r, {}, diags);
+  engine::report_unsolved(m, r, {}, diags);
   REQUIRE(diags.diagnostics().size() == 1);
   const auto& d = diags.diagnostics()[0];
   CHECK(d.code == support::Code::mechanism);

@@ -1,4 +1,4 @@
-#include "cli/warning_flags.hpp"
+#include "engine/warning_flags.hpp"
 
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -20,9 +20,9 @@ const support::CodeInfo& some_warning() {
 }  // namespace
 
 TEST_CASE("-W flags become a severity policy", "[cli][warnings]") {
-  cli::Session session;
+  engine::Session session;
   const auto& w = some_warning();
-  auto policy = cli::parse_warning_flags(
+  auto policy = engine::parse_warning_flags(
       {"error", "no-" + std::string(w.code), "error=" + std::string(w.name)}, session);
   REQUIRE(policy);
   CHECK(policy->warnings_as_errors);
@@ -34,22 +34,22 @@ TEST_CASE("-W flags become a severity policy", "[cli][warnings]") {
 }
 
 TEST_CASE("an unknown -W name is a usage error with a did-you-mean", "[cli][warnings]") {
-  cli::Session session;
-  auto policy = cli::parse_warning_flags({"no-file-not-fuond"}, session);
+  engine::Session session;
+  auto policy = engine::parse_warning_flags({"no-file-not-fuond"}, session);
   CHECK_FALSE(policy);
   REQUIRE(session.diags().diagnostics().size() == 1);
   const auto& d = session.diags().diagnostics()[0];
   CHECK(d.code == support::Code::unknown_warning_flag);
   CHECK(d.message == "unknown diagnostic `file-not-fuond` in `-Wno-file-not-fuond`");
   CHECK(d.children.at(0).message == "did you mean `file-not-found`?");
-  CHECK(session.exit_code() == cli::kUsage);
+  CHECK(session.exit_code() == engine::kUsage);
 }
 
 TEST_CASE("-o writes the whole file or nothing", "[cli][output]") {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / "sinew_output_test";
   fs::create_directories(dir);
-  cli::Session session;
+  engine::Session session;
   std::string target = (dir / "out.json").string();
   REQUIRE(cli::write_output("{\"a\": 1}\n", target, session));
   std::ifstream in(target);
@@ -59,7 +59,7 @@ TEST_CASE("-o writes the whole file or nothing", "[cli][output]") {
   CHECK_FALSE(cli::write_output("x", dir.string(), session));
   CHECK(session.diags().diagnostics().size() == 2);
   CHECK(session.diags().diagnostics()[0].code == support::Code::output_unwritable);
-  CHECK(session.exit_code() == cli::kUsage);
+  CHECK(session.exit_code() == engine::kUsage);
   size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
   CHECK(files == 1);  // no temporary left behind

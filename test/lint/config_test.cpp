@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/lint_config.hpp"
+#include "engine/lint_config.hpp"
 
 namespace fs = std::filesystem;
 using sinew::support::Code;
@@ -40,15 +40,15 @@ std::optional<Severity> level_of(const sinew::support::SeverityPolicy& p, Code c
 TEST_CASE("the nearest config is found from the model's folder upward") {
   TempTree t;
   t.write("a/b/m.sinew", "");
-  auto none = sinew::cli::find_lint_config((t.root / "a/b/m.sinew").string());
+  auto none = sinew::engine::find_lint_config((t.root / "a/b/m.sinew").string());
   bool ours = none && none->find(t.root.string()) == 0;  // one above the temp folder is not ours
   CHECK(!ours);
   t.write(".sinew-lint.json", "{}");
-  auto found = sinew::cli::find_lint_config((t.root / "a/b/m.sinew").string());
+  auto found = sinew::engine::find_lint_config((t.root / "a/b/m.sinew").string());
   REQUIRE(found);
   CHECK(fs::path(*found) == t.root / ".sinew-lint.json");
   t.write("a/.sinew-lint.json", "{}");
-  CHECK(fs::path(*sinew::cli::find_lint_config((t.root / "a/b/m.sinew").string())) ==
+  CHECK(fs::path(*sinew::engine::find_lint_config((t.root / "a/b/m.sinew").string())) ==
         t.root / "a/.sinew-lint.json");
 }
 
@@ -63,7 +63,7 @@ TEST_CASE("rules by code or name; bad entries are reported and skipped") {
 })");
   sinew::support::SourceManager sm;
   sinew::support::DiagnosticEngine diags(sm);
-  auto p = sinew::cli::load_lint_config((t.root / ".sinew-lint.json").string(), sm, diags);
+  auto p = sinew::engine::load_lint_config((t.root / ".sinew-lint.json").string(), sm, diags);
   bool found = false;
   CHECK(!level_of(p, Code::lint_single_strand_node, &found));
   CHECK(found);
@@ -87,7 +87,7 @@ TEST_CASE("invalid JSON is one warning and an empty policy") {
   t.write(".sinew-lint.json", "{\"rules\": ");
   sinew::support::SourceManager sm;
   sinew::support::DiagnosticEngine diags(sm);
-  auto p = sinew::cli::load_lint_config((t.root / ".sinew-lint.json").string(), sm, diags);
+  auto p = sinew::engine::load_lint_config((t.root / ".sinew-lint.json").string(), sm, diags);
   CHECK(p.overrides.empty());
   REQUIRE(diags.diagnostics().size() == 1);
   CHECK(diags.diagnostics()[0].code == Code::lint_bad_config);
@@ -98,7 +98,7 @@ TEST_CASE("the command line wins over the config") {
   config.overrides.push_back({Code::lint_mechanism, std::nullopt});
   config.overrides.push_back({Code::lint_orphan_node, Severity::error});
   cli.overrides.push_back({Code::lint_mechanism, Severity::warning});
-  auto merged = sinew::cli::merge_policies(config, cli);
+  auto merged = sinew::engine::merge_policies(config, cli);
   bool found = false;
   CHECK(level_of(merged, Code::lint_mechanism, &found) == Severity::warning);
   CHECK(level_of(merged, Code::lint_orphan_node, &found) == Severity::error);
@@ -115,7 +115,7 @@ TEST_CASE("a config is read once for many models") {
   t.write(".sinew-lint.json", R"({"rules": {"nope": "off"}})");
   sinew::support::SourceManager sm;
   sinew::support::DiagnosticEngine diags(sm);
-  sinew::cli::LintConfigs configs;
+  sinew::engine::LintConfigs configs;
   configs.policy_for((t.root / "a/x.sinew").string(), {}, sm, diags);
   configs.policy_for((t.root / "a/b/y.sinew").string(), {}, sm, diags);
   CHECK(diags.diagnostics().size() == 1);

@@ -8,7 +8,7 @@
 #include "support/diagnostics.hpp"
 #include "support/source.hpp"
 
-namespace sinew::cli {
+namespace sinew::engine {
 
 /// Exit codes of CLI.md.
 enum Exit : int { kOk = 0, kErrors = 1, kUsage = 2, kNotConverged = 3 };
@@ -35,7 +35,9 @@ class Session {
   Session& operator=(const Session&) = delete;
 
   support::SourceManager& sources() { return sm_; }
+  const support::SourceManager& sources() const { return sm_; }
   support::DiagnosticEngine& diags() { return diags_; }
+  const support::DiagnosticEngine& diags() const { return diags_; }
 
   /// Holds `text` (an option's value) as a buffer so that diagnostics can point into it.
   support::Span add_command_line(std::string text);
@@ -59,4 +61,4 @@ bool is_usage_code(support::Code code);
 
 std::string_view version();
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

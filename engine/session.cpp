@@ -1,4 +1,4 @@
-#include "cli/session.hpp"
+#include "engine/session.hpp"
 
 #include <unistd.h>
 
@@ -12,7 +12,7 @@
 #define SINEW_VERSION "0.0.0"
 #endif
 
-namespace sinew::cli {
+namespace sinew::engine {
 
 std::string_view version() { return SINEW_VERSION; }
 
@@ -63,4 +63,4 @@ int Session::exit_code() const {
   return diags_.has_errors() ? kErrors : kOk;
 }
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

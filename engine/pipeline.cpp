@@ -1,10 +1,12 @@
-#include "cli/pipeline.hpp"
+#include "engine/pipeline.hpp"
 
 #include <fmt/format.h>
 
+#include "engine/solve_report.hpp"
+#include "engine/surface_report.hpp"
 #include "ir/verify.hpp"
 
-namespace sinew::cli {
+namespace sinew::engine {
 namespace {
 
 std::optional<frontend::Override> parse_override(const std::string& option, const std::string& text,
@@ -59,6 +61,32 @@ std::optional<ir::Model> compile_and_verify(const std::string& path,
   return model;
 }
 
+std::optional<ir::Model> compile_and_verify(support::FileId file,
+                                            const frontend::CompileOptions& options,
+                                            Session& session) {
+  size_t errors_before = session.diags().error_count();
+  std::optional<ir::Model> model =
+      frontend::compile(file, session.sources(), session.diags(), options);
+  if (!model || session.diags().error_count() > errors_before) return std::nullopt;
+  if (!ir::verify(*model, session.diags())) return std::nullopt;
+  return model;
+}
+
+void report_result(const ir::Model& model, const runtime::CaseResult& result,
+                   const runtime::SolverOptions& options, support::DiagnosticEngine& diags) {
+  report_unsolved(model, result, options, diags);
+  report_surfaces(model, result, diags);
+}
+
+runtime::CaseResult solve_and_report(const ir::Model& model, std::optional<ir::CaseId> which,
+                                     const runtime::SolverOptions& options,
+                                     support::DiagnosticEngine& diags) {
+  runtime::CaseResult result = runtime::solve_case(model, which, options);
+  if (result.name.empty()) result.name = which ? model.cases[which->index()].name : "default";
+  report_result(model, result, options, diags);
+  return result;
+}
+
 runtime::SolverOptions solver_options(const CommonOptions& options, const std::string& solver) {
   runtime::SolverOptions out;
   out.solver = solver == "relax" ? runtime::SolverKind::relax : runtime::SolverKind::newton;
@@ -68,4 +96,4 @@ runtime::SolverOptions solver_options(const CommonOptions& options, const std::s
   return out;
 }
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

@@ -1,8 +1,8 @@
-#include "cli/surface_report.hpp"
+#include "engine/surface_report.hpp"
 
 #include <fmt/format.h>
 
-namespace sinew::cli {
+namespace sinew::engine {
 namespace {
 
 support::Span element_span(const ir::Model& m, ir::ElementId id) {
@@ -78,4 +78,4 @@ void report_surfaces(const ir::Model& model, const runtime::CaseResult& result,
   }
 }
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

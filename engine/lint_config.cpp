@@ -1,11 +1,11 @@
-#include "cli/lint_config.hpp"
+#include "engine/lint_config.hpp"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string_view>
 #include <system_error>
 
-namespace sinew::cli {
+namespace sinew::engine {
 namespace {
 
 namespace fs = std::filesystem;
@@ -141,4 +141,4 @@ support::SeverityPolicy LintConfigs::policy_for(const std::string& model_path,
   return merge_policies(it->second, command_line);
 }
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

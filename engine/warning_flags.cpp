@@ -1,8 +1,8 @@
-#include "cli/warning_flags.hpp"
+#include "engine/warning_flags.hpp"
 
 #include <fmt/format.h>
 
-namespace sinew::cli {
+namespace sinew::engine {
 namespace {
 
 std::vector<std::string> every_code_and_name() {
@@ -60,4 +60,4 @@ std::optional<support::SeverityPolicy> parse_warning_flags(const std::vector<std
   return policy;
 }
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

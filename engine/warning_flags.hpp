@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/session.hpp"
+#include "engine/session.hpp"
 #include "support/diagnostics.hpp"
 
-namespace sinew::cli {
+namespace sinew::engine {
 
 /// Parses the values that followed `-W` (e.g. "error", "no-W1001", "error=unused-param").
 /// An unknown code or name is reported as E0007 with a did-you-mean on the option's text;
@@ -15,4 +15,4 @@ namespace sinew::cli {
 std::optional<support::SeverityPolicy> parse_warning_flags(const std::vector<std::string>& flags,
                                                            Session& session);
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

@@ -7,10 +7,10 @@
 #include "runtime/solve.hpp"
 #include "support/diagnostics.hpp"
 
-namespace sinew::cli {
+namespace sinew::engine {
 
 /// Reports `result` if it did not converge; for a converged case, only its unloaded nodes.
 void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
                      const runtime::SolverOptions& options, support::DiagnosticEngine& diags);
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

@@ -6,11 +6,11 @@
 #include "runtime/solve.hpp"
 #include "support/diagnostics.hpp"
 
-namespace sinew::cli {
+namespace sinew::engine {
 
 /// One diagnostic per finding of `result` (S7011 only for a converged case: an unsolved one
 /// has no geometry to judge).
 void report_surfaces(const ir::Model& model, const runtime::CaseResult& result,
                      support::DiagnosticEngine& diags);
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

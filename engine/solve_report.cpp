@@ -1,10 +1,8 @@
-#include "cli/solve_report.hpp"
+#include "engine/solve_report.hpp"
 
 #include <fmt/format.h>
 
-#include "cli/results.hpp"
-
-namespace sinew::cli {
+namespace sinew::engine {
 namespace {
 
 support::Span node_span(const ir::Model& m, ir::NodeId id) {
@@ -80,7 +78,7 @@ std::string attempts_line(const runtime::SolveReport& r) {
     const auto& a = r.attempts[i];
     out += fmt::format(
         "{} {} ({} after {} iterations{}, residual {:.3g} N)", i ? ";" : "", a.strategy,
-        status_name(a.status), a.iterations,
+        runtime::to_string(a.status), a.iterations,
         a.relax_iterations ? fmt::format(" and {} of relax", a.relax_iterations) : std::string(),
         a.residual);
   }
@@ -98,7 +96,7 @@ void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
   }
   support::Span span = node_span(model, r.worst_node);
   std::string who = node_label(model, r.worst_node);
-  std::string solver(solver_name(r.solver));
+  std::string solver(runtime::to_string(r.solver));
   if (r.status == runtime::Status::mechanism) {
     const auto& v = r.free_direction;
     auto d = diags.emit(support::Code::mechanism, span,
@@ -117,7 +115,7 @@ void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
                       nan ? fmt::format("case `{}` produced a non-finite value", result.name)
                           : fmt::format("case `{}` did not reach equilibrium", result.name),
                       fmt::format("largest residual at {}", who));
-  d.note(fmt::format("{} stopped ({}) after {} iterations", solver, status_name(r.status),
+  d.note(fmt::format("{} stopped ({}) after {} iterations", solver, runtime::to_string(r.status),
                      r.iterations));
   d.note(
       fmt::format("largest residual {:.6g} N at {} (threshold {} N)", r.residual, who,
@@ -129,4 +127,4 @@ void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
   add_frames(d, model, r.worst_node);
 }
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

@@ -11,7 +11,7 @@
 
 #include "support/diagnostics.hpp"
 
-namespace sinew::cli {
+namespace sinew::engine {
 
 inline constexpr const char* kLintConfigName = ".sinew-lint.json";
 
@@ -42,4 +42,4 @@ class LintConfigs {
   std::map<std::string, support::SeverityPolicy> loaded_;
 };
 
-}  // namespace sinew::cli
+}  // namespace sinew::engine

@@ -1,0 +1,74 @@
+// runtime::CaseResult -> sinew::Result (plain values, names instead of ids), with the
+// diagnostics the CLI would print for it.
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "engine/api_internal.hpp"
+#include "engine/pipeline.hpp"
+
+namespace sinew {
+namespace {
+
+SolveReport report_of(const ir::Model& model, const runtime::SolveReport& r) {
+  SolveReport out;
+  out.status = std::string(runtime::to_string(r.status));
+  out.solver = std::string(runtime::to_string(r.solver));
+  out.strategy = r.strategy;
+  out.iterations = r.iterations;
+  out.residual = r.residual;
+  out.checked_residual = r.checked_residual;
+  out.checked = r.checked;
+  if (r.worst_node.valid() && r.worst_node.index() < model.nodes.size())
+    out.worst_node = model.node(r.worst_node).name;
+  out.detail = r.detail;
+  for (const runtime::Attempt& a : r.attempts)
+    out.attempts.push_back({a.strategy, std::string(runtime::to_string(a.status)), a.iterations,
+                            a.residual, a.detail});
+  return out;
+}
+
+template <class T>
+const T& by_name(const std::vector<T>& items, const std::string& name, const char* what) {
+  auto it = std::find_if(items.begin(), items.end(), [&](const T& x) { return x.name == name; });
+  if (it == items.end()) throw Error(fmt::format("the result has no {} `{}`", what, name));
+  return *it;
+}
+
+}  // namespace
+
+Result to_result(const Model::Impl& model, const runtime::CaseResult& result,
+                 const runtime::SolverOptions& options) {
+  const ir::Model& m = model.ir;
+  Result out;
+  out.case_name = result.name;
+  out.converged = result.report.converged();
+  out.report = report_of(m, result.report);
+  out.elements.reserve(result.elements.size());
+  for (size_t e = 0; e < result.elements.size(); ++e) {
+    const runtime::ElementResult& r = result.elements[e];
+    out.elements.push_back({m.elements[e].name, std::string(ir::to_string(m.elements[e].kind)),
+                            r.tension, r.length, r.rest_length, r.slack});
+  }
+  out.nodes.reserve(result.nodes.size());
+  for (size_t i = 0; i < result.nodes.size(); ++i) {
+    const runtime::NodeResult& r = result.nodes[i];
+    out.nodes.push_back({m.nodes[i].name, r.position, r.reaction, r.contact});
+  }
+  support::DiagnosticEngine diags(model.session->sources());
+  engine::report_result(m, result, options, diags);
+  out.diagnostics = snapshot(model.session, diags);
+  return out;
+}
+
+double Result::tension(const std::string& name) const {
+  return by_name(elements, name, "element").tension;
+}
+const NodeResult& Result::node(const std::string& name) const {
+  return by_name(nodes, name, "node");
+}
+const ElementResult& Result::element(const std::string& name) const {
+  return by_name(elements, name, "element");
+}
+
+}  // namespace sinew

@@ -1,0 +1,7 @@
+#include "sinew/sinew.hpp"
+
+namespace sinew {
+
+std::string version() { return SINEW_VERSION; }
+
+}  // namespace sinew

@@ -1,0 +1,119 @@
+#include <catch2/catch.hpp>
+
+#include "sinew/sinew.hpp"
+#include "test/api/junction.hpp"
+
+TEST_CASE("api: compile a string and solve it to the closed form") {
+  sinew::Compilation c = sinew::compile_string(kJunction, "junction.sinew");
+  REQUIRE(c);
+  CHECK(c.diagnostics.error_count() == 0);
+  CHECK(c.model->cases() == std::vector<std::string>{"pull"});
+  sinew::Result r = c.model->solve();
+  REQUIRE(r.converged);
+  CHECK(r.case_name == "pull");
+  CHECK(r.report.checked);
+  CHECK(r.report.status == "converged");
+  CHECK(r.tension("CS") == Approx(11.08).margin(0.02));
+  CHECK(r.tension("LR") == Approx(9.97).margin(0.02));
+  CHECK(r.tension("LU") == Approx(r.tension("LR")).epsilon(1e-9));
+  CHECK(r.tension("EC") == Approx(30).epsilon(1e-12));
+  // Equilibrium of the junction from the returned values: the reactions balance the muscle.
+  const sinew::NodeResult& o = r.node("O");
+  REQUIRE(o.reaction);
+  CHECK(o.reaction->at(0) == Approx(-30).margin(1e-6));
+  CHECK_THROWS_AS(r.tension("XX"), sinew::Error);
+}
+
+TEST_CASE("api: params and variants override the source, with units") {
+  sinew::CompileOptions options;
+  options.params["E_slip"] = "2GPa";
+  sinew::Compilation c = sinew::compile_string(kJunction, "junction.sinew", options);
+  REQUIRE(c);
+  sinew::Result r = c.model->solve();
+  REQUIRE(r.converged);
+  CHECK(r.tension("CS") > 11.08 + 1);  // the stiffer slip takes more
+  bool found = false;
+  for (const sinew::ParamInfo& p : c.model->params())
+    if (p.name == "E_slip") found = p.value == Approx(2000);  // N/mm^2
+  CHECK(found);
+
+  options.params["E_slip"] = "2mm";  // wrong dimension: a diagnostic, not an exception
+  sinew::Compilation bad = sinew::compile_string(kJunction, "junction.sinew", options);
+  CHECK_FALSE(bad);
+  REQUIRE(bad.diagnostics.error_count() >= 1);
+}
+
+TEST_CASE("api: a mistake is a diagnostic value with code, place and rendering") {
+  const std::string text = "A = JOINT 0 0 0 1 /GROUNDED\nT = TENDON A B 10 1e9 0.5\n";
+  sinew::Compilation c = sinew::compile_string(text, "bad.sinew");
+  REQUIRE_FALSE(c);
+  REQUIRE(c.diagnostics.has_errors());
+  const sinew::Diagnostic& d = c.diagnostics.all().front();
+  CHECK(d.code.size() == 5);
+  CHECK(d.code[0] == 'E');
+  CHECK(d.level == sinew::Level::error);
+  REQUIRE(d.location);
+  CHECK(d.location->file == "bad.sinew");
+  CHECK(d.location->line == 2);
+  CHECK(d.location->column == 14);  // the `B`
+  CHECK(d.location->length == 1);
+  CHECK(d.message.find('B') != std::string::npos);
+  const std::string shown = c.diagnostics.text();
+  CHECK(shown.find("bad.sinew:2:14") != std::string::npos);
+  CHECK(shown.find('^') != std::string::npos);
+  CHECK(c.diagnostics.json().find(d.code) != std::string::npos);
+  CHECK(c.diagnostics.sarif().find("\"version\": \"2.1.0\"") != std::string::npos);
+}
+
+TEST_CASE("api: a missing file is a diagnostic without a location") {
+  sinew::Compilation c = sinew::compile_file("/nonexistent/model.sinew");
+  REQUIRE_FALSE(c);
+  REQUIRE(c.diagnostics.all().size() == 1);
+  CHECK_FALSE(c.diagnostics.all()[0].location);
+}
+
+TEST_CASE("api: compile a file, lint on request") {
+  sinew::CompileOptions options;
+  options.lint = true;
+  sinew::Compilation c =
+      sinew::compile_file(SINEW_SOURCE_DIR "/examples/extensor/finger.sinew", options);
+  REQUIRE(c);
+  CHECK(c.model->nodes().size() > 20);
+  CHECK(c.model->variants().count("topology") == 1);
+  std::vector<sinew::Result> all = c.model->solve_all();
+  REQUIRE(all.size() == c.model->cases().size());
+  for (const sinew::Result& r : all) CHECK(r.converged);
+}
+
+TEST_CASE("api: solve options are checked, unknown cases named") {
+  sinew::Compilation c = sinew::compile_string(kJunction, "junction.sinew");
+  REQUIRE(c);
+  sinew::SolveOptions options;
+  options.case_name = "pul";
+  try {
+    (void)c.model->solve(options);
+    FAIL("no exception");
+  } catch (const sinew::Error& e) {
+    CHECK(std::string(e.what()).find("did you mean `pull`") != std::string::npos);
+  }
+  options.case_name = "";
+  options.solver = "gauss";
+  CHECK_THROWS_AS(c.model->solve(options), sinew::Error);
+  options.solver = "relax";
+  sinew::Result relaxed = c.model->solve(options);
+  REQUIRE(relaxed.converged);
+  sinew::Result newton = c.model->solve();
+  CHECK(relaxed.tension("CS") == Approx(newton.tension("CS")).margin(0.3));
+}
+
+TEST_CASE("api: a string imports the stdlib") {
+  const std::string text =
+      "import materials\nA = JOINT 0 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1\n"
+      "T = TENDON A B 9 mm string_E string_r\ncase c { load B (2, 0, 0) N }\n";
+  sinew::Compilation c = sinew::compile_string(text, "imports.sinew");
+  INFO(c.diagnostics.text());
+  REQUIRE(c);
+  sinew::Result r = c.model->solve();
+  REQUIRE(r.converged);
+  CHECK(r.tension("T") == Approx(2).epsilon(1e-9));
+}
