@@ -25,7 +25,13 @@ shared freely; give each thread its own Solver. See docs/python.md.
 
 import os as _os
 
-from . import _sinew
+try:
+    from . import _sinew
+except ImportError as _e:  # e.g. the source folder python/ on sys.path before the build tree
+    raise ImportError(
+        "sinew: the compiled module _sinew is not beside %s; import sinew from the build tree "
+        "(PYTHONPATH=build/<preset>/python) or an installed copy, not from the source folder "
+        "python/ (%s)" % (_os.path.dirname(__file__), _e)) from _e
 from ._sinew import (  # noqa: F401  (re-exported)
     Attempt,
     Diagnostic,

@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""Repeated kept solves of the extensor model from Python, against the C++ bench_api.
+
+Each solve changes EC's force (20..30 N, a new value every time) on
+examples/extensor/finger.sinew case I and solves through a kept sinew.Solver, warm-started,
+as bench/api_bench.cpp's BM_KeptSolver does in C++. Measured, one thread and two threads
+(one Solver per thread, one shared Model):
+
+  keep    solver.solve(forces={"EC": f}, keep=True): the same work as BM_KeptSolver
+          (set_force + solve) plus the Python call and the Result object
+  fresh   solver.solve(forces={"EC": f}): the default semantics, reset() to the compiled
+          case first, then set_force + solve
+
+With --bench-api PATH, BM_KeptSolver is run in the same session, interleaved with the Python
+rounds, and the ratios are printed. The median of --rounds rounds is reported for each.
+
+  PYTHONPATH=build/ci/python python3 python/bench_solver.py --bench-api build/ci/bench/bench_api
+"""
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import threading
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+
+def force_at(k):
+    return 20 + (k % 1000) * 0.01
+
+
+def run_python(model, threads, seconds, keep):
+    """Total kept solves per second over `threads` threads, each with its own Solver."""
+    solvers = [model.solver(case="I") for _ in range(threads)]
+    for s in solvers:  # the first (cold) solve and a warm one, outside the timing
+        s.solve(forces={"EC": 25.0}, keep=keep)
+        s.solve(forces={"EC": 25.5}, keep=keep)
+    counts = [0] * threads
+    failed = [0] * threads
+    start_barrier = threading.Barrier(threads + 1)
+    stop = time.perf_counter() + 1e9
+    stop_box = [stop]
+
+    def work(i):
+        s = solvers[i]
+        k = 0
+        bad = 0
+        start_barrier.wait()
+        end = stop_box[0]
+        while time.perf_counter() < end:
+            for _ in range(50):
+                r = s.solve(forces={"EC": force_at(k)}, keep=keep)
+                bad += not r.converged
+                k += 1
+        counts[i] = k
+        failed[i] = bad
+
+    workers = [threading.Thread(target=work, args=(i,)) for i in range(threads)]
+    for w in workers:
+        w.start()
+    t0 = time.perf_counter()
+    stop_box[0] = t0 + seconds
+    start_barrier.wait()
+    for w in workers:
+        w.join()
+    elapsed = time.perf_counter() - t0
+    if sum(failed):
+        print("  warning: %d solves did not converge" % sum(failed), file=sys.stderr)
+    return sum(counts) / elapsed
+
+
+def run_cxx(bench_api, seconds):
+    """BM_KeptSolver's solves/s for 1 and 2 threads, from Google Benchmark's JSON."""
+    out = subprocess.run(
+        [bench_api, "--benchmark_filter=BM_KeptSolver", "--benchmark_format=json",
+         "--benchmark_min_time=%g" % seconds],
+        check=True, capture_output=True, text=True).stdout
+    rates = {}
+    for b in json.loads(out)["benchmarks"]:
+        threads = int(b["threads"])
+        rates[threads] = float(b["solves/s"])
+    return rates
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--model", default=os.path.join(ROOT, "examples/extensor/finger.sinew"))
+    ap.add_argument("--seconds", type=float, default=2.0, help="per measurement")
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--bench-api", help="build/<preset>/bench/bench_api, run interleaved")
+    ap.add_argument("--json", help="write the medians here")
+    args = ap.parse_args()
+
+    # This script's folder holds the package's sources (python/sinew/, without _sinew):
+    # import the built one from PYTHONPATH instead.
+    sys.path[:] = [p for p in sys.path if os.path.abspath(p or os.curdir) != HERE]
+    import sinew
+
+    model = sinew.compile(args.model)
+    print("sinew %s, %s, case I, %d nodes, %d elements; %d cores, load average %.1f"
+          % (sinew.__version__, os.path.relpath(args.model, ROOT), len(model.nodes),
+             len(model.elements), os.cpu_count(), os.getloadavg()[0]))
+    samples = {}
+
+    def add(key, value):
+        samples.setdefault(key, []).append(value)
+
+    for rnd in range(args.rounds):
+        for threads in (1, 2):
+            add(("python keep", threads), run_python(model, threads, args.seconds, True))
+            add(("python fresh", threads), run_python(model, threads, args.seconds, False))
+        if args.bench_api:
+            for threads, rate in run_cxx(args.bench_api, args.seconds).items():
+                add(("C++ BM_KeptSolver", threads), rate)
+        print("  round %d done (load average %.1f)" % (rnd + 1, os.getloadavg()[0]))
+
+    medians = {k: statistics.median(v) for k, v in samples.items()}
+    print("\n%-20s %8s %14s %14s %10s" % ("", "threads", "solves/s", "vs C++", "2T / 1T"))
+    for name in ("C++ BM_KeptSolver", "python keep", "python fresh"):
+        for threads in (1, 2):
+            key = (name, threads)
+            if key not in medians:
+                continue
+            cxx = medians.get(("C++ BM_KeptSolver", threads))
+            ratio = "%.2f" % (medians[key] / cxx) if cxx else "-"
+            scale = ("%.2fx" % (medians[key] / medians[(name, 1)])) if threads == 2 else ""
+            print("%-20s %8d %14.0f %14s %10s" % (name, threads, medians[key], ratio, scale))
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"%s/%d" % k: v for k, v in medians.items()}, f, indent=2)
+
+
+if __name__ == "__main__":
+    main()
