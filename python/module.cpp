@@ -19,6 +19,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <type_traits>
 #include <set>
 #include <string>
 #include <utility>
@@ -213,11 +214,22 @@ struct Changes {
   std::map<std::string, std::string> params;
 
   template <class T>
-  static std::vector<std::pair<std::string, T>> items(const py::object& d) {
+  static std::vector<std::pair<std::string, T>> items(const py::object& d, const char* what) {
     std::vector<std::pair<std::string, T>> out;
     if (d.is_none()) return out;
-    for (const auto& [key, value] : d.cast<py::dict>())
-      out.emplace_back(py::str(key).cast<std::string>(), value.template cast<T>());
+    if (!py::isinstance<py::dict>(d))
+      throw py::type_error(std::string(what) + ": expected a dict name -> value");
+    for (const auto& [key, value] : d.cast<py::dict>()) {
+      const std::string name = py::str(key).cast<std::string>();
+      try {
+        out.emplace_back(name, value.template cast<T>());
+      } catch (const py::cast_error&) {
+        throw py::type_error(std::string(what) + " `" + name + "`: expected " +
+                             (std::is_same_v<T, sinew::Vec3> ? "(x, y, z), three numbers"
+                                                              : "a number") +
+                             ", got " + std::string(py::repr(value)));
+      }
+    }
     return out;
   }
 };
@@ -282,6 +294,11 @@ PYBIND11_MODULE(_sinew, m) {
 
   // sinew::Error -> sinew.Error (a ValueError): a caller's mistake in using the API.
   py::register_exception<sinew::Error>(m, "Error", PyExc_ValueError);
+  m.attr("Error").attr("__doc__") =
+      "A mistake in using the API (a ValueError): an unknown node, element, case or solver "
+      "name (the message names it, with a \"did you mean\"), a wrong kind of element for a "
+      "setting, a non-finite value. Never raised for a mistake in a model's source (that is "
+      "sinew.CompileError).";
 
   // ---- diagnostics ----------------------------------------------------------------------
   py::class_<sinew::DiagnosticNote>(m, "Note",
@@ -289,7 +306,7 @@ PYBIND11_MODULE(_sinew, m) {
       .def_property_readonly(
           "level", [](const sinew::DiagnosticNote& n) { return level_name(n.level); },
           "\"note\" or \"help\".")
-      .def_readonly("message", &sinew::DiagnosticNote::message)
+      .def_readonly("message", &sinew::DiagnosticNote::message, "The note's text.")
       .def_property_readonly(
           "file",
           [](const sinew::DiagnosticNote& n) -> py::object {
@@ -322,7 +339,7 @@ PYBIND11_MODULE(_sinew, m) {
       .def_property_readonly(
           "level", [](const sinew::Diagnostic& d) { return level_name(d.level); },
           "\"error\", \"warning\", \"note\" or \"help\".")
-      .def_readonly("message", &sinew::Diagnostic::message)
+      .def_readonly("message", &sinew::Diagnostic::message, "The diagnostic's text.")
       .def_readonly("label", &sinew::Diagnostic::label, "The primary span's label.")
       .def_property_readonly(
           "file",
@@ -407,10 +424,10 @@ PYBIND11_MODULE(_sinew, m) {
   py::class_<sinew::Attempt>(m, "Attempt", "One strategy newton tried for a solve.")
       .def_readonly("strategy", &sinew::Attempt::strategy,
                     "\"newton\", \"stiff-limit\", \"continuation\" or \"relax+newton\".")
-      .def_readonly("status", &sinew::Attempt::status)
-      .def_readonly("iterations", &sinew::Attempt::iterations)
+      .def_readonly("status", &sinew::Attempt::status, "As SolveReport.status.")
+      .def_readonly("iterations", &sinew::Attempt::iterations, "Newton iterations of this attempt.")
       .def_readonly("residual", &sinew::Attempt::residual, "N.")
-      .def_readonly("detail", &sinew::Attempt::detail)
+      .def_readonly("detail", &sinew::Attempt::detail, "Why it stopped.")
       .def("__repr__", [](const sinew::Attempt& a) {
         return "<sinew.Attempt " + a.strategy + " " + a.status + " after " +
                std::to_string(a.iterations) + " iterations>";
@@ -422,7 +439,7 @@ PYBIND11_MODULE(_sinew, m) {
       .def_readonly("solver", &sinew::SolveReport::solver, "\"newton\" or \"relax\".")
       .def_readonly("strategy", &sinew::SolveReport::strategy,
                     "newton: the strategy that produced the result.")
-      .def_readonly("iterations", &sinew::SolveReport::iterations)
+      .def_readonly("iterations", &sinew::SolveReport::iterations, "Iterations of the strategy that produced the result.")
       .def_readonly("residual", &sinew::SolveReport::residual,
                     "N, the largest residual force on a free coordinate.")
       .def_readonly("checked_residual", &sinew::SolveReport::checked_residual,
@@ -559,7 +576,7 @@ PYBIND11_MODULE(_sinew, m) {
 
   // ---- the model ------------------------------------------------------------------------
   py::class_<sinew::NodeInfo>(m, "NodeInfo", "A node of the compiled model.")
-      .def_readonly("name", &sinew::NodeInfo::name)
+      .def_readonly("name", &sinew::NodeInfo::name, "The node's name.")
       .def_readonly("kind", &sinew::NodeInfo::kind, "free, grounded, hinge, slider, insertion.")
       .def_property_readonly(
           "position", [](const sinew::NodeInfo& n) { return vec(n.position); },
@@ -568,7 +585,7 @@ PYBIND11_MODULE(_sinew, m) {
         return "<sinew.NodeInfo " + n.name + " (" + n.kind + ")>";
       });
   py::class_<sinew::ElementInfo>(m, "ElementInfo", "An element of the compiled model.")
-      .def_readonly("name", &sinew::ElementInfo::name)
+      .def_readonly("name", &sinew::ElementInfo::name, "The element's name (submodel instances prefixed: \"radial.LB\").")
       .def_readonly("kind", &sinew::ElementInfo::kind, "bone, muscle, tendon, pulley, ligament.")
       .def_readonly("law", &sinew::ElementInfo::law,
                     "linear, tension_linear, toe_linear, ..., force_source, hill.")
@@ -580,7 +597,7 @@ PYBIND11_MODULE(_sinew, m) {
         return "<sinew.ElementInfo " + e.name + " (" + e.kind + ", " + e.law + ")>";
       });
   py::class_<sinew::ParamInfo>(m, "Param", "A param of the compiled model.")
-      .def_readonly("name", &sinew::ParamInfo::name)
+      .def_readonly("name", &sinew::ParamInfo::name, "The param's name.")
       .def_readonly("value", &sinew::ParamInfo::value,
                     "The value in internal units (mm, N, rad, N/mm^2).")
       .def_readonly("unit", &sinew::ParamInfo::unit,
@@ -713,14 +730,14 @@ PYBIND11_MODULE(_sinew, m) {
              const py::object& rest_lengths, const py::object& moduli,
              const py::object& positions, bool keep) {
             Changes c;
-            c.loads = Changes::items<sinew::Vec3>(loads);
-            c.forces = Changes::items<double>(forces);
-            c.lengths = Changes::items<double>(lengths);
+            c.loads = Changes::items<sinew::Vec3>(loads, "loads");
+            c.forces = Changes::items<double>(forces, "forces");
+            c.lengths = Changes::items<double>(lengths, "lengths");
             c.params = text_map(params, "param");
-            c.activations = Changes::items<double>(activations);
-            c.rest_lengths = Changes::items<double>(rest_lengths);
-            c.moduli = Changes::items<double>(moduli);
-            c.positions = Changes::items<sinew::Vec3>(positions);
+            c.activations = Changes::items<double>(activations, "activations");
+            c.rest_lengths = Changes::items<double>(rest_lengths, "rest_lengths");
+            c.moduli = Changes::items<double>(moduli, "moduli");
+            c.positions = Changes::items<sinew::Vec3>(positions, "positions");
             sinew::Result r;
             {
               py::gil_scoped_release nogil;
@@ -849,7 +866,8 @@ PYBIND11_MODULE(_sinew, m) {
             std::lock_guard lock(s.mutex);
             return s.solver.warm_solves();
           },
-          "How many solves were accepted from the warm start.")
+          "How many solves were accepted without newton's ladder (from the last equilibrium; "
+          "with warm_start=False from the start geometry, reusing the set-up).")
       .def_property_readonly(
           "cold_solves",
           [](PySolver& s) {
