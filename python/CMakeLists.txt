@@ -29,9 +29,16 @@ endforeach()
 # ${CMAKE_INSTALL_LIBDIR}: under /usr that is lib/x86_64-linux-gnu, which no python searches.
 set(SINEW_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where the package `sinew` is installed, relative to CMAKE_INSTALL_PREFIX")
-file(RELATIVE_PATH sinew_python_to_lib
-     ${CMAKE_INSTALL_PREFIX}/${SINEW_PYTHON_INSTALL_DIR}/sinew
-     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+foreach(dir SINEW_PYTHON_INSTALL_DIR CMAKE_INSTALL_LIBDIR)
+  if(IS_ABSOLUTE "${${dir}}")
+    set(sinew_abs_${dir} "${${dir}}")
+  else()
+    set(sinew_abs_${dir} "${CMAKE_INSTALL_PREFIX}/${${dir}}")
+  endif()
+endforeach()
+file(RELATIVE_PATH sinew_python_to_lib ${sinew_abs_SINEW_PYTHON_INSTALL_DIR}/sinew
+     ${sinew_abs_CMAKE_INSTALL_LIBDIR})
+string(REGEX REPLACE "/$" "" sinew_python_to_lib "${sinew_python_to_lib}")
 set_target_properties(sinew_python PROPERTIES INSTALL_RPATH "$ORIGIN/${sinew_python_to_lib}")
 install(TARGETS sinew_python LIBRARY DESTINATION ${SINEW_PYTHON_INSTALL_DIR}/sinew
         COMPONENT python)
