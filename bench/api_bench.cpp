@@ -34,8 +34,7 @@ void BM_KeptSolver(benchmark::State& state) {
     failed += r.converged ? 0 : 1;
     benchmark::DoNotOptimize(r.elements.data());
   }
-  state.counters["solves/s"] =
-      benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsRate);
+  state.SetItemsProcessed(k);  // items/s: solves per second, all threads together
   state.counters["failed"] = static_cast<double>(failed);
   state.counters["cold"] = solver.cold_solves();
 }
@@ -50,8 +49,7 @@ void BM_ModelSolve(benchmark::State& state) {
     benchmark::DoNotOptimize(r.elements.data());
     ++k;
   }
-  state.counters["solves/s"] =
-      benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsRate);
+  state.SetItemsProcessed(k);  // items/s: solves per second, all threads together
 }
 BENCHMARK(BM_ModelSolve)->Threads(1)->Threads(2)->UseRealTime();
 
@@ -68,8 +66,7 @@ void BM_CompileAndSolve(benchmark::State& state) {
     benchmark::DoNotOptimize(r.elements.data());
     ++k;
   }
-  state.counters["solves/s"] =
-      benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsRate);
+  state.SetItemsProcessed(k);  // items/s: solves per second, all threads together
 }
 BENCHMARK(BM_CompileAndSolve)->UseRealTime();
 
