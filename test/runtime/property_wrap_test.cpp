@@ -1,0 +1,199 @@
+// A property over generated networks with wraps, contact and bones (seeded): every result
+// newton calls converged is an equilibrium by a check written here from the returned values
+// alone — at each free node the load, the contact force and each strand's reported tension
+// along its reported direction (towards the next path point, or the tangent point where its
+// wrap meets the surface) sum to zero — and no contact node is inside its surface. Wraps make
+// the energy non-convex, so tensions are not compared with relax; the solve must still
+// succeed on nearly every network. Fewer networks under the sanitizers (same seeds).
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "test/runtime/build.hpp"
+
+namespace sinew::test {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kNetworks = 60;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr int kNetworks = 60;
+#else
+constexpr int kNetworks = 600;
+#endif
+#else
+constexpr int kNetworks = 600;
+#endif
+
+ir::Vec3 scaled_unit(const ir::Vec3& from, const ir::Vec3& to, double t) {
+  const ir::Vec3 d = sub(to, from);
+  const double l = norm(d);
+  return l > 0 ? ir::Vec3{t * d[0] / l, t * d[1] / l, t * d[2] / l} : ir::Vec3{};
+}
+
+struct Generator {
+  std::mt19937 rng;
+  std::uniform_real_distribution<double> unit{-1, 1}, frac{0, 1};
+  Builder b;
+  std::vector<ir::NodeId> anchors, free;
+  ir::SurfaceId sphere, cylinder;
+
+  explicit Generator(uint32_t seed) : rng(seed) {}
+
+  bool outside(const ir::Vec3& p, double margin) const {
+    const ir::Surface& s = b.m.surface(sphere);
+    const ir::Surface& c = b.m.surface(cylinder);
+    const ir::Vec3 d = sub(p, c.center);
+    const double along = d[0] * c.axis[0] + d[1] * c.axis[1] + d[2] * c.axis[2];
+    const ir::Vec3 radial{d[0] - along * c.axis[0], d[1] - along * c.axis[1],
+                          d[2] - along * c.axis[2]};
+    return dist(p, s.center) > s.radius + margin && norm(radial) > c.radius + margin;
+  }
+
+  /// A strand from `a` to `c`, wrapping `surface` on its only segment when given.
+  void strand(ir::NodeId a, ir::NodeId c, std::optional<ir::SurfaceId> surface) {
+    const double l = dist(b.m.node(a).position, b.m.node(c).position);
+    // EA 5e3-5e4 N (strains under ~1 %: the nodes stay near their start, pressed on the
+    // sphere if they start by it); rest lengths about the start length (some strands slack),
+    // a wrapped one shorter, so that it stays taut around its surface.
+    const double rest = l * (surface ? 0.99 + 0.01 * frac(rng) : 0.99 + 0.03 * frac(rng));
+    const auto e =
+        b.tendon("S" + std::to_string(b.m.elements.size()), {a, c}, 5e3 + 4.5e4 * frac(rng), rest);
+    if (surface) b.m.elements[e.index()].wraps.push_back({0, *surface, 0});
+  }
+
+  ir::Model build() {
+    ir::Vec3 axis{unit(rng), unit(rng), unit(rng)};
+    const double n = std::max(norm(axis), 1e-3);
+    axis = {axis[0] / n, axis[1] / n, axis[2] / n};
+    // Both surfaces near the middle, the free nodes around them: strands to anchors on the
+    // far side must wrap.
+    sphere = b.surface(ir::SurfaceKind::sphere, {3 * unit(rng), 3 * unit(rng), 3 * unit(rng)},
+                       8 + 6 * frac(rng));
+    cylinder = b.surface(ir::SurfaceKind::cylinder, {3 * unit(rng), 3 * unit(rng), 3 * unit(rng)},
+                         3 + 4 * frac(rng), axis);
+    for (int i = 0; i < 6; ++i) {
+      ir::Vec3 d{unit(rng), unit(rng), unit(rng)};
+      const double m = std::max(norm(d), 1e-3);
+      anchors.push_back(
+          b.ground("G" + std::to_string(i), {100 * d[0] / m, 100 * d[1] / m, 100 * d[2] / m}));
+    }
+    const int count = 2 + static_cast<int>(rng() % 4);
+    while (static_cast<int>(free.size()) < count) {
+      ir::Vec3 p{35 * unit(rng), 35 * unit(rng), 35 * unit(rng)};
+      const bool contact = rng() % 3 == 0;
+      if (contact) {  // 1.5 mm off the sphere it will be pressed onto
+        const ir::Surface& s = b.m.surface(sphere);
+        const ir::Vec3 d = scaled_unit({}, p, s.radius + 1.5);
+        p = {s.center[0] + d[0], s.center[1] + d[1], s.center[2] + d[2]};
+      }
+      if (!outside(p, 1) || (!contact && norm(p) < 18)) continue;
+      free.push_back(b.node("N" + std::to_string(free.size()), p));
+      if (contact) b.m.nodes.back().contacts.push_back(sphere);
+    }
+    for (size_t i = 0; i < free.size(); ++i) tie(i);
+    return b.m;
+  }
+
+  /// A new anchor opposite `node` about the middle (within ~10 mm), so that a strand to it
+  /// passes the surfaces there.
+  ir::NodeId far_anchor(ir::NodeId node) {
+    const ir::Vec3 p = b.m.node(node).position;
+    const double l = norm(p);
+    const ir::Vec3 q{-100 * p[0] / l + 10 * unit(rng), -100 * p[1] / l + 10 * unit(rng),
+                     -100 * p[2] / l + 10 * unit(rng)};
+    return b.ground("F" + std::to_string(b.m.nodes.size()), q);
+  }
+
+  void tie(size_t i) {
+    const ir::NodeId node = free[i];
+    const size_t first = rng() % anchors.size();
+    for (size_t k = 0; k < 3 + rng() % 2; ++k) {
+      const auto r = rng() % 10;  // 0-3 over the sphere, 4-5 over the cylinder
+      std::optional<ir::SurfaceId> over;
+      if (r < 4)
+        over = sphere;
+      else if (r < 6)
+        over = cylinder;
+      strand(node, over ? far_anchor(node) : anchors[(first + 2 * k) % 6], over);
+    }
+    if (i > 0) strand(node, free[rng() % i], std::nullopt);
+    if (rng() % 3 == 0) b.bone("B" + std::to_string(i), node, anchors[(first + 1) % 6], 1e5);
+    ir::Vec3 load{10 * unit(rng), 10 * unit(rng), 10 * unit(rng)};
+    if (!b.m.node(node).contacts.empty()) {  // pressed towards the sphere it may not enter
+      const ir::Vec3 in = scaled_unit(b.m.node(node).position, b.m.surface(sphere).center, 60);
+      for (size_t k = 0; k < 3; ++k) load[k] = 0.3 * load[k] + in[k];
+    }
+    b.load(node, load);
+  }
+};
+
+/// The largest force imbalance at a free node (N), from the result's values only.
+double imbalance(const ir::Model& m, const runtime::CaseResult& r, double& scale) {
+  std::vector<ir::Vec3> net(m.nodes.size(), ir::Vec3{});
+  auto add = [&](size_t i, const ir::Vec3& f) {
+    for (int k = 0; k < 3; ++k) net[i][static_cast<size_t>(k)] += f[static_cast<size_t>(k)];
+  };
+  for (const ir::PointLoad& load : m.cases.front().loads) add(load.node.index(), load.force);
+  for (size_t i = 0; i < m.nodes.size(); ++i)
+    if (r.nodes[i].contact) add(i, *r.nodes[i].contact);
+  scale = 1;
+  for (size_t e = 0; e < m.elements.size(); ++e) {
+    const double t = r.elements[e].tension;
+    scale = std::max(scale, std::abs(t));
+    const auto& path = m.elements[e].path;
+    for (size_t s = 0; s + 1 < path.size(); ++s) {
+      const size_t a = path[s].index(), c = path[s + 1].index();
+      ir::Vec3 toward_c = r.nodes[c].position, toward_a = r.nodes[a].position;
+      for (const runtime::WrapResult& w : r.wraps)
+        if (w.element.index() == e && w.segment == s && w.in_contact) {
+          toward_c = w.tangent_in;
+          toward_a = w.tangent_out;
+        }
+      add(a, scaled_unit(r.nodes[a].position, toward_c, t));
+      add(c, scaled_unit(r.nodes[c].position, toward_a, t));
+    }
+  }
+  double worst = 0;
+  for (size_t i = 0; i < m.nodes.size(); ++i)
+    if (m.nodes[i].kind == ir::NodeKind::free) worst = std::max(worst, norm(net[i]));
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("random networks with wraps, contact and bones: every converged result balances",
+          "[runtime][property]") {
+  int converged = 0, wrapped = 0, pressed = 0;
+  std::vector<uint32_t> failed;
+  for (uint32_t seed = 1; seed <= kNetworks; ++seed) {
+    CAPTURE(seed);
+    const ir::Model m = Generator(seed).build();
+    const auto r = solve(m, runtime::SolverKind::newton);
+    if (!r.report.converged()) {  // told as such; both solvers fail on these (see below)
+      failed.push_back(seed);
+      continue;
+    }
+    ++converged;
+    double scale = 1;
+    REQUIRE(imbalance(m, r, scale) <= 1e-6 * scale);
+    for (const runtime::WrapResult& w : r.wraps) wrapped += w.in_contact;
+    const ir::Surface& sphere = m.surfaces[0];
+    for (size_t i = 0; i < m.nodes.size(); ++i) {
+      if (m.nodes[i].contacts.empty()) continue;
+      const double d = dist(r.nodes[i].position, sphere.center);
+      REQUIRE(d >= sphere.radius - 1e-6);
+      pressed += r.nodes[i].contact && norm(*r.nodes[i].contact) > 0;
+    }
+  }
+  INFO("converged " << converged << " of " << kNetworks << "; wraps in contact " << wrapped
+                    << "; nodes pressed on the sphere " << pressed << "; not converged: seeds "
+                    << Catch::Detail::stringify(failed));
+  // Measured: 596 of 600 converge. On the other four (seeds 443, 461, 508, 578) relax fails
+  // too (residuals of 58-272 N at 1e-6 N): whether they have an equilibrium is not known.
+  CHECK(converged >= kNetworks * 98 / 100);
+  CHECK(wrapped > kNetworks);       // the family does exercise wrapping...
+  CHECK(pressed > kNetworks / 20);  // ...and contact
+}
+
+}  // namespace sinew::test
