@@ -3,6 +3,7 @@ add_library(sinew_bench_support STATIC models.cpp)
 target_link_libraries(sinew_bench_support PUBLIC sinew::frontend sinew::runtime sinew::ir
                                                  sinew::support fmt::fmt)
 target_compile_definitions(sinew_bench_support PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(sinew_bench_support PUBLIC ${PROJECT_SOURCE_DIR})  # bench/*.hpp
 sinew_warnings(sinew_bench_support)
 
 # heap_meter.cpp replaces the global operator new: it goes into each executable, not a library.

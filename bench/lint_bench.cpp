@@ -7,7 +7,7 @@
 #include <cmath>
 #include <memory>
 
-#include "ir/lint/lint.hpp"
+#include "lint/lint.hpp"
 #include "ir/model.hpp"
 #include "support/diagnostics.hpp"
 

@@ -16,7 +16,6 @@ set_target_properties(sinew_api PROPERTIES OUTPUT_NAME sinew VERSION ${PROJECT_V
                                            SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(sinew_api PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(sinew_api PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sinew_api PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sinew_api PRIVATE sinew::engine)
 sinew_warnings(sinew_api)

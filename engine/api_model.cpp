@@ -7,7 +7,7 @@
 #include "engine/api_internal.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/warning_flags.hpp"
-#include "ir/lint/lint.hpp"
+#include "lint/lint.hpp"
 #include "ir/print.hpp"
 
 namespace sinew {

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "cli/batch_pool.hpp"
-#include "cli/batch_run.hpp"
-#include "cli/batch_table.hpp"
+#include "batch/batch_pool.hpp"
+#include "batch/batch_run.hpp"
+#include "batch/batch_table.hpp"
 
 namespace fs = std::filesystem;
 using namespace sinew::cli::batch;

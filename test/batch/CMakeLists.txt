@@ -2,7 +2,7 @@
 # table's write/read round trip, the ordered thread pool.
 sinew_test(NAME batch_unit_tests
   SOURCES plan_test.cpp params_test.cpp table_test.cpp pool_test.cpp
-  DEPS sinew::cli_batch)
+  DEPS sinew::batch)
 
 # The sinew binary end to end: determinism across --jobs, failures kept, resume, shards + merge.
 if(TARGET sinew)

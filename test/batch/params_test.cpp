@@ -1,7 +1,7 @@
 // --param lists, ranges and distributions, --shard, and their diagnostics.
 #include <catch2/catch.hpp>
 
-#include "cli/batch_params.hpp"
+#include "batch/batch_params.hpp"
 
 using namespace sinew;
 using namespace sinew::cli::batch;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "cli/batch_plan.hpp"
+#include "batch/batch_plan.hpp"
 
 using namespace sinew::cli::batch;
 

@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 #include <thread>
 
-#include "cli/batch_pool.hpp"
+#include "batch/batch_pool.hpp"
 
 using sinew::cli::batch::run_ordered;
 

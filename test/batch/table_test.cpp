@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/batch_table.hpp"
+#include "batch/batch_table.hpp"
 
 using namespace sinew::cli::batch;
 

@@ -1,7 +1,7 @@
 # Driver pieces that need no frontend or runtime: results, -W parsing, output, solver diagnostics.
 sinew_test(NAME cli_tests
   SOURCES results_test.cpp warning_flags_test.cpp
-  DEPS sinew::cli nlohmann_json::nlohmann_json)
+  DEPS sinew::report nlohmann_json::nlohmann_json)
 
 # The binary itself on hostile input (built only once the sinew executable exists).
 if(TARGET sinew)

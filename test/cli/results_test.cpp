@@ -1,10 +1,10 @@
-#include "cli/results.hpp"
+#include "report/results.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "cli/joints.hpp"
+#include "report/joints.hpp"
 #include "engine/solve_report.hpp"
 
 using namespace sinew;

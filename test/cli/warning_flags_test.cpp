@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/output.hpp"
+#include "report/output.hpp"
 
 using namespace sinew;
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/compare_run.hpp"
+#include "apps/sinew/compare_run.hpp"
 #include "frontend/compile.hpp"
 #include "ir/verify.hpp"
 

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 #include <regex>
 
-#include "cli/svg_labels.hpp"
-#include "cli/svg_picture.hpp"
+#include "apps/sinew/svg_labels.hpp"
+#include "apps/sinew/svg_picture.hpp"
 
 using namespace sinew;
 

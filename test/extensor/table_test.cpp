@@ -4,8 +4,8 @@
 #include <map>
 #include <sstream>
 
-#include "cli/compare_run.hpp"
-#include "cli/compare_table.hpp"
+#include "apps/sinew/compare_run.hpp"
+#include "apps/sinew/compare_table.hpp"
 
 using namespace sinew::cli::compare;
 

@@ -5,6 +5,7 @@
 # test/grammar/fast_path_test.cpp).
 add_library(sinew_tree_dump STATIC tree_dump.cpp)
 target_link_libraries(sinew_tree_dump PUBLIC sinew::grammar sinew::support)
+target_include_directories(sinew_tree_dump PUBLIC ${PROJECT_SOURCE_DIR})  # test/fuzz/*.hpp
 sinew_warnings(sinew_tree_dump)
 
 add_library(sinew_fuzz_inputs STATIC fuzz_inputs.cpp)

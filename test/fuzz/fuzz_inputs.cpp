@@ -4,7 +4,7 @@
 
 #include "frontend/compile.hpp"
 #include "grammar/syntax.hpp"
-#include "ir/lint/lint.hpp"
+#include "lint/lint.hpp"
 #include "ir/verify.hpp"
 #include "support/diagnostics.hpp"
 #include "support/source.hpp"

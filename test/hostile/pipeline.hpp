@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "frontend/compile.hpp"
-#include "ir/lint/lint.hpp"
+#include "lint/lint.hpp"
 #include "ir/verify.hpp"
 #include "runtime/solve.hpp"
 #include "support/diagnostics.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ir/lint/lint.hpp"
+#include "lint/lint.hpp"
 #include "ir/model.hpp"
 #include "support/diagnostics.hpp"
 

@@ -1,5 +1,5 @@
 // W1014 computes each element's neighbour median from sorted per-node and per-pair lists
-// (O(n log^2 n), ir/lint/stiffness_outlier.cpp). This checks it against the plain definition
+// (O(n log^2 n), lint/stiffness_outlier.cpp). This checks it against the plain definition
 // (every element sharing a node, once, same class, median of log10 EA) on seeded random
 // models with parallel strands, via paths and mixed classes, and on a 2000-strand star.
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <random>
 #include <set>
 
-#include "ir/lint/context.hpp"
+#include "lint/context.hpp"
 #include "test/lint/model_builder.hpp"
 
 namespace sinew::lint::test {

@@ -1,0 +1,57 @@
+// The sub-commands of `sinew`, one .cpp each. Each `add_*` registers its CLI11 sub-command and
+// the options it fills; each `run_*` does the work and returns the exit code (session.hpp).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/session.hpp"
+#include "report/engine_names.hpp"
+
+namespace sinew::cli {
+
+/// Adds the options every compiling command takes (--color, --diagnostics-format, --set,
+/// --variant, --threshold, --under-relaxation, --max-iterations).
+void add_common_options(CLI::App& sub, CommonOptions& options);
+
+struct RunArgs {
+  CommonOptions common;
+  std::string file;
+  std::vector<std::string> cases;
+  std::string solver = "newton";
+  std::string format = "table";
+  std::string output;
+};
+CLI::App* add_run(CLI::App& app, RunArgs& args);
+int run_run(const RunArgs& args);
+
+struct CheckArgs {
+  CommonOptions common;
+  std::vector<std::string> files;
+};
+CLI::App* add_check(CLI::App& app, CheckArgs& args);
+int run_check(const CheckArgs& args);
+
+struct IrArgs {
+  CommonOptions common;
+  std::string file;
+  std::string format = "text";
+  bool locations = false;
+};
+CLI::App* add_ir(CLI::App& app, IrArgs& args);
+int run_ir(const IrArgs& args);
+
+struct ExplainArgs {
+  std::string code;
+  std::string color = "auto";
+};
+CLI::App* add_explain(CLI::App& app, ExplainArgs& args);
+int run_explain(const ExplainArgs& args);
+
+struct HelpArgs {
+  std::string command;
+};
+CLI::App* add_help(CLI::App& app, HelpArgs& args);
+int run_help(const CLI::App& app, const HelpArgs& args);
+
+}  // namespace sinew::cli

@@ -1,0 +1,85 @@
+// `sinew svg FILE [--case NAME]`: solve one case and draw the network over its bones.
+#include <fmt/format.h>
+
+#include "apps/sinew/commands.hpp"
+#include "apps/sinew/compare_run.hpp"
+#include "apps/sinew/extensor_commands.hpp"
+#include "report/output.hpp"
+#include "engine/pipeline.hpp"
+#include "engine/solve_report.hpp"
+#include "apps/sinew/svg_picture.hpp"
+#include "engine/warning_flags.hpp"
+#include "report/engine_names.hpp"
+
+namespace sinew::cli {
+namespace {
+
+// The case to draw: the named one (made from --inputs when the model lacks it), else the first.
+std::optional<std::optional<ir::CaseId>> pick_case(const SvgArgs& args, ir::Model& model,
+                                                   Session& session) {
+  if (args.case_name.empty())
+    return model.cases.empty() ? std::optional<ir::CaseId>() : ir::CaseId(0);
+  std::vector<std::string> missing;
+  bool synthesized = false;
+  bool known = false;
+  for (const auto& c : model.cases) known = known || c.name == args.case_name;
+  if (!known && args.inputs.empty()) {
+    session.diags().emit_global(
+        support::Code::bad_option_value,
+        fmt::format("`{}` has no case `{}`; give its muscle forces with --inputs", model.source,
+                    args.case_name));
+    return std::nullopt;
+  }
+  auto id = compare::case_for(model, args.case_name, args.inputs, args.side, missing, synthesized);
+  for (const auto& m : missing)
+    session.diags().emit_global(support::Code::compare_missing_element,
+                                fmt::format("--inputs names `{}`, which the model lacks", m));
+  if (!id || !missing.empty()) return std::nullopt;
+  return std::optional<ir::CaseId>(*id);
+}
+
+}  // namespace
+
+CLI::App* add_svg(CLI::App& app, SvgArgs& args) {
+  CLI::App* sub = app.add_subcommand("svg", "solve one case and draw the network as SVG");
+  sub->add_option("FILE", args.file, "the model (.sinew)")->required();
+  sub->add_option("--case", args.case_name, "the case to draw (default: the first)");
+  sub->add_option("--inputs", args.inputs,
+                  "muscle forces for a case the model lacks, e.g. \"EC=25 DI=25 PI=25\" (N)");
+  sub->add_option("--side", args.side, "side spelling used to find --inputs muscles (radial)");
+  sub->add_option("--solver", args.solver, "newton (default) or relax")
+      ->check(CLI::IsMember({"newton", "relax"}));
+  sub->add_option("--title", args.title, "the picture's title");
+  sub->add_option("-o,--output", args.output, "write here instead of stdout");
+  add_common_options(*sub, args.common);
+  return sub;
+}
+
+int run_svg(const SvgArgs& args) {
+  Session session;
+  int code = kOk;
+  auto policy = parse_warning_flags(args.common.warning_flags, session);
+  auto options = compile_options(args.common, session);
+  if (policy && options) {
+    session.diags().set_policy(*policy);
+    auto model = compile_and_verify(args.file, *options, session);
+    auto which = model ? pick_case(args, *model, session) : std::nullopt;
+    if (model && which) {
+      runtime::SolverOptions solver = solver_options(args.common, args.solver);
+      runtime::CaseResult result = runtime::solve_case(*model, *which, solver);
+      report_unsolved(*model, result, solver, session.diags());
+      std::string title =
+          args.title.empty() ? fmt::format("{} - case {}", model->source, result.name) : args.title;
+      if (!write_output(svg::render_network(*model, result, title), args.output, session))
+        code = kUsage;
+      else if (!result.report.converged())
+        code = kNotConverged;
+    }
+  }
+  session.render(args.common);
+  int from_diagnostics = session.exit_code();
+  if (from_diagnostics == kUsage || code == kOk) return from_diagnostics;
+  return code;
+}
+
+}  // namespace sinew::cli

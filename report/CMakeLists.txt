@@ -1,0 +1,4 @@
+# report: results as tables, CSV and JSON, joint angles, and atomic output files.
+sinew_library(NAME report
+  SOURCES results.cpp joints.cpp output.cpp
+  DEPS sinew::engine sinew::runtime sinew::ir sinew::support)
