@@ -6,6 +6,10 @@ examples/extensor/finger.sinew case I and solves through a kept sinew.Solver, wa
 as bench/api_bench.cpp's BM_KeptSolver does in C++. Measured, one thread and two threads
 (one Solver per thread, one shared Model):
 
+Also reported: CPU time per solve (the threads' CPU time over the solves they did). When it
+stays the same from one thread to two, nothing (the GIL, a lock, the allocator) makes the
+threads wait for each other, and two threads fall short of 2x only for want of a free core.
+
   keep    solver.solve(forces={"EC": f}, keep=True): the same work as BM_KeptSolver
           (set_force + solve) plus the Python call and the Result object
   fresh   solver.solve(forces={"EC": f}): the default semantics, reset() to the compiled
@@ -42,6 +46,7 @@ def run_python(model, threads, seconds, keep):
         s.solve(forces={"EC": 25.5}, keep=keep)
     counts = [0] * threads
     failed = [0] * threads
+    cpu = [0.0] * threads
     start_barrier = threading.Barrier(threads + 1)
     stop = time.perf_counter() + 1e9
     stop_box = [stop]
@@ -52,6 +57,7 @@ def run_python(model, threads, seconds, keep):
         bad = 0
         start_barrier.wait()
         end = stop_box[0]
+        cpu0 = time.thread_time()
         while time.perf_counter() < end:
             for _ in range(50):
                 r = s.solve(forces={"EC": force_at(k)}, keep=keep)
@@ -59,6 +65,7 @@ def run_python(model, threads, seconds, keep):
                 k += 1
         counts[i] = k
         failed[i] = bad
+        cpu[i] = time.thread_time() - cpu0
 
     workers = [threading.Thread(target=work, args=(i,)) for i in range(threads)]
     for w in workers:
@@ -71,11 +78,12 @@ def run_python(model, threads, seconds, keep):
     elapsed = time.perf_counter() - t0
     if sum(failed):
         print("  warning: %d solves did not converge" % sum(failed), file=sys.stderr)
-    return sum(counts) / elapsed
+    return sum(counts) / elapsed, sum(cpu) / sum(counts)
 
 
 def run_cxx(bench_api, seconds):
-    """BM_KeptSolver's solves/s for 1 and 2 threads, from Google Benchmark's JSON."""
+    """BM_KeptSolver's (solves/s, CPU s per solve) for 1 and 2 threads, from Google
+    Benchmark's JSON (its cpu_time: the CPU time of all threads per iteration of one)."""
     out = subprocess.run(
         [bench_api, "--benchmark_filter=BM_KeptSolver", "--benchmark_format=json",
          "--benchmark_min_time=%g" % seconds],
@@ -83,7 +91,8 @@ def run_cxx(bench_api, seconds):
     rates = {}
     for b in json.loads(out)["benchmarks"]:
         threads = int(b["threads"])
-        rates[threads] = float(b["solves/s"])
+        scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
+        rates[threads] = (float(b["solves/s"]), float(b["cpu_time"]) * scale)
     return rates
 
 
@@ -115,24 +124,29 @@ def main():
             add(("python keep", threads), run_python(model, threads, args.seconds, True))
             add(("python fresh", threads), run_python(model, threads, args.seconds, False))
         if args.bench_api:
-            for threads, rate in run_cxx(args.bench_api, args.seconds).items():
-                add(("C++ BM_KeptSolver", threads), rate)
+            for threads, sample in run_cxx(args.bench_api, args.seconds).items():
+                add(("C++ BM_KeptSolver", threads), sample)
         print("  round %d done (load average %.1f)" % (rnd + 1, os.getloadavg()[0]))
 
-    medians = {k: statistics.median(v) for k, v in samples.items()}
-    print("\n%-20s %8s %14s %14s %10s" % ("", "threads", "solves/s", "vs C++", "2T / 1T"))
+    medians = {k: (statistics.median(r for r, _ in v), statistics.median(c for _, c in v))
+               for k, v in samples.items()}
+    print("\n%-20s %8s %10s %8s %9s %14s" % ("", "threads", "solves/s", "vs C++", "2T / 1T",
+                                            "CPU us/solve"))
     for name in ("C++ BM_KeptSolver", "python keep", "python fresh"):
         for threads in (1, 2):
             key = (name, threads)
             if key not in medians:
                 continue
+            rate, cpu = medians[key]
             cxx = medians.get(("C++ BM_KeptSolver", threads))
-            ratio = "%.2f" % (medians[key] / cxx) if cxx else "-"
-            scale = ("%.2fx" % (medians[key] / medians[(name, 1)])) if threads == 2 else ""
-            print("%-20s %8d %14.0f %14s %10s" % (name, threads, medians[key], ratio, scale))
+            ratio = "%.2f" % (rate / cxx[0]) if cxx else "-"
+            scale = ("%.2fx" % (rate / medians[(name, 1)][0])) if threads == 2 else ""
+            print("%-20s %8d %10.0f %8s %9s %14.1f" % (name, threads, rate, ratio, scale,
+                                                      cpu * 1e6))
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"%s/%d" % k: v for k, v in medians.items()}, f, indent=2)
+            json.dump({"%s/%d" % k: {"solves_per_s": v[0], "cpu_s_per_solve": v[1]}
+                       for k, v in medians.items()}, f, indent=2)
 
 
 if __name__ == "__main__":
