@@ -92,7 +92,8 @@ def run_cxx(bench_api, seconds):
     for b in json.loads(out)["benchmarks"]:
         threads = int(b["threads"])
         scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
-        rates[threads] = (float(b["solves/s"]), float(b["cpu_time"]) * scale)
+        rate = b.get("items_per_second", b.get("solves/s"))  # solves/s, all threads together
+        rates[threads] = (float(rate), float(b["cpu_time"]) * scale)
     return rates
 
 
@@ -130,8 +131,8 @@ def main():
 
     medians = {k: (statistics.median(r for r, _ in v), statistics.median(c for _, c in v))
                for k, v in samples.items()}
-    print("\n%-20s %8s %10s %8s %9s %14s" % ("", "threads", "solves/s", "vs C++", "2T / 1T",
-                                            "CPU us/solve"))
+    print("\n%-20s %8s %10s %15s %8s %9s %14s" % ("", "threads", "solves/s", "min..max",
+                                                  "vs C++", "2T / 1T", "CPU us/solve"))
     for name in ("C++ BM_KeptSolver", "python keep", "python fresh"):
         for threads in (1, 2):
             key = (name, threads)
@@ -141,8 +142,10 @@ def main():
             cxx = medians.get(("C++ BM_KeptSolver", threads))
             ratio = "%.2f" % (rate / cxx[0]) if cxx else "-"
             scale = ("%.2fx" % (rate / medians[(name, 1)][0])) if threads == 2 else ""
-            print("%-20s %8d %10.0f %8s %9s %14.1f" % (name, threads, rate, ratio, scale,
-                                                      cpu * 1e6))
+            spread = "%.0f..%.0f" % (min(r for r, _ in samples[key]),
+                                     max(r for r, _ in samples[key]))
+            print("%-20s %8d %10.0f %15s %8s %9s %14.1f" % (name, threads, rate, spread, ratio,
+                                                           scale, cpu * 1e6))
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"%s/%d" % k: {"solves_per_s": v[0], "cpu_s_per_solve": v[1]}
