@@ -189,21 +189,33 @@ struct PyBuilder {
 };
 
 /// The text that sets param `p` back to its compiled value exactly: the value in its
-/// dimension's internal unit (ParamInfo::value), which is 1:1 (no rounding).
+/// dimension's internal unit (ParamInfo::value), which is 1:1 (no rounding). A unit of the
+/// language (frontend/units.cpp) maps to the internal unit of its dimension; any other unit
+/// is already the internal one, a product such as "N*mm^2" (frontend internal_unit()),
+/// written back as `value * (1 N) * (1 mm)^2`.
 std::string compiled_text(const sinew::ParamInfo& p) {
   static const std::map<std::string, std::string> internal{
       {"", ""},        {"mm", "mm"},   {"cm", "mm"},     {"m", "mm"},      {"N", "N"},
       {"kN", "N"},     {"Pa", "MPa"},  {"kPa", "MPa"},   {"MPa", "MPa"},   {"GPa", "MPa"},
       {"N/mm^2", "MPa"}, {"N/mm\xC2\xB2", "MPa"}, {"N/mm2", "MPa"}, {"N/mm", "N/mm"},
       {"deg", "rad"},  {"rad", "rad"}};
-  auto it = internal.find(p.unit);
-  if (it == internal.end())
-    throw sinew::Error("param `" + p.name + "` is written in `" + p.unit +
-                       "`, which the Python module cannot write back; compile a new model");
   char buffer[64];
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, p.value);  // round-trip
   std::string text(buffer, ec == std::errc() ? end : buffer);
-  if (!it->second.empty()) text += " " + it->second;
+  if (auto it = internal.find(p.unit); it != internal.end()) {
+    if (!it->second.empty()) text += " " + it->second;
+    return text;
+  }
+  size_t begin = 0;
+  while (begin <= p.unit.size()) {
+    size_t star = p.unit.find('*', begin);
+    if (star == std::string::npos) star = p.unit.size();
+    const std::string part = p.unit.substr(begin, star - begin);
+    const size_t caret = part.find('^');
+    text += " * (1 " + part.substr(0, caret) + ")";
+    if (caret != std::string::npos) text += "^(" + part.substr(caret + 1) + ")";
+    begin = star + 1;
+  }
   return text;
 }
 

@@ -48,6 +48,12 @@ from ._sinew import (  # noqa: F401  (re-exported)
 
 __version__ = _sinew.version()
 
+# Shown as sinew.X (tracebacks, repr of the types), not sinew._sinew.X.
+for _cls in (Attempt, Diagnostic, ElementInfo, Error, Model, NodeInfo, Note, Param, Result,
+             SolveReport, Solver):
+    _cls.__module__ = __name__
+del _cls
+
 __all__ = [
     "__version__", "compile", "Builder", "CompileError", "Diagnostics", "Diagnostic", "Note",
     "Error", "Model", "Solver", "Result", "SolveReport", "Attempt", "NodeInfo", "ElementInfo",

@@ -158,3 +158,21 @@ def test_warm_start_off(junction):
     warm = junction.solver()
     warm.solve()
     assert warm.solve().report.strategy == "newton (warm)"
+
+
+def test_params_in_any_unit_go_back_to_their_compiled_values():
+    # Params written in a product of units, an inverse unit and a named unit: each set by a
+    # solve and set back by the next.
+    text = ("param k = 2 N * 3 mm\nparam inv = 2 / (1 mm)\nparam E = 1 GPa\n"
+            "param a = 30 deg\nlet use = k * inv * cos(a) / cos(30 deg)\n"
+            "A = JOINT 0 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1\n"
+            "T = TENDON A B 10 mm E 0.5 mm\ncase c { load B (use, 0 N, 0 N) }\n")
+    model = sinew.compile(text=text)
+    solver = model.solver()
+    base = solver.solve()
+    assert base.tensions["T"] == pytest.approx(12, rel=1e-9)
+    changed = solver.solve(params={"k": "3 N * 1 mm", "inv": "1 / (1 mm)", "E": 2, "a": 60})
+    assert changed.tensions["T"] == pytest.approx(3 * 0.5 / math.cos(math.pi / 6), rel=1e-9)
+    assert set(solver.params) == {"k", "inv", "E", "a"}
+    same(solver.solve(), base)
+    assert solver.params == {}
