@@ -6,9 +6,10 @@ examples/extensor/finger.sinew case I and solves through a kept sinew.Solver, wa
 as bench/api_bench.cpp's BM_KeptSolver does in C++. Measured, one thread and two threads
 (one Solver per thread, one shared Model):
 
-Also reported: CPU time per solve (the threads' CPU time over the solves they did). When it
-stays the same from one thread to two, nothing (the GIL, a lock, the allocator) makes the
-threads wait for each other, and two threads fall short of 2x only for want of a free core.
+Also reported: CPU time per solve (the threads' CPU time over the solves they did). If it
+rises from one thread to two, the threads do extra work for each other (GIL hand-offs, the
+lock, the allocator). Waiting is not CPU time: whether the GIL serialises the threads shows
+only in solves/s with two free cores.
 
   keep    solver.solve(forces={"EC": f}, keep=True): the same work as BM_KeptSolver
           (set_force + solve) plus the Python call and the Result object
