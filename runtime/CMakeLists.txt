@@ -16,6 +16,17 @@ if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY AND SUITESPARSECONFIG_LIBRARY)
   target_link_libraries(sinew_runtime PUBLIC ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
   target_compile_definitions(sinew_runtime PUBLIC SINEW_HAVE_CHOLMOD=1)
   message(STATUS "CHOLMOD: ${CHOLMOD_LIBRARY} (supernodal factorisation of large systems)")
+  # CHOLMOD's OpenMP regions run on the calling thread: factor.cpp sets that thread's
+  # max-active-levels to 0 around each CHOLMOD call (omp_* of the libgomp CHOLMOD links).
+  # -fopenmp then reaches every runtime source: EIGEN_DONT_PARALLELIZE keeps Eigen's sparse
+  # products serial and the same as in the targets compiled without it.
+  find_package(OpenMP COMPONENTS CXX)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(sinew_runtime PRIVATE OpenMP::OpenMP_CXX)
+    target_compile_definitions(sinew_runtime PRIVATE SINEW_HAVE_OPENMP=1 EIGEN_DONT_PARALLELIZE)
+  else()
+    message(WARNING "OpenMP not found: CHOLMOD's regions keep their threads (slower on meshes)")
+  endif()
 else()
   message(STATUS "CHOLMOD not found: newton factorises every system with Eigen's simplicial "
                  "LDL^T (apt-get install libsuitesparse-dev)")

@@ -10,18 +10,9 @@
 
 #ifdef SINEW_HAVE_CHOLMOD
 #include <cholmod.h>
-
-// Debian's CHOLMOD (built with OpenMP) opens an OpenMP region, for 4 threads, around several
-// loops in every supernode: on the 2-core machine that was ~40 % of a 1e4-node mesh's CPU time
-// in team start-up, spinning and futex calls (462 k of them in one solve with 1 thread), and
-// more than the factorisation itself on smaller meshes. sinew has no OpenMP code of its own
-// and runs its parallelism in batch's thread pool, so this definition, which the executable
-// exports in place of libgomp's, runs every OpenMP region of the process on the calling thread
-// (worksharing inside it sees a team of one, as for an orphaned construct).
-extern "C" void GOMP_parallel(void (*fn)(void*), void* data, unsigned /*threads*/,
-                              unsigned /*flags*/) {
-  fn(data);
-}
+#ifdef SINEW_HAVE_OPENMP
+#include <omp.h>
+#endif
 #endif
 
 namespace sinew::runtime {
@@ -40,6 +31,37 @@ std::vector<int> SparseFactor::eigen_amd(const Sparse& full) {
 }
 
 #ifdef SINEW_HAVE_CHOLMOD
+
+namespace {
+
+// Debian's CHOLMOD (built with OpenMP) opens an OpenMP region, for 4 threads, around several
+// loops in every supernode: on the 2-core machine that was ~40 % of a 1e4-node mesh's CPU time
+// in team start-up, spinning and futex calls, and more than the factorisation itself on smaller
+// meshes. sinew runs its parallelism in batch's thread pool (one solve per thread), so each
+// CHOLMOD call runs inside this guard: the calling thread's max-active-levels ICV is 0 for the
+// call, so every region CHOLMOD opens is inactive (a team of one, on this thread), and the old
+// value comes back after. In libgomp (GCC >= 11) that ICV belongs to the calling task: other
+// threads, and the host program's own OpenMP regions, keep their parallelism.
+#ifdef SINEW_HAVE_OPENMP
+class SerialOpenMP {
+ public:
+  SerialOpenMP() : levels_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+  ~SerialOpenMP() { omp_set_max_active_levels(levels_); }
+  SerialOpenMP(const SerialOpenMP&) = delete;
+  SerialOpenMP& operator=(const SerialOpenMP&) = delete;
+
+ private:
+  int levels_;
+};
+#else
+// No OpenMP found when configured (runtime/CMakeLists.txt warns): CHOLMOD keeps its threads.
+// The constructor is user-provided so that the guards below are not unused variables.
+struct SerialOpenMP {
+  SerialOpenMP() {}
+};
+#endif
+
+}  // namespace
 
 struct SparseFactor::Cholmod {
   cholmod_common common;
@@ -104,6 +126,7 @@ struct SparseFactor::Cholmod {
 
   /// The solve writes into x (allocated at the first call, reused); copy it back.
   void solve(int sys, Eigen::VectorXd& v) {
+    const SerialOpenMP serial;
     if (!cholmod_solve2(sys, factor, view(v), nullptr, &x, nullptr, &y, &e, &common))
       throw std::runtime_error("cholmod_solve2 failed");
     std::copy_n(static_cast<const double*>(x->x), v.size(), v.data());
@@ -119,6 +142,7 @@ double SparseFactor::Cholmod::order(const Sparse& full, int method, std::vector<
   c.postorder = 1;
   c.supernodal = CHOLMOD_SIMPLICIAL;  // symbolic only: the ordering and its counts
   cholmod_sparse a = view(full);
+  const SerialOpenMP serial;
   cholmod_factor* f = cholmod_analyze(&a, &c);
   if (f == nullptr) return 0;
   const int* p = static_cast<const int*>(f->Perm);  // p[row] = dof
@@ -172,6 +196,7 @@ void SparseFactor::analyze(const Sparse& upper) {
   for (Index k = 0; k < mirrored.nonZeros(); ++k)
     cholmod_->to_lower[static_cast<size_t>(mirrored.valuePtr()[k])] = static_cast<int>(k);
   cholmod_sparse a = Cholmod::view(cholmod_->lower, -1);
+  const SerialOpenMP serial;
   cholmod_->factor = cholmod_analyze(&a, &c);
   if (cholmod_->factor == nullptr) throw std::runtime_error("cholmod_analyze failed");
   pivots_ = Eigen::VectorXd::Zero(upper.rows());
@@ -187,7 +212,10 @@ bool SparseFactor::factorize(const Sparse& upper) {
   const double* values = upper.valuePtr();
   for (size_t k = 0; k < cholmod_->to_lower.size(); ++k) lower[cholmod_->to_lower[k]] = values[k];
   cholmod_sparse a = Cholmod::view(cholmod_->lower, -1);
-  cholmod_factorize(&a, cholmod_->factor, &c);
+  {
+    const SerialOpenMP serial;
+    cholmod_factorize(&a, cholmod_->factor, &c);
+  }
   if (c.status != CHOLMOD_OK) return false;
   // Supernode s holds columns super[s]..super[s+1]-1 as a dense column-major block of
   // pi[s+1]-pi[s] rows starting at px[s]; its diagonal is the first rows of each column.
