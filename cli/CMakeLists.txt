@@ -17,7 +17,6 @@ if(TARGET sinew_frontend AND TARGET sinew_runtime)
                        batch.cpp batch_run.cpp batch_planner.cpp merge.cpp)
   target_link_libraries(sinew PRIVATE sinew::cli_batch sinew::cli sinew::frontend sinew::runtime sinew::lint
                                       sinew::ir sinew::support CLI11::CLI11)
-  target_compile_definitions(sinew PRIVATE SINEW_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
   sinew_warnings(sinew)
   # The project lint config (.sinew-lint.json) read by `sinew check`; owned by the lint engineer.
   target_sources(sinew PRIVATE lint_config.cpp)

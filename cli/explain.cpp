@@ -9,21 +9,33 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-
-#ifndef SINEW_DOCS_DIR
-#define SINEW_DOCS_DIR "docs"
-#endif
+#include "support/resources.hpp"
 
 namespace sinew::cli {
 namespace {
 
-// The long page docs/diagnostics/<CODE>.md, or empty when the code has none yet.
-std::string explain_page(std::string_view code) {
-  std::ifstream in(fmt::format("{}/diagnostics/{}.md", SINEW_DOCS_DIR, code));
+// The file `<name>.md` of the folder of `kind` (support/resources.hpp), or empty when there is
+// none. A missing folder (a partial or moved installation) is said on stderr, once.
+std::string read_page(support::Resource kind, std::string_view name) {
+  const std::string dir = support::resource_dir(kind);
+  if (dir.empty()) {
+    std::fputs(fmt::format("note: no `{}` folder was found (set SINEW_PATH to a folder holding "
+                           "`{}/`)\n",
+                           support::resource_name(kind), support::resource_name(kind))
+                   .c_str(),
+               stderr);
+    return {};
+  }
+  std::ifstream in(fmt::format("{}/{}.md", dir, name));
   if (!in) return {};
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// The long page diagnostics/<CODE>.md, or empty when the code has none yet.
+std::string explain_page(std::string_view code) {
+  return read_page(support::Resource::diagnostics, code);
 }
 
 int unknown_code(const ExplainArgs& args) {
@@ -69,7 +81,8 @@ int run_explain(const ExplainArgs& args) {
   return kOk;
 }
 
-// The user guides of docs/ that `sinew help TOPIC` prints (the others are for developers).
+// The user guides of docs/ that `sinew help TOPIC` prints (the others are for developers);
+// cmake/SinewInstall.cmake installs the same list to share/sinew/guides.
 constexpr std::array<std::string_view, 5> kTopics = {"language", "tutorial", "lint", "ci",
                                                      "extensor"};
 
@@ -101,11 +114,9 @@ int run_help(const CLI::App& app, const HelpArgs& args) {
     return kOk;
   }
   if (std::find(kTopics.begin(), kTopics.end(), args.command) != kTopics.end()) {
-    std::ifstream in(fmt::format("{}/{}.md", SINEW_DOCS_DIR, args.command));
-    if (in) {
-      std::ostringstream ss;
-      ss << in.rdbuf();
-      std::fputs(ss.str().c_str(), stdout);
+    const std::string page = read_page(support::Resource::guides, args.command);
+    if (!page.empty()) {
+      std::fputs(page.c_str(), stdout);
       return kOk;
     }
   }

@@ -4,4 +4,3 @@ sinew_library(NAME frontend
           names.cpp nodes_elements.cpp links.cpp language.cpp commands.cpp instances.cpp
           mirrors.cpp imports.cpp resolve.cpp
   DEPS sinew::support sinew::grammar sinew::ir)
-target_compile_definitions(sinew_frontend PRIVATE SINEW_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")

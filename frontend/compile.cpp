@@ -7,17 +7,15 @@
 
 #include "frontend/lower.hpp"
 #include "grammar/syntax.hpp"
-
-#ifndef SINEW_STDLIB_DIR
-#define SINEW_STDLIB_DIR "stdlib"
-#endif
+#include "support/resources.hpp"
 
 namespace sinew::frontend {
 
 using support::Code;
 
 std::string stdlib_dir(const CompileOptions& options) {
-  return options.stdlib_path.empty() ? SINEW_STDLIB_DIR : options.stdlib_path;
+  return options.stdlib_path.empty() ? support::resource_dir(support::Resource::stdlib)
+                                     : options.stdlib_path;
 }
 
 std::string read_error_reason(int error_number) {

@@ -1,14 +1,11 @@
 // `import "path/file.sinew"` (relative to the importing file, then CompileOptions::import_paths)
-// and `import module` (stdlib/module.sinew). Each file is elaborated once, into the top-level
-// scope; a file that imports one of the files importing it is a cycle, reported with the chain.
+// and `import module` (module.sinew of the stdlib folder, stdlib_dir()). Each file is elaborated
+// once, into the top-level scope; a file that imports one of the files importing it is a cycle,
+// reported with the chain.
 #include <algorithm>
 #include <filesystem>
 
 #include "frontend/lower.hpp"
-
-#ifndef SINEW_STDLIB_DIR
-#define SINEW_STDLIB_DIR "stdlib"
-#endif
 
 namespace sinew::frontend {
 
@@ -31,8 +28,8 @@ std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Exp
     candidates.push_back(rel.is_absolute() ? rel : here / rel);
     for (const auto& dir : opt_.import_paths) candidates.push_back(fs::path(dir) / rel);
   } else if (what.kind == syntax::ExprKind::name) {
-    std::string dir = opt_.stdlib_path.empty() ? SINEW_STDLIB_DIR : opt_.stdlib_path;
-    candidates.push_back(fs::path(dir) / (what.text + ".sinew"));
+    const std::string dir = stdlib_dir(opt_);
+    if (!dir.empty()) candidates.push_back(fs::path(dir) / (what.text + ".sinew"));
   } else {
     diags_.emit(Code::wrong_type, what.span,
                 "`import` takes a file name in quotes or a stdlib module", "not a file or module");
@@ -49,6 +46,9 @@ std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Exp
                        "not found");
   if (what.kind == syntax::ExprKind::name) {
     b.note("stdlib modules are the `.sinew` files of the stdlib folder, e.g. `import materials`");
+    // A moved or partial installation: say where the folder is looked for.
+    if (candidates.empty())
+      b.note("no stdlib folder was found: set SINEW_PATH to a folder holding `stdlib/`");
   } else {
     for (const auto& c : candidates) b.note("looked for `" + c.string() + "`");
   }
