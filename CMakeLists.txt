@@ -27,6 +27,7 @@ add_subdirectory(ir)
 add_subdirectory(frontend)
 add_subdirectory(runtime)
 add_subdirectory(cli)
+include(cmake/SinewInstall.cmake)  # cmake --install: the package (docs/install.md)
 
 if(SINEW_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
