@@ -32,7 +32,7 @@ enum class Status { converged, max_iterations, diverged, mechanism, non_finite, 
 
 /// One strategy newton tried, in order (docs/physics.md, "When newton fails").
 struct Attempt {
-  std::string strategy;  ///< "newton", "continuation" or "relax+newton"
+  std::string strategy;  ///< "newton", "stiff-limit", "continuation", "slack-continuation", "relax+newton"
   Status status = Status::converged;
   int iterations = 0;        ///< newton iterations, summed over stages
   int relax_iterations = 0;  ///< relax+newton: relax's iterations

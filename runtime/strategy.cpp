@@ -86,6 +86,95 @@ Outcome continuation(const Model& model, const SolverOptions& options) {
   return finish(solver, std::move(last), model, options.tolerance);
 }
 
+/// The elements slack at the start geometry (a tension-only law whose L0 exceeds its start
+/// length), with their start lengths, mm.
+std::vector<std::pair<size_t, double>> slack_at_start(const Model& model) {
+  Workspace ws;
+  init_workspace(model, ws);
+  evaluate(model, ws, /*with_energy=*/false);
+  std::vector<std::pair<size_t, double>> out;
+  for (size_t e = 0; e < model.elements(); ++e) {
+    const ir::LawKind k = model.laws[e].kind;
+    if (model.compresses[e] || k == ir::LawKind::force_source || k == ir::LawKind::hill) continue;
+    if (model.laws[e].rest_length > ws.length[e] * (1 + 1e-9)) out.emplace_back(e, ws.length[e]);
+  }
+  return out;
+}
+
+/// Slack continuation: strands slack at the start carry no stiffness there, so a loaded
+/// network of them (a hanging chain) gives newton nothing to stand on. Their rest lengths go
+/// from slightly below their start lengths (taut: stiff, the equilibrium near the start) to
+/// their L0 in stages, each solved from the last one's equilibrium at the full load.
+Outcome slack_continuation(const Model& model, const SolverOptions& options,
+                           const std::vector<std::pair<size_t, double>>& slack) {
+  const int cap = options.max_iterations > 0 ? options.max_iterations : kNewtonDefaultCap;
+  SolverOptions stage_options = options;
+  stage_options.max_iterations = std::min(cap, 200);
+  // Stages on the way need not be balanced to the last digit, only well enough to start the
+  // next one from; the last stage is solved to the caller's tolerance.
+  SolverOptions last_options = stage_options;
+  stage_options.tolerance = std::max(options.tolerance, 1e-6);
+  // A stiff strand whose sag changes is a hard path for newton (a small transverse move
+  // changes its length, and so its tension, at second order times EA): the slack is let out
+  // with EA capped at 1000 x the model's total load, which is then raised 4x a stage.
+  double total = model.load.size() ? model.load.colwise().norm().sum() : 0.0;
+  for (const PackedLaw& law : model.laws) total += std::abs(law.force);
+  double ea_cap = total > 0 ? 1e3 * total : INFINITY;
+  Model staged = model;
+  NewtonSolver loose(staged, stage_options);
+  NewtonSolver tight(staged, last_options);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof);
+  double lambda = -0.1, step = 0.25;  // -0.1: pretensioned by a tenth of the slack
+  auto set_stage = [&]() {
+    for (const auto& [e, start] : slack) {
+      staged.laws[e].rest_length = start + lambda * (model.laws[e].rest_length - start);
+      staged.laws[e].ea = std::min(model.laws[e].ea, ea_cap);
+    }
+  };
+  auto capped = [&]() {
+    for (const auto& [e, start] : slack)
+      if (model.laws[e].ea > ea_cap) return true;
+    return false;
+  };
+  bool first = true;
+  int iterations = 0;
+  SolveReport last;
+  for (int stage = 0; stage < 160 && step >= 1.0 / 1024 && iterations < 20 * cap; ++stage) {
+    const double before = lambda;
+    if (!first) lambda = std::min(1.0, lambda + step);
+    if (before >= 1) ea_cap *= 4;  // the slack is out: now the stiffness
+    set_stage();
+    const bool final = lambda >= 1 && !capped();
+    NewtonSolver& solver = final ? tight : loose;
+    solver.restart(q);
+    last = solver.run();
+    iterations += last.iterations;
+    if (!last.converged()) {
+      if (first || before >= 1) break;
+      lambda = before;
+      step *= 0.5;
+      continue;
+    }
+    first = false;
+    q = solver.workspace().q;
+    if (final) break;
+    step = std::min(2 * step, 0.5);
+  }
+  const bool done = lambda >= 1 && !capped() && last.converged();
+  if (!done && last.converged()) last.status = Status::max_iterations;
+  if (lambda < 1)
+    last.detail = fmt::format("the slack strands could be let out to {:.3g} of their slack only",
+                              std::max(lambda, 0.0));
+  else if (!done)
+    last.detail =
+        fmt::format("the slack strands' stiffness could be raised to {:.3g} N only", ea_cap);
+  last.iterations = iterations;
+  lambda = 1;
+  ea_cap = INFINITY;
+  set_stage();
+  return finish(done ? tight : loose, std::move(last), model, options.tolerance);
+}
+
 /// relax from the start geometry, then newton from where it stopped; once more from a
 /// tighter relax when the polish fails. relax's iterations are bounded by the model's size.
 Outcome relaxed(const Model& model, const SolverOptions& options, int& relax_iterations) {
@@ -224,6 +313,13 @@ SolveReport solve_newton(const Model& model, const SolverOptions& options, Works
   if (!next.ok()) {
     next = continuation(model, options);
     attempts.push_back(attempt_of("continuation", next.report));
+  }
+  if (!next.ok()) {
+    const auto slack = slack_at_start(model);
+    if (!slack.empty()) {
+      next = slack_continuation(model, options, slack);
+      attempts.push_back(attempt_of("slack-continuation", next.report));
+    }
   }
   if (!next.ok()) {
     int relax_iterations = 0;
