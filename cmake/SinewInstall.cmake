@@ -43,7 +43,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/stdlib/ DESTINATION ${SINEW_INSTALL_DATA
         FILES_MATCHING PATTERN "*.sinew")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/diagnostics/
         DESTINATION ${SINEW_INSTALL_DATADIR}/diagnostics FILES_MATCHING PATTERN "*.md")
-# The topics of `sinew help TOPIC` (kTopics in cli/explain.cpp; test/install checks each one).
+# The topics of `sinew help TOPIC` (kTopics in apps/sinew/explain.cpp; test/install checks each one).
 install(FILES ${PROJECT_SOURCE_DIR}/docs/language.md ${PROJECT_SOURCE_DIR}/docs/tutorial.md
               ${PROJECT_SOURCE_DIR}/docs/lint.md ${PROJECT_SOURCE_DIR}/docs/ci.md
               ${PROJECT_SOURCE_DIR}/docs/extensor.md
