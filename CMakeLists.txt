@@ -37,6 +37,7 @@ add_subdirectory(engine)
 add_subdirectory(report)
 add_subdirectory(batch)
 add_subdirectory(apps/sinew)
+include(cmake/SinewInstall.cmake)  # cmake --install: the package (docs/install.md)
 
 # The Python module (python/, docs/python.md): on by default when Debian's python3-dev and
 # pybind11-dev are installed. Debian's python3 (the one python3-numpy and python3-pytest serve)

@@ -7,6 +7,5 @@ sinew_layer(sinew PRIVATE apps/sinew)
 set_target_properties(sinew PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(sinew PRIVATE sinew::batch sinew::report sinew::engine CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
-target_compile_definitions(sinew PRIVATE SINEW_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 sinew_warnings(sinew)
 include(extensor.cmake)  # sinew compare, sinew svg (the extensor example)
