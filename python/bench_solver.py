@@ -17,7 +17,9 @@ only in solves/s with two free cores.
           case first, then set_force + solve
 
 With --bench-api PATH, BM_KeptSolver is run in the same session, interleaved with the Python
-rounds, and the ratios are printed. The median of --rounds rounds is reported for each.
+rounds. Reported: the median of --rounds rounds for each, and the ratios (Python / C++, two
+threads / one) as medians of the ratios within each round, whose measurements are seconds
+apart: on a shared VM the machine's speed drifts more between rounds than within one.
 
   PYTHONPATH=build/ci/python python3 python/bench_solver.py --bench-api build/ci/bench/bench_api
 """
@@ -101,8 +103,8 @@ def run_cxx(bench_api, seconds):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--model", default=os.path.join(ROOT, "examples/extensor/finger.sinew"))
-    ap.add_argument("--seconds", type=float, default=2.0, help="per measurement")
-    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--seconds", type=float, default=1.0, help="per measurement")
+    ap.add_argument("--rounds", type=int, default=10)
     ap.add_argument("--bench-api", help="build/<preset>/bench/bench_api, run interleaved")
     ap.add_argument("--json", help="write the medians here")
     args = ap.parse_args()
@@ -130,26 +132,39 @@ def main():
                 add(("C++ BM_KeptSolver", threads), sample)
         print("  round %d done (load average %.1f)" % (rnd + 1, os.getloadavg()[0]))
 
+    # The machine's speed drifts (a shared VM): ratios are taken within each round, where the
+    # measurements are seconds apart, and their median is reported beside the medians.
     medians = {k: (statistics.median(r for r, _ in v), statistics.median(c for _, c in v))
                for k, v in samples.items()}
-    print("\n%-20s %8s %10s %15s %8s %9s %14s" % ("", "threads", "solves/s", "min..max",
-                                                  "vs C++", "2T / 1T", "CPU us/solve"))
-    for name in ("C++ BM_KeptSolver", "python keep", "python fresh"):
+
+    def ratio(a, b):
+        if a not in samples or b not in samples:
+            return None
+        return statistics.median(x[0] / y[0] for x, y in zip(samples[a], samples[b]))
+
+    cxx = "C++ BM_KeptSolver"
+    print("\n%-18s %7s %9s %15s %13s %7s %7s %9s" % ("", "threads", "solves/s", "min..max",
+                                                    "CPU us/solve", "vs C++", "2T/1T", "2T/1T C++"))
+    for name in (cxx, "python keep", "python fresh"):
         for threads in (1, 2):
             key = (name, threads)
             if key not in medians:
                 continue
             rate, cpu = medians[key]
-            cxx = medians.get(("C++ BM_KeptSolver", threads))
-            ratio = "%.2f" % (rate / cxx[0]) if cxx else "-"
-            scale = ("%.2fx" % (rate / medians[(name, 1)][0])) if threads == 2 else ""
             spread = "%.0f..%.0f" % (min(r for r, _ in samples[key]),
                                      max(r for r, _ in samples[key]))
-            print("%-20s %8d %10.0f %15s %8s %9s %14.1f" % (name, threads, rate, spread, ratio,
-                                                           scale, cpu * 1e6))
+            vs = ratio(key, (cxx, threads)) if name != cxx else None
+            scale = ratio(key, (name, 1)) if threads == 2 else None
+            scale_cxx = ratio((cxx, 2), (cxx, 1)) if threads == 2 and name != cxx else None
+            cell = lambda x, f: f % x if x is not None else ""  # noqa: E731
+            print("%-18s %7d %9.0f %15s %13.1f %7s %7s %9s"
+                  % (name, threads, rate, spread, cpu * 1e6, cell(vs, "%.2f"),
+                     cell(scale, "%.2fx"), cell(scale_cxx, "%.2fx")))
+    print("(vs C++, 2T/1T: medians of the ratios within each round)")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"%s/%d" % k: {"solves_per_s": v[0], "cpu_s_per_solve": v[1]}
+            json.dump({"%s/%d" % k: {"solves_per_s": v[0], "cpu_s_per_solve": v[1],
+                                     "samples": samples[k]}
                        for k, v in medians.items()}, f, indent=2)
 
 
