@@ -36,7 +36,7 @@ std::optional<ir::Model> compile_in(const CompileSource& source, engine::Session
     model = engine::compile_and_verify(file, *options, session);
   }
   if (model && source.options.lint)
-    lint::run(*model, session.diags(), {.library_dirs = {frontend::stdlib_dir(*options)}});
+    lint::run(*model, session.diags(), engine::lint_options(*options));
   if (session.diags().has_errors()) return std::nullopt;
   return model;
 }

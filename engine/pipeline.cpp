@@ -87,6 +87,13 @@ runtime::CaseResult solve_and_report(const ir::Model& model, std::optional<ir::C
   return result;
 }
 
+lint::Options lint_options(const frontend::CompileOptions& options) {
+  lint::Options out;
+  if (std::string dir = frontend::stdlib_dir(options); !dir.empty())
+    out.library_dirs.push_back(std::move(dir));
+  return out;
+}
+
 runtime::SolverOptions solver_options(const CommonOptions& options, const std::string& solver) {
   runtime::SolverOptions out;
   out.solver = solver == "relax" ? runtime::SolverKind::relax : runtime::SolverKind::newton;

@@ -6,6 +6,7 @@
 
 #include "engine/session.hpp"
 #include "frontend/compile.hpp"
+#include "lint/lint.hpp"
 #include "ir/model.hpp"
 #include "runtime/solve.hpp"
 
@@ -37,6 +38,10 @@ runtime::CaseResult solve_and_report(const ir::Model& model, std::optional<ir::C
 /// What solve_and_report reports about an already solved `result`.
 void report_result(const ir::Model& model, const runtime::CaseResult& result,
                    const runtime::SolverOptions& options, support::DiagnosticEngine& diags);
+
+/// The lint options for a model compiled with `options`: the stdlib folder as a library
+/// folder (none when no stdlib folder was found).
+lint::Options lint_options(const frontend::CompileOptions& options);
 
 /// The solver settings of `options` for `solver` ("newton" or "relax").
 runtime::SolverOptions solver_options(const CommonOptions& options, const std::string& solver);

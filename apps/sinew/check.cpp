@@ -33,7 +33,7 @@ void test_fault(std::string_view where) {
 void check_one(const std::string& file, const frontend::CompileOptions& options, Session& session) {
   test_fault(file);
   if (auto model = compile_and_verify(file, options, session))
-    lint::run(*model, session.diags(), {.library_dirs = {frontend::stdlib_dir(options)}});
+    lint::run(*model, session.diags(), engine::lint_options(options));
 }
 
 // check_one, with a bug (an exception) reported as E0009 among the other diagnostics.
