@@ -284,7 +284,8 @@ class SINEW_API Solver {
   void reset();
 
   Result solve();
-  /// How many solves reused the warm start / needed the full ladder (for benchmarks).
+  /// How many solves were accepted from the kept set-up (warm-started from the last
+  /// equilibrium unless warm_start is false) / needed the full ladder (for benchmarks).
   int warm_solves() const;
   int cold_solves() const;
 
