@@ -40,6 +40,7 @@ void Session::render(const CommonOptions& options) const {
   } else {
     support::TextOptions text;
     text.color = use_color(options.color);
+    text.error_limit = options.error_limit;
     out = support::render_text_all(ds, sm_, text);
   }
   std::fwrite(out.data(), 1, out.size(), stderr);

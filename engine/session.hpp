@@ -25,6 +25,7 @@ struct CommonOptions {
   std::vector<std::string> sets;            ///< --set NAME=VALUE
   std::vector<std::string> variants;        ///< --variant NAME=VALUE
   std::vector<std::string> warning_flags;   ///< -W values: error, no-X, error=X, X
+  size_t error_limit = 50;                  ///< errors shown per file in text (0: all)
 };
 
 /// One run of the driver: every file and command-line buffer, every diagnostic.

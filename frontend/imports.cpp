@@ -2,6 +2,9 @@
 // and `import module` (module.sinew of the stdlib folder, stdlib_dir()). Each file is elaborated
 // once, into the top-level scope; a file that imports one of the files importing it is a cycle,
 // reported with the chain.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <filesystem>
 
@@ -19,6 +22,22 @@ std::string canonical_path(const fs::path& p) {
   fs::path c = fs::weakly_canonical(p, ec);
   return ec ? p.lexically_normal().string() : c.string();
 }
+
+namespace {
+
+// The names of the stdlib's modules (its `.sinew` files), sorted; empty without a stdlib.
+std::vector<std::string> stdlib_modules(const CompileOptions& opt) {
+  std::vector<std::string> out;
+  const std::string dir = stdlib_dir(opt);
+  std::error_code ec;
+  if (dir.empty()) return out;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".sinew") out.push_back(it->path().stem().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
 
 std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Expr& what) {
   std::vector<fs::path> candidates;
@@ -45,7 +64,13 @@ std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Exp
                            : "there is no stdlib module `" + what.text + "`",
                        "not found");
   if (what.kind == syntax::ExprKind::name) {
-    b.note("stdlib modules are the `.sinew` files of the stdlib folder, e.g. `import materials`");
+    const std::vector<std::string> modules = stdlib_modules(opt_);
+    if (auto close = support::closest_name(what.text, modules))
+      b.help("did you mean `" + *close + "`?");
+    if (!modules.empty())
+      b.note("the stdlib modules are " + fmt::format("`{}`", fmt::join(modules, "`, `")));
+    else
+      b.note("stdlib modules are the `.sinew` files of the stdlib folder, e.g. `import materials`");
     // A moved or partial installation: say where the folder is looked for.
     if (candidates.empty())
       b.note("no stdlib folder was found: set SINEW_PATH to a folder holding `stdlib/`");

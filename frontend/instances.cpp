@@ -1,5 +1,8 @@
 // Submodels: definitions, instances (ports bound to nodes, typed defaulted parameters,
 // recursion caught with its cycle).
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 
 #include "frontend/lower.hpp"
@@ -119,6 +122,8 @@ void Lowerer::instance(const Stmt& s, const NameRef& name) {
                            "`" + s.head + "` has no parameter or port `" + a.key + "`", "unknown");
       if (auto close = support::closest_name(a.key, names))
         b.help("did you mean `" + *close + "`?");
+      if (!names.empty())
+        b.note("`" + s.head + "` takes " + fmt::format("`{}`", fmt::join(names, "`, `")));
       ok = false;
       continue;
     }

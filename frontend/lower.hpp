@@ -136,6 +136,10 @@ class Lowerer {
   ir::ProvId provenance(support::Span span);
   void defer(Pending::Slot slot, NameRef ref, int32_t owner, int32_t index);
   void resolve(const Pending& p);
+  using NameSpace = std::unordered_map<std::string, Defined>;
+  /// What `key` is when it is defined in another namespace than `wanted` (nullptr if not).
+  const char* other_kind(const std::string& key, const NameSpace* wanted) const;
+  support::Span other_span(const std::string& key) const;
   /// Whether `element` is a BONE; an error at `ref` otherwise (`what` lies along it).
   bool is_bone(int32_t element, const NameRef& ref, std::string_view what);
   void check_insertions();

@@ -107,6 +107,25 @@ std::string expand_form(std::string_view form, const std::string& head) {
   for (char& c : kind) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return out.replace(at, 6, kind);
 }
+struct ArgumentHint {
+  support::Span where;
+  std::string label, help;
+};
+
+// A flag word written without its slash (`J1 = JOINT 0 0 0 1 GROUNDED`) is read as an argument.
+std::optional<ArgumentHint> missing_slash_hint(const Positional& pos) {
+  for (const auto* a : pos) {
+    if (!a->value || a->value->kind != syntax::ExprKind::name) continue;
+    std::string word(a->value->text);
+    for (char& c : word) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    for (const char* flag : {"GROUNDED", "GROUND", "FIXED", "HINGE", "SLIDER"})
+      if (word == flag)
+        return ArgumentHint{a->value->span, "a flag without its `/`",
+                            "flags start with a slash: write `/" + word + "`"};
+  }
+  return std::nullopt;
+}
+
 // On a wrong argument count: a bare name right after a plain number is most likely a unit
 // that sinew does not know (`1 GN`), which made it a separate argument.
 std::optional<std::string> unknown_unit_hint(const Positional& pos, support::Span& where) {
@@ -155,7 +174,10 @@ bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t ma
                          pos.size() > max_positional ? "extra arguments" : "too few arguments");
     b.note("the form is `" + expand_form(form, s.head) + "`");
     support::Span unit_at;
-    if (auto hint = unknown_unit_hint(pos, unit_at)) b.label(unit_at, "not a unit").help(*hint);
+    if (auto flag = missing_slash_hint(pos))
+      b.label(flag->where, flag->label).help(flag->help);
+    else if (auto hint = unknown_unit_hint(pos, unit_at))
+      b.label(unit_at, "not a unit").help(*hint);
     ok = false;
   }
   for (const auto& a : s.args) {

@@ -21,6 +21,19 @@ std::vector<std::string> names_of(const std::unordered_map<std::string, Defined>
 }
 }  // namespace
 
+const char* Lowerer::other_kind(const std::string& key, const NameSpace* wanted) const {
+  if (wanted != &nodes_ && nodes_.count(key)) return "a joint (a node)";
+  if (wanted != &elements_ && elements_.count(key)) return "an element";
+  if (wanted != &surfaces_ && surfaces_.count(key)) return "a surface";
+  return nullptr;
+}
+
+support::Span Lowerer::other_span(const std::string& key) const {
+  for (const NameSpace* ns : {&nodes_, &elements_, &surfaces_})
+    if (auto it = ns->find(key); it != ns->end()) return it->second.span;
+  return {};
+}
+
 void Lowerer::resolve(const Pending& p) {
   bool want_element = p.slot == Pending::insertion_bone || p.slot == Pending::case_muscle ||
                       p.slot == Pending::report;
@@ -34,7 +47,12 @@ void Lowerer::resolve(const Pending& p) {
     Code code = want_element || want_surface ? Code::unknown_name : Code::unknown_joint;
     auto b = diags_.emit(code, p.ref.span, std::string("unknown ") + what + " `" + p.ref.key + "`",
                          "not defined");
-    if (suggestions_left_ > 0) {
+    if (const char* other = other_kind(p.ref.key, &ns)) {
+      b.label(other_span(p.ref.key), std::string("`") + p.ref.key + "` is " + other);
+      b.help(std::string("this place takes ") + (want_element   ? "an element"
+                                                 : want_surface ? "a surface"
+                                                                : "a joint (a node)"));
+    } else if (suggestions_left_ > 0) {
       --suggestions_left_;
       if (auto close = support::closest_name(p.ref.key, names_of(ns)))
         b.help("did you mean `" + *close + "`?");
@@ -188,8 +206,14 @@ void Lowerer::finish() {
     for (const auto& p : model_.params) params.push_back(p.name);
     auto b = diags_.emit(Code::unknown_override, opt_.sets[i].span,
                          "the model has no param `" + opt_.sets[i].name + "`", "not a param");
-    if (auto close = support::closest_name(opt_.sets[i].name, params))
+    const Binding* let = scopes_.find(opt_.sets[i].name);
+    if (let && !let->is_param && !let->is_variant) {
+      b.label(let->defined_at, "a `let`, fixed in the model");
+      b.help("to set it from the command line, declare it `param " + opt_.sets[i].name +
+             " = ...` instead of `let`");
+    } else if (auto close = support::closest_name(opt_.sets[i].name, params)) {
       b.help("did you mean `" + *close + "`?");
+    }
   }
   if (diags_.error_count() > errors_at_start_) return;
   check_insertions();

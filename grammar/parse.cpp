@@ -2,7 +2,9 @@
 // grammar one unit at a time, assembles `{ }` blocks, and on a syntax error reports it and
 // resumes at the next line, so every syntax error of a file is reported in one run.
 #include <algorithm>
+#include <cctype>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "grammar/encoding.hpp"
@@ -196,6 +198,23 @@ void Driver::parse_unit() {
   }
 }
 
+namespace {
+
+// `norm (x)`: the name of a would-be call separated by blanks from the `(` at `at`, if any.
+std::optional<std::string> name_before_paren(std::string_view text, size_t at) {
+  if (at >= text.size() || text[at] != '(') return std::nullopt;
+  size_t end = at;
+  while (end > 0 && (text[end - 1] == ' ' || text[end - 1] == '\t')) --end;
+  if (end == at) return std::nullopt;
+  size_t begin = end;
+  auto is_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  while (begin > 0 && is_word(text[begin - 1])) --begin;
+  if (begin == end || std::isdigit(static_cast<unsigned char>(text[begin]))) return std::nullopt;
+  return std::string(text.substr(begin, end - begin));
+}
+
+}  // namespace
+
 void Driver::report_failure(const FailureTracker& t) {
   ok_ = false;
   size_t where = t.furthest ? static_cast<size_t>(t.furthest - text_.data()) : pos_;
@@ -208,7 +227,8 @@ void Driver::report_failure(const FailureTracker& t) {
   auto b = diags_.emit(
       Code::syntax_error, at(where, where + len), message,
       t.expected.empty() ? std::string("not valid here") : "expected " + join_expected(t.expected));
-  (void)b;
+  if (auto name = name_before_paren(text_, where))
+    b.help("a call takes its arguments with no space before `(`: write `" + *name + "(...)`");
 }
 
 void Driver::skip_line() {

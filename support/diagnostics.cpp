@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <tuple>
 
 namespace sinew::support {
 
@@ -161,20 +162,37 @@ void DiagnosticEngine::clear() {
 }
 
 size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  // Optimal string alignment: insertions, deletions, substitutions and transpositions of two
+  // neighbours each cost 1, so `FPD` is one edit from `FDP` (the commonest typo of all).
+  std::vector<size_t> before(b.size() + 1), prev(b.size() + 1), cur(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
       size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        cur[j] = std::min(cur[j], before[j - 2] + 1);
     }
+    std::swap(before, prev);
     std::swap(prev, cur);
   }
   return prev[b.size()];
 }
 
 namespace {
+
+std::string lowered(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string sorted_letters(std::string_view s) {
+  std::string out(s);
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 // The name as it may have been misread: case folded, and the look-alikes O/0 and l/I/1 made one.
 std::string folded(std::string_view s) {
@@ -191,20 +209,28 @@ std::string folded(std::string_view s) {
 
 std::optional<std::string> closest_name(std::string_view name,
                                         const std::vector<std::string>& candidates) {
-  // Accept a candidate within a third of the name's length (at least 1 edit, at most 3) that
+  // A candidate that differs in case only (`c` for `C`, `--set n` for `N`) is the best guess.
+  // Otherwise accept one within a third of the name's length (at least 1 edit, at most 3) that
   // keeps part of the name (`D` -> `A` is a guess, not a typo), and only the one closest: of
   // `J1`, `J2`, `J3` none is a better guess for `J4` than the others. Ties are broken by the
   // distance between the folded names (`E0O01` is `E0001`, not `E0101`).
   size_t limit = std::clamp<size_t>(name.size() / 3, 1, 3);
   if (limit >= name.size()) limit = name.size() - (name.empty() ? 0 : 1);
-  const std::string name_folded = folded(name);
+  const std::string name_folded = folded(name), name_sorted = sorted_letters(name);
+  // (not a case-only match, edits, not an anagram, edits between the folded names)
+  using Rank = std::tuple<int, size_t, int, size_t>;
   std::optional<std::string> best;
-  std::pair<size_t, size_t> best_d{limit + 1, 0};
+  Rank best_d{1, limit + 1, 1, 0};
   bool tie = false;
   for (const auto& c : candidates) {
-    std::pair<size_t, size_t> d{edit_distance(name, c), 0};
-    if (d.first == 0 || d.first > limit || d.first > best_d.first) continue;
-    d.second = edit_distance(name_folded, folded(c));
+    if (c == name) continue;
+    const bool case_only = lowered(c) == lowered(name);
+    Rank d{case_only ? 0 : 1, case_only ? 0 : edit_distance(name, c), 1, 0};
+    if (!case_only && (std::get<1>(d) > limit || std::get<0>(best_d) == 0 ||
+                       std::get<1>(d) > std::get<1>(best_d)))
+      continue;
+    std::get<2>(d) = sorted_letters(c) == name_sorted ? 0 : 1;  // `CB` is `BC`, not `AB`
+    std::get<3>(d) = edit_distance(name_folded, folded(c));
     if (best && d == best_d) {
       tie = tie || *best != c;
       continue;

@@ -12,6 +12,9 @@ struct TextOptions {
   bool color = false;
   /// Longest stretch of a source line shown; longer lines are windowed around the span.
   size_t max_line_width = 120;
+  /// Errors shown per file (0: all); the rest are counted in a closing note. JSON and SARIF
+  /// always hold every diagnostic.
+  size_t error_limit = 0;
 };
 
 /// `s` with each byte that is not part of a valid UTF-8 sequence replaced by U+FFFD: JSON and

@@ -186,13 +186,26 @@ std::string render_text_all(const std::vector<Diagnostic>& ds, const SourceManag
                             const TextOptions& opt) {
   std::string out;
   size_t errors = 0, warnings = 0;
+  std::map<int32_t, size_t> shown, hidden;  // errors per file
   for (const auto& d : ds) {
     if (d.suppressed) continue;
-    out += render_text(d, sm, opt);
-    out += '\n';
     errors += d.severity == Severity::error;
     warnings += d.severity == Severity::warning;
+    const int32_t file = d.primary() ? d.primary()->span.file.value : -1;
+    if (d.severity == Severity::error && opt.error_limit > 0 && ++shown[file] > opt.error_limit) {
+      ++hidden[file];
+      continue;
+    }
+    out += render_text(d, sm, opt);
+    out += '\n';
   }
+  for (const auto& [file, n] : hidden)
+    out += fmt::format("note: {} more error{} in `{}` not shown (--error-limit {}; 0 shows all)\n",
+                       n, n == 1 ? "" : "s",
+                       file >= 0 && static_cast<size_t>(file) < sm.size()
+                           ? sm.file(FileId{file}).path()
+                           : std::string("<unknown>"),
+                       opt.error_limit);
   if (errors || warnings)
     out += fmt::format("{} error{}, {} warning{}\n", errors, errors == 1 ? "" : "s", warnings,
                        warnings == 1 ? "" : "s");

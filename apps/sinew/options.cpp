@@ -31,6 +31,9 @@ void add_common_options(CLI::App& sub, CommonOptions& o) {
   sub.add_option("--diagnostics-format", o.diagnostics_format,
                  "diagnostics on stderr as text, json or sarif")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
+  sub.add_option("--error-limit", o.error_limit,
+                 "errors shown per file in text diagnostics (50; 0 shows all; JSON and SARIF "
+                 "always hold every one)");
   sub.add_option("--set", o.sets, "override a param: NAME=VALUE (with units, e.g. L=40mm)");
   sub.add_option("--variant", o.variants, "choose a variant: NAME=VALUE");
   sub.add_option("--threshold", o.threshold,

@@ -102,3 +102,19 @@ TEST_CASE("closest_name suggests near misses only") {
 
   CHECK(edit_distance("kitten", "sitting") == 3);
 }
+
+TEST_CASE("closest_name knows transpositions and case") {
+  const std::vector<std::string> muscles{"FDP", "FDS", "EDC", "DIP", "PIP", "MCP"};
+  CHECK(closest_name("FPD", muscles) == std::optional<std::string>("FDP"));
+  CHECK(closest_name("DPI", muscles) == std::optional<std::string>("DIP"));
+  CHECK(closest_name("nrom", {"norm", "min", "max"}) == std::optional<std::string>("norm"));
+  CHECK(closest_name("CB", {"BC", "AC", "AB"}) == std::optional<std::string>("BC"));
+  CHECK(closest_name("c", {"A", "B", "C"}) == std::optional<std::string>("C"));
+  CHECK(closest_name("n", {"N", "m"}) == std::optional<std::string>("N"));
+  // A case-only match beats an edit: `fdp` is `FDP`, not `fdr`.
+  CHECK(closest_name("fdp", {"fdr", "FDP"}) == std::optional<std::string>("FDP"));
+  CHECK_FALSE(closest_name("x", {"y", "z"}));  // a one-letter name has no near miss but case
+  CHECK(edit_distance("FPD", "FDP") == 1);
+  CHECK(edit_distance("ab", "ba") == 1);
+  CHECK(edit_distance("abc", "ca") == 3);  // optimal string alignment, not full Damerau
+}
