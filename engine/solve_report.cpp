@@ -76,11 +76,14 @@ std::string attempts_line(const runtime::SolveReport& r) {
   std::string out = "newton tried, in turn:";
   for (size_t i = 0; i < r.attempts.size(); ++i) {
     const auto& a = r.attempts[i];
+    const std::string residual = a.status == runtime::Status::non_finite
+                                     ? std::string()
+                                     : fmt::format(", residual {:.3g} N", a.residual);
     out += fmt::format(
-        "{} {} ({} after {} iterations{}, residual {:.3g} N)", i ? ";" : "", a.strategy,
+        "{} {} ({} after {} iterations{}{})", i ? ";" : "", a.strategy,
         runtime::to_string(a.status), a.iterations,
         a.relax_iterations ? fmt::format(" and {} of relax", a.relax_iterations) : std::string(),
-        a.residual);
+        residual);
   }
   return out;
 }
@@ -117,9 +120,10 @@ void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
                       fmt::format("largest residual at {}", who));
   d.note(fmt::format("{} stopped ({}) after {} iterations", solver, runtime::to_string(r.status),
                      r.iterations));
-  d.note(
-      fmt::format("largest residual {:.6g} N at {} (threshold {} N)", r.residual, who,
-                  r.solver == runtime::SolverKind::relax ? options.threshold : options.tolerance));
+  if (!nan)  // (a non-finite state has no residual worth printing)
+    d.note(fmt::format(
+        "largest residual {:.6g} N at {} (threshold {} N)", r.residual, who,
+        r.solver == runtime::SolverKind::relax ? options.threshold : options.tolerance));
   if (!r.detail.empty()) d.note(r.detail);
   if (r.attempts.size() > 1) d.note(attempts_line(r));
   if (r.solver == runtime::SolverKind::relax && !nan)

@@ -79,11 +79,13 @@ std::string case_heading(const ir::Model& m, const runtime::CaseResult& c) {
   if (r.converged())
     return fmt::format("case `{}` ({}): converged in {} iterations{}, residual {:.3g} N\n", c.name,
                        solver_name(r.solver), r.iterations, strategy_note(r), r.residual);
-  return fmt::format(
-      "case `{}` ({}): NOT solved ({}) after {} iterations, residual {:.3g} N at node `{}`; no "
-      "results\n",
-      c.name, solver_name(r.solver), status_name(r.status), r.iterations, r.residual,
-      node_name(m, r.worst_node));
+  const std::string residual = r.status == runtime::Status::non_finite
+                                  ? std::string("a non-finite value")
+                                  : fmt::format("residual {:.3g} N", r.residual);
+  return fmt::format("case `{}` ({}): NOT solved ({}) after {} iterations, {} at node `{}`; no "
+                     "results\n",
+                     c.name, solver_name(r.solver), status_name(r.status), r.iterations, residual,
+                     node_name(m, r.worst_node));
 }
 
 std::string element_table(const ir::Model& m, const runtime::CaseResult& c) {

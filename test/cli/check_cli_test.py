@@ -276,6 +276,31 @@ def test_help_lists_every_command():
           f"sinew help nope: exit {p.returncode}: {p.stderr}")
 
 
+def test_file_larger_than_4_gib():
+    big = WORK / "big.sinew"
+    with open(big, "wb") as f:  # sparse: no disk is used, and sinew must not read it
+        f.truncate((4 << 30) + 1)
+    try:
+        p = sinew("check", big)
+        check(p.returncode == 2 and b"E0004" in p.stderr, f"4 GiB + 1: exit {p.returncode}")
+    finally:
+        big.unlink()
+
+
+def test_compare_reference_mistakes():
+    model = ROOT / "examples" / "extensor" / "finger.sinew"
+    bad = WORK / "bad_reference.csv"
+    bad.write_text("a,b\n1,2\n")
+    p = sinew("compare", model, "--reference", bad)
+    check(p.returncode == 1 and b"error[E0030]" in p.stderr, f"E0030: exit {p.returncode}")
+    table = (ROOT / "examples" / "extensor" / "paper_table.csv").read_text()
+    renamed = WORK / "renamed_reference.csv"
+    renamed.write_text(table.replace(",AF,", ",ZZ,", 1))
+    p = sinew("compare", model, "--reference", renamed)
+    check(p.returncode == 1 and b"E0031" in p.stderr and b"ZZ" in p.stderr,
+          f"E0031: exit {p.returncode}: {p.stderr[-400:]!r}")
+
+
 def main():
     WORK.mkdir(parents=True, exist_ok=True)
     tests = [v for k, v in globals().items() if k.startswith("test_")]
