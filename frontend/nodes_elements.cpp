@@ -1,4 +1,6 @@
 // JOINT / NODE and the link kinds (BONE, MUSCLE, TENDON, PULLEY, LIGAMENT).
+#include <fmt/format.h>
+
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -39,6 +41,36 @@ bool stiffness_in_range(support::DiagnosticEngine& d, const syntax::Expr& k_expr
       .note("EA must be a finite, normal number of newtons; check the units of K and R");
   return false;
 }
+bool bare(const syntax::Expr& e) { return e.kind == syntax::ExprKind::number && e.unit.empty(); }
+bool with_unit(const syntax::Expr& e) {
+  return e.kind == syntax::ExprKind::number && !e.unit.empty();
+}
+
+// `TENDON A C 49.9 mm 1 0.5 mm`: once some values carry units, a bare one is more likely a
+// forgotten unit than a choice of the base unit (a bare modulus is Pa: 1 Pa carries nothing).
+void warn_bare_numbers(support::DiagnosticEngine& d, const Positional& pos) {
+  struct Slot {
+    size_t index;
+    const char *unit, *what, *usual;
+  };
+  static constexpr Slot kSlots[] = {
+      {2, "mm", "rest length", "mm"}, {3, "Pa", "modulus", "GPa"}, {4, "mm", "radius", "mm"}};
+  const syntax::Expr* united = nullptr;
+  for (const Slot& s : kSlots)
+    if (pos[s.index]->value && with_unit(*pos[s.index]->value)) united = pos[s.index]->value.get();
+  if (!united) return;
+  for (const Slot& s : kSlots) {
+    if (!pos[s.index]->value || !bare(*pos[s.index]->value)) continue;
+    const syntax::Expr& e = *pos[s.index]->value;
+    d.emit(Code::bare_number, e.span,
+           fmt::format("the {} `{}` has no unit and is read as {} {}", s.what, e.text, e.text,
+                       s.unit),
+           "no unit")
+        .label(united->span, "while this value carries one")
+        .help(fmt::format("write its unit, e.g. `{} {}`", e.text, s.usual));
+  }
+}
+
 }  // namespace
 
 bool Lowerer::apply_node_flags(const Stmt& s, ir::Node& n) {
@@ -167,6 +199,7 @@ void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
   }
   if (!ok) return;
   auto pos = positional(s);
+  warn_bare_numbers(diags_, pos);
   auto a = node_ref(*pos[0]->value, "a joint");
   auto b = node_ref(*pos[1]->value, "a joint");
   auto L = eval_.scalar(*pos[2]->value, dims::length, "mm", "a rest length");

@@ -6,5 +6,5 @@ sinew_library(NAME lint
           zero_rest_length.cpp unreachable_rest_length.cpp grounded_strand.cpp
           node_inside_surface.cpp unused_surface.cpp duplicate_element.cpp
           unused_definition.cpp mirror_symmetry.cpp stiffness_outlier.cpp
-          empty_case.cpp mechanism.cpp
+          empty_case.cpp mechanism.cpp implausible_magnitude.cpp
   DEPS sinew::ir sinew::support)

@@ -22,6 +22,7 @@ void run(const ir::Model& model, support::DiagnosticEngine& diags, const Options
   check_stiffness_outliers(cx);
   check_empty_cases(cx);
   check_mechanisms(cx);
+  check_implausible_magnitudes(cx);
 }
 
 }  // namespace sinew::lint

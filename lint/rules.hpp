@@ -19,5 +19,6 @@ void check_mirror_symmetry(Context& cx);          // W1013  mirror_symmetry.cpp
 void check_stiffness_outliers(Context& cx);       // W1014  stiffness_outlier.cpp
 void check_empty_cases(Context& cx);              // W1015  empty_case.cpp
 void check_mechanisms(Context& cx);               // W1016  mechanism.cpp
+void check_implausible_magnitudes(Context& cx);   // W1019  implausible_magnitude.cpp
 
 }  // namespace sinew::lint

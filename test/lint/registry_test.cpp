@@ -22,7 +22,7 @@ TEST_CASE("lint codes: W1xxx warnings, unique, each with docs/diagnostics/<CODE>
     CHECK(std::filesystem::exists(std::filesystem::path(SINEW_SOURCE_DIR) / "docs" / "diagnostics" /
                                   (std::string(info.code) + ".md")));
   }
-  CHECK(lint == 18);
+  CHECK(lint == 19);
   CHECK(sinew::support::code_info(sinew::support::Code::lint_orphan_node).code == "W1001");
   CHECK(sinew::support::code_info(sinew::support::Code::lint_bad_config).code == "W1018");
 }
