@@ -56,6 +56,8 @@ class Evaluator {
   void set_later_names(const std::unordered_map<std::string, support::Span>* later) {
     later_ = later;
   }
+  /// Names whose definitions were lost to an error already reported: their uses stay silent.
+  void set_broken_names(const std::unordered_set<std::string>* broken) { broken_ = broken; }
   /// Where to mark params and variants as used (for lint W1012).
   void set_usage(std::vector<ir::Param>* params, std::vector<ir::Variant>* variants) {
     params_ = params;
@@ -93,6 +95,7 @@ class Evaluator {
   support::DiagnosticEngine& diags_;
   Scopes& scopes_;
   const std::unordered_map<std::string, support::Span>* later_ = nullptr;
+  const std::unordered_set<std::string>* broken_ = nullptr;
   std::vector<ir::Param>* params_ = nullptr;
   std::vector<ir::Variant>* variants_ = nullptr;
 };

@@ -133,7 +133,10 @@ void Lowerer::instance(const Stmt& s, const NameRef& name) {
       ok = false;
     }
   }
-  if (!ok) return;
+  if (!ok) {
+    broken_names_.insert(name.key);  // what the instance would define is not reported as unknown
+    return;
+  }
   push_context(
       {support::Severity::note, "in instance `" + name.key + "` of `" + s.head + "`", s.span});
   std::string saved_prefix = prefix_;
@@ -142,6 +145,7 @@ void Lowerer::instance(const Stmt& s, const NameRef& name) {
   instantiating_.push_back(s.head);
   scopes_.push();
   scopes_.set_barrier();
+  bool typed = true;
   for (const auto* p : params) {
     auto def_value = eval_.eval(*p->value);
     if (!def_value) continue;
@@ -159,13 +163,18 @@ void Lowerer::instance(const Stmt& s, const NameRef& name) {
                       ", not " + describe(v),
                   describe(v))
             .label(p->span, "declared here");
+        typed = false;
         continue;
       }
       b.value = v;
     }
     scopes_.bind(p->name, b);
   }
-  stmts(def.body);
+  if (typed) {
+    stmts(def.body);
+  } else {  // the body would only repeat the argument's error, inside the submodel
+    broken_names_.insert(name.key);
+  }
   scopes_.clear_barrier();
   scopes_.pop();
   instantiating_.pop_back();

@@ -136,6 +136,9 @@ class Lowerer {
   ir::ProvId provenance(support::Span span);
   void defer(Pending::Slot slot, NameRef ref, int32_t owner, int32_t index);
   void resolve(const Pending& p);
+  /// Is `key` (or the instance or array it belongs to: `radial` of `radial.AF`, `N` of
+  /// `N[2]`) a name whose definition failed with an error already reported?
+  bool broken(const std::string& key) const;
   using NameSpace = std::unordered_map<std::string, Defined>;
   /// What `key` is when it is defined in another namespace than `wanted` (nullptr if not).
   const char* other_kind(const std::string& key, const NameSpace* wanted) const;
@@ -162,6 +165,7 @@ class Lowerer {
   Evaluator eval_;
   std::unordered_map<std::string, support::Span> all_value_names_;  ///< for use-before-definition
   std::unordered_map<std::string, Defined> nodes_, elements_, surfaces_;
+  std::unordered_set<std::string> broken_names_;  ///< see broken(); uses stay silent
   std::vector<Pending> pending_;
   std::unordered_map<std::string, const syntax::Stmt*> submodels_;
   std::vector<bool> override_used_;

@@ -21,6 +21,13 @@ std::vector<std::string> names_of(const std::unordered_map<std::string, Defined>
 }
 }  // namespace
 
+bool Lowerer::broken(const std::string& key) const {
+  if (broken_names_.empty()) return false;
+  for (size_t i = 0; i < key.size(); ++i)
+    if ((key[i] == '.' || key[i] == '[') && broken_names_.count(key.substr(0, i))) return true;
+  return broken_names_.count(key) > 0;
+}
+
 const char* Lowerer::other_kind(const std::string& key, const NameSpace* wanted) const {
   if (wanted != &nodes_ && nodes_.count(key)) return "a joint (a node)";
   if (wanted != &elements_ && elements_.count(key)) return "an element";
@@ -40,6 +47,7 @@ void Lowerer::resolve(const Pending& p) {
   bool want_surface = p.slot == Pending::wrap_surface || p.slot == Pending::node_contact;
   const auto& ns = want_element ? elements_ : want_surface ? surfaces_ : nodes_;
   auto it = ns.find(p.ref.key);
+  if (it == ns.end() && broken(p.ref.key)) return;  // its definition's error says it all
   if (it == ns.end()) {
     // Re-enter the frames the reference was made in, so the error says how it was reached.
     for (const auto& f : *p.context) diags_.push_context(f);
@@ -215,12 +223,12 @@ void Lowerer::finish() {
       b.help("did you mean `" + *close + "`?");
     }
   }
-  if (diags_.error_count() > errors_at_start_) return;
-  check_insertions();
-  if (diags_.error_count() > errors_at_start_) return;
   for (const auto& e : model_.elements) {
     for (size_t i = 0; i + 1 < e.path.size(); ++i) {
-      if (e.path[i] != e.path[i + 1]) continue;
+      // (checked despite other errors: a resolved path is all it needs)
+      if (e.path[i] != e.path[i + 1] || !e.path[i].valid() ||
+          static_cast<size_t>(e.path[i].value) >= model_.nodes.size())
+        continue;
       const auto& prov = model_.prov(e.prov);
       for (auto it = prov.frames.rbegin(); it != prov.frames.rend(); ++it)
         diags_.push_context({support::Severity::note, it->what, it->span});
@@ -232,6 +240,9 @@ void Lowerer::finish() {
       for (size_t k = 0; k < prov.frames.size(); ++k) diags_.pop_context();
     }
   }
+  if (diags_.error_count() > errors_at_start_) return;
+  check_insertions();
+  if (diags_.error_count() > errors_at_start_) return;
   for (auto& n : model_.nodes) {
     if (n.kind != ir::NodeKind::insertion || !n.bone) continue;
     const auto& bone = model_.element(*n.bone);

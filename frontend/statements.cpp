@@ -81,6 +81,8 @@ void Lowerer::lower_file(const syntax::File& file) {
 void Lowerer::lower_stmts_of(const syntax::File& file) {
   collect_value_names(file.stmts, all_value_names_);
   eval_.set_later_names(&all_value_names_);
+  broken_names_.insert(file.broken_names.begin(), file.broken_names.end());
+  eval_.set_broken_names(&broken_names_);
   stmts(file.stmts);
 }
 

@@ -123,6 +123,64 @@ class Driver {
   bool ok_ = true;
 };
 
+namespace {
+
+bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// `norm (x)`: the name of a would-be call separated by blanks from the `(` at `at`, if any.
+std::optional<std::string> name_before_paren(std::string_view text, size_t at) {
+  if (at >= text.size() || text[at] != '(') return std::nullopt;
+  size_t end = at;
+  while (end > 0 && (text[end - 1] == ' ' || text[end - 1] == '\t')) --end;
+  if (end == at) return std::nullopt;
+  size_t begin = end;
+  while (begin > 0 && is_word_char(text[begin - 1])) --begin;
+  if (begin == end || std::isdigit(static_cast<unsigned char>(text[begin]))) return std::nullopt;
+  return std::string(text.substr(begin, end - begin));
+}
+
+// `J2 = JOINT 10 0 0 1 ((`, `J[i] = ...`, `let x = ...`: the name a line at `at` assigns, if any.
+std::optional<std::string> assigned_name(std::string_view text, size_t at) {
+  auto skip_blanks = [&] {
+    while (at < text.size() && (text[at] == ' ' || text[at] == '\t')) ++at;
+  };
+  auto word = [&] {
+    size_t begin = at;
+    while (at < text.size() && is_word_char(text[at])) ++at;
+    return text.substr(begin, at - begin);
+  };
+  skip_blanks();
+  std::string_view name = word();
+  if (name == "let" || name == "param") {
+    skip_blanks();
+    name = word();
+  }
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return std::nullopt;
+  size_t eq = text.find_first_of("=\n", at);
+  if (eq == std::string_view::npos || text[eq] != '=' ||
+      (eq + 1 < text.size() && text[eq + 1] == '='))
+    return std::nullopt;
+  return std::string(name);
+}
+
+// The root name of a declaration's target: `J` of `J[i]`, `radial` of `radial.A`.
+std::string root_name(const syntax::Expr& e) {
+  const syntax::Expr* at = &e;
+  while ((at->kind == syntax::ExprKind::index || at->kind == syntax::ExprKind::member) &&
+         !at->operands.empty())
+    at = at->operands[0].get();
+  return at->kind == syntax::ExprKind::name ? at->text : std::string();
+}
+
+void collect_defined_names(const syntax::Stmt& s, std::vector<std::string>& out) {
+  if (s.target) out.push_back(root_name(*s.target));
+  if (!s.name.empty() && s.kind != syntax::StmtKind::for_loop) out.push_back(s.name);
+  for (const auto& b : s.body) collect_defined_names(b, out);
+  for (const auto& b : s.else_body) collect_defined_names(b, out);
+}
+
+}  // namespace
+
 bool Driver::run() {
   out_.file = file_;
   out_.stmts.reserve(count_lines(text_));
@@ -147,10 +205,12 @@ bool Driver::run() {
         .help("add a `}` to close it");
     ok_ = false;
   }
-  while (!blocks_.empty()) {  // keep what was parsed so later stages can still report
+  // A block never closed swallowed the rest of the file, so its body is not what the user
+  // meant: drop it, and keep the names it defines from being reported as unknown later.
+  while (!blocks_.empty()) {
     syntax::Stmt s = std::move(blocks_.back().stmt);
     blocks_.pop_back();
-    add(std::move(s));
+    collect_defined_names(s, out_.broken_names);
   }
   return ok_;
 }
@@ -174,6 +234,7 @@ void Driver::parse_unit() {
   }
   if (!matched || end <= pos_) {
     report_failure(tracker_);
+    if (auto name = assigned_name(text_, pos_)) out_.broken_names.push_back(std::move(*name));
     skip_line();
     return;
   }
@@ -197,23 +258,6 @@ void Driver::parse_unit() {
     }
   }
 }
-
-namespace {
-
-// `norm (x)`: the name of a would-be call separated by blanks from the `(` at `at`, if any.
-std::optional<std::string> name_before_paren(std::string_view text, size_t at) {
-  if (at >= text.size() || text[at] != '(') return std::nullopt;
-  size_t end = at;
-  while (end > 0 && (text[end - 1] == ' ' || text[end - 1] == '\t')) --end;
-  if (end == at) return std::nullopt;
-  size_t begin = end;
-  auto is_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-  while (begin > 0 && is_word(text[begin - 1])) --begin;
-  if (begin == end || std::isdigit(static_cast<unsigned char>(text[begin]))) return std::nullopt;
-  return std::string(text.substr(begin, end - begin));
-}
-
-}  // namespace
 
 void Driver::report_failure(const FailureTracker& t) {
   ok_ = false;

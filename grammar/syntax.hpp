@@ -96,6 +96,9 @@ struct Stmt {
 struct File {
   support::FileId file;
   std::vector<Stmt> stmts;
+  /// Names that statements lost to a syntax error would have defined (a line that did not
+  /// parse, the body of a block never closed): their uses are not reported again.
+  std::vector<std::string> broken_names;
 };
 
 /// Nesting limits: deeper input is a syntax error, never a stack overflow.
