@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "lint/lint.hpp"
+
 namespace sinew::engine {
 namespace {
 
@@ -88,6 +90,24 @@ std::string attempts_line(const runtime::SolveReport& r) {
   return out;
 }
 
+// A failed solve that a lint explains (a part held by no ground, a mechanism): `sinew run`
+// runs no lints, so the reason is added to the failure itself, at most three of them.
+void add_lint_reasons(const ir::Model& model, support::DiagnosticBuilder& d,
+                      const support::DiagnosticEngine& diags) {
+  support::DiagnosticEngine scratch(diags.sources());
+  lint::run(model, scratch);
+  size_t added = 0;
+  for (const auto& f : scratch.diagnostics()) {
+    if (f.code != support::Code::lint_floating_part && f.code != support::Code::lint_mechanism)
+      continue;
+    if (added++ == 3) break;
+    std::optional<support::Span> where;
+    if (const auto* l = f.primary()) where = l->span;
+    d.note(fmt::format("the lint {} explains why: {}", support::code_info(f.code).code, f.message),
+           where);
+  }
+}
+
 }  // namespace
 
 void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
@@ -109,6 +129,7 @@ void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
                        v[1], v[2]));
     if (!r.detail.empty()) d.note(r.detail);
     if (r.attempts.size() > 1) d.note(attempts_line(r));
+    add_lint_reasons(model, d, diags);
     d.help("ground the node, or connect it to elements that hold it in that direction");
     add_frames(d, model, r.worst_node);
     return;
@@ -126,6 +147,7 @@ void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
         r.solver == runtime::SolverKind::relax ? options.threshold : options.tolerance));
   if (!r.detail.empty()) d.note(r.detail);
   if (r.attempts.size() > 1) d.note(attempts_line(r));
+  if (!nan) add_lint_reasons(model, d, diags);
   if (r.solver == runtime::SolverKind::relax && !nan)
     d.help("try `--max-iterations`, a smaller `--under-relaxation` or `--solver newton`");
   add_frames(d, model, r.worst_node);
