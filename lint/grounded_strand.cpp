@@ -22,6 +22,21 @@ bool surface_moves(const ir::Model& m, const ir::Element& e) {
   return false;
 }
 
+// A muscle's tension is the case's (a force, an activation): only its length is fixed. The
+// length of a wrapped path is not printed (the lint has the tangent points, not the arcs).
+bool driven(const ir::Element& e) {
+  return e.law.kind == ir::LawKind::force_source || e.law.kind == ir::LawKind::hill ||
+         e.law.kind == ir::LawKind::length_actuator;
+}
+
+std::string fixed_length_note(const ir::Element& e, double straight_length) {
+  const std::string length = e.wraps.empty()
+                                 ? fmt::format("its path stays {:.4g} mm long", straight_length)
+                                 : std::string("its path over its surfaces keeps one length");
+  return driven(e) ? length + ", so whatever tension a case gives it goes straight to ground"
+                   : length + ", so its tension never changes";
+}
+
 }  // namespace
 
 void check_grounded_strands(Context& cx) {
@@ -37,12 +52,11 @@ void check_grounded_strands(Context& cx) {
       continue;  // W1005 reports it
     cx.report({.code = support::Code::lint_grounded_strand,
                .where = e.prov,
-               .message = fmt::format("{} {} has both ends grounded: no case can load it",
-                                      ir::to_string(e.kind), quoted(e.name, i)),
+               .message = fmt::format(
+                   "{} {} has both ends grounded: {}", ir::to_string(e.kind), quoted(e.name, i),
+                   driven(e) ? "its pull reaches no free node" : "no case can load it"),
                .label = "its length is fixed",
-               .notes = {fmt::format("its path stays {:.4g} mm long, so its tension never "
-                                     "changes",
-                                     len)},
+               .notes = {fixed_length_note(e, len)},
                .help = "free one of its nodes, or remove the element"});
   }
 }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "lint/dofs.hpp"
 #include "lint/graph.hpp"
@@ -53,6 +54,7 @@ class MechanismCheck {
 
   void run() {
     for (size_t i = 0; i < m_.nodes.size(); ++i) check_node(i);
+    report_alone();
     for (int32_t p = 0; p < parts_.count; ++p) check_part(p);
   }
 
@@ -95,10 +97,36 @@ class MechanismCheck {
                       : free_dirs.size() == 2 ? "in the plane of " + format_dir(free_dirs[0]) +
                                                     " and " + format_dir(free_dirs[1])
                                               : "in any direction";
-    report(i,
-           fmt::format("node {} is a mechanism: it can move {} without stretching any element",
-                       quoted(n.name, i), how),
-           "free to move " + how);
+    (void)n;
+    alone_[{parts_.part_of[i], how}].push_back(i);
+  }
+
+  // One finding per part and kind of motion: a chain of nodes each free the same way is one
+  // mistake (a planar chain in 3D, a missing row of elements), not one warning per node.
+  void report_alone() {
+    for (const auto& [key, nodes] : alone_) {
+      const std::string& how = key.second;
+      const size_t first = nodes.front();
+      const std::string name = quoted(m_.nodes[first].name, first);
+      if (nodes.size() == 1) {
+        report(first,
+               fmt::format("node {} is a mechanism: it can move {} without stretching any element",
+                           name, how),
+               "free to move " + how);
+        continue;
+      }
+      std::string others;
+      constexpr size_t kListed = 8;
+      for (size_t k = 1; k < nodes.size() && k <= kListed; ++k)
+        others += (k > 1 ? ", " : "") + quoted(m_.nodes[nodes[k]].name, nodes[k]);
+      if (nodes.size() > kListed + 1)
+        others += fmt::format(" and {} more", nodes.size() - 1 - kListed);
+      report(first,
+             fmt::format("node {} and {} other node{} of its part are mechanisms: each can move "
+                         "{} without stretching any element",
+                         name, nodes.size() - 1, nodes.size() == 2 ? "" : "s", how),
+             "free to move " + how, "the others: " + others);
+    }
   }
 
   // Motions of a whole grounded part beyond the single-node ones already reported.
@@ -191,6 +219,8 @@ class MechanismCheck {
   std::vector<std::vector<size_t>> part_nodes_;
   std::vector<std::vector<Vector>> node_modes_;  ///< per node: its single-node mechanisms
   std::vector<size_t> local_of_;  ///< global column -> column within the part being checked
+  /// (part, how it moves) -> the nodes free alone that way, in node order
+  std::map<std::pair<int32_t, std::string>, std::vector<size_t>> alone_;
 };
 
 }  // namespace
