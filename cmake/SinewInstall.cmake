@@ -48,3 +48,13 @@ install(FILES ${PROJECT_SOURCE_DIR}/docs/language.md ${PROJECT_SOURCE_DIR}/docs/
               ${PROJECT_SOURCE_DIR}/docs/lint.md ${PROJECT_SOURCE_DIR}/docs/ci.md
               ${PROJECT_SOURCE_DIR}/docs/extensor.md
         DESTINATION ${SINEW_INSTALL_DATADIR}/guides)
+# `sinew completion`'s man page and shell completions (generated in the build tree).
+if(TARGET sinew_shell_files)
+  set(_share ${PROJECT_BINARY_DIR}/share)
+  install(FILES ${_share}/man/man1/sinew.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${_share}/bash-completion/completions/sinew
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+  install(FILES ${_share}/zsh/site-functions/_sinew DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+  install(FILES ${_share}/fish/vendor_completions.d/sinew.fish
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+endif()

@@ -1,7 +1,7 @@
 # apps/sinew: the `sinew` command-line driver (CLI11 only here): argument parsing, the
 # sub-commands, exit codes. Everything it does is the engine's, report's and batch's.
 add_executable(sinew main.cpp options.cpp run.cpp check.cpp ir_command.cpp explain.cpp
-                     batch.cpp merge.cpp)
+                     batch.cpp merge.cpp completion.cpp)
 sinew_layer(sinew PRIVATE apps/sinew)
 # build/<preset>/bin/sinew: one place in every build tree, whatever the source layout.
 set_target_properties(sinew PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -9,3 +9,24 @@ target_link_libraries(sinew PRIVATE sinew::batch sinew::report sinew::engine CLI
                                     nlohmann_json::nlohmann_json)
 sinew_warnings(sinew)
 include(extensor.cmake)  # sinew compare, sinew svg (the extensor example)
+
+# The man page and the shell completions, generated from the driver's own options (sinew
+# completion), installed by cmake/SinewInstall.cmake.
+set(_sinew_share ${PROJECT_BINARY_DIR}/share)
+set(SINEW_SHELL_FILES ${_sinew_share}/man/man1/sinew.1
+                      ${_sinew_share}/bash-completion/completions/sinew
+                      ${_sinew_share}/zsh/site-functions/_sinew
+                      ${_sinew_share}/fish/vendor_completions.d/sinew.fish)
+add_custom_command(
+  OUTPUT ${SINEW_SHELL_FILES}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_sinew_share}/man/man1
+          ${_sinew_share}/bash-completion/completions ${_sinew_share}/zsh/site-functions
+          ${_sinew_share}/fish/vendor_completions.d
+  COMMAND sinew completion man -o ${_sinew_share}/man/man1/sinew.1
+  COMMAND sinew completion bash -o ${_sinew_share}/bash-completion/completions/sinew
+  COMMAND sinew completion zsh -o ${_sinew_share}/zsh/site-functions/_sinew
+  COMMAND sinew completion fish -o ${_sinew_share}/fish/vendor_completions.d/sinew.fish
+  DEPENDS sinew
+  COMMENT "man page and shell completions"
+  VERBATIM)
+add_custom_target(sinew_shell_files ALL DEPENDS ${SINEW_SHELL_FILES})

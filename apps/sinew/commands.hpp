@@ -54,4 +54,11 @@ struct HelpArgs {
 CLI::App* add_help(CLI::App& app, HelpArgs& args);
 int run_help(const CLI::App& app, const HelpArgs& args);
 
+struct CompletionArgs {
+  std::string shell;   ///< bash | zsh | fish | man
+  std::string output;  ///< -o: a file instead of stdout
+};
+CLI::App* add_completion(CLI::App& app, CompletionArgs& args);
+int run_completion(const CLI::App& app, const CompletionArgs& args);
+
 }  // namespace sinew::cli

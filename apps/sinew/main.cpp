@@ -50,11 +50,13 @@ int dispatch(int argc, char** argv) {
   CLI::App* ir_cmd = add_ir(app, ir);
   CLI::App* explain_cmd = add_explain(app, explain);
   CLI::App* help_cmd = add_help(app, help);
+  CompletionArgs completion;
   BatchArgs batch;
   MergeArgs merge;
   CLI::App* batch_cmd = add_batch(app, batch);
   CLI::App* merge_cmd = add_merge(app, merge);
-  ExtensorCommands extensor(app);  // compare, svg
+  ExtensorCommands extensor(app);                              // compare, svg
+  CLI::App* completion_cmd = add_completion(app, completion);  // last: it lists the others
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,6 +67,7 @@ int dispatch(int argc, char** argv) {
   if (ir_cmd->parsed()) return run_ir(ir);
   if (explain_cmd->parsed()) return run_explain(explain);
   if (help_cmd->parsed()) return run_help(app, help);
+  if (completion_cmd->parsed()) return run_completion(app, completion);
   if (batch_cmd->parsed()) return run_batch(batch);
   if (merge_cmd->parsed()) return run_merge(merge);
   if (extensor.parsed()) return extensor.run();

@@ -33,3 +33,10 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.py
                    $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_ci)
 endif()
+
+# sinew completion: bash/zsh/fish scripts parse and name every option; the man page renders.
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_completion
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.py
+                   $<TARGET_FILE:sinew> ${CMAKE_CURRENT_BINARY_DIR}/completion)
+endif()

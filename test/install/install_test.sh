@@ -30,7 +30,9 @@ headers=$(cd "$p/include" && find . -type f | sort)
 [[ $headers == "./sinew/sinew.hpp" ]] || fail "installed headers: $headers"
 for f in bin/sinew lib/libsinew.so share/sinew/stdlib/materials.sinew \
   share/sinew/diagnostics/E0201.md lib/cmake/sinew/sinewConfig.cmake \
-  lib/cmake/sinew/sinewConfigVersion.cmake lib/cmake/sinew/sinewTargets.cmake; do
+  lib/cmake/sinew/sinewConfigVersion.cmake lib/cmake/sinew/sinewTargets.cmake \
+  share/man/man1/sinew.1 share/bash-completion/completions/sinew \
+  share/zsh/site-functions/_sinew share/fish/vendor_completions.d/sinew.fish; do
   [[ -e $p/$f ]] || fail "not installed: $f"
 done
 for f in "$p/bin/sinew" "$p/lib/libsinew.so"; do
