@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -68,7 +69,31 @@ bool write_replacing(const std::string& text, const std::string& path, Session& 
   return ok;
 }
 
+// While alive, a write to a FIFO whose reader has gone fails with EPIPE (E0006) instead of
+// killing the process with SIGPIPE: the signal is blocked in this thread, and one raised by
+// the write is taken off the pending set before the mask is restored.
+class SigpipeBlocked {
+ public:
+  SigpipeBlocked() {
+    sigemptyset(&pipe_);
+    sigaddset(&pipe_, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe_, &old_);
+  }
+  ~SigpipeBlocked() {
+    const timespec now{0, 0};
+    while (sigtimedwait(&pipe_, nullptr, &now) > 0) {
+    }
+    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+  }
+  SigpipeBlocked(const SigpipeBlocked&) = delete;
+  SigpipeBlocked& operator=(const SigpipeBlocked&) = delete;
+
+ private:
+  sigset_t pipe_{}, old_{};
+};
+
 bool write_through(const std::string& text, const std::string& path, Session& session) {
+  SigpipeBlocked no_sigpipe;
   int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
   bool ok = fd >= 0 && write_fd(fd, text);
   int saved = errno;

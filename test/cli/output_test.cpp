@@ -59,6 +59,26 @@ TEST_CASE("run -o into a FIFO: its reader gets the text; the FIFO stays", "[cli]
   CHECK(slurp(path("from_fifo.json")) == expected());
 }
 
+TEST_CASE("run -o into a FIFO whose reader leaves early: E0006 and exit 2, not SIGPIPE",
+          "[cli][output]") {
+  // ~3000 elements: a JSON result far larger than a pipe's 64 KiB buffer, so the write is
+  // still going when the reader (which takes one byte) has gone.
+  std::string model = "A = JOINT 0 0 0 1 /GROUNDED\n";
+  for (int i = 1; i <= 3000; ++i)
+    model += "N" + std::to_string(i) + " = JOINT " + std::to_string(i) + " 0 0 0.5 /GROUNDED\n" +
+             "T" + std::to_string(i) + " = TENDON A N" + std::to_string(i) + " " +
+             std::to_string(i) + " 1e9 0.5\n";
+  write(path("wide.sinew"), model);
+  fs::remove(path("early.fifo"));
+  Outcome r = shell("mkfifo early.fifo\nhead -c 1 early.fifo > /dev/null &\n\"$SINEW\" run " +
+                    path("wide.sinew") + " --format json -Wno-grounded-strand -o early.fifo\n" +
+                    "s=$?\nwait\nexit $s");
+  INFO(r.err);
+  CHECK(r.exit == 2);
+  CHECK(has(r.err, "E0006"));
+  CHECK(fs::is_fifo(path("early.fifo")));
+}
+
 TEST_CASE("run -o /dev/null and a private device node stay devices", "[cli][output]") {
   CHECK(shell(kRun + " -o /dev/null").exit == 0);
   CHECK(fs::is_character_file("/dev/null"));
