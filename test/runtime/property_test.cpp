@@ -6,22 +6,13 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "test/common/sanitized.hpp"
 #include "test/runtime/build.hpp"
 
 namespace sinew::test {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kNetworks = 150;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr int kNetworks = 150;
-#else
-constexpr int kNetworks = 2000;
-#endif
-#else
-constexpr int kNetworks = 2000;
-#endif
+constexpr int kNetworks = sinew_test::kSanitized ? 150 : 2000;
 
 /// Network `seed`: 2-6 free nodes in a 40 mm box, 6 anchors on a 100 mm sphere around it;
 /// every free node tied to 3-4 anchors and to 1-2 other free nodes (junctions); rest lengths

@@ -8,22 +8,13 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "test/common/sanitized.hpp"
 #include "test/runtime/build.hpp"
 
 namespace sinew::test {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kNetworks = 60;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr int kNetworks = 60;
-#else
-constexpr int kNetworks = 600;
-#endif
-#else
-constexpr int kNetworks = 600;
-#endif
+constexpr int kNetworks = sinew_test::kSanitized ? 60 : 600;
 
 ir::Vec3 scaled_unit(const ir::Vec3& from, const ir::Vec3& to, double t) {
   const ir::Vec3 d = sub(to, from);

@@ -4,22 +4,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "test/common/sanitized.hpp"
 #include "test/runtime/build.hpp"
 
 namespace sinew::test {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+using sinew_test::kSanitized;
 
 /// A chain of `n` strands, spacing 10 mm, rest 10.5 mm, EA `ea` N, 0.01 N down on each free node.
 ir::Model chain(int n, double ea) {
