@@ -1,7 +1,11 @@
 // `sinew merge OUT SHARD...`: joins the tables of a sharded batch into the one table the batch
 // would have written unsharded, after checking that the shards belong together (same plan
 // hash, total and format) and that every run 0..total-1 is in exactly one of them.
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <functional>
@@ -72,6 +76,25 @@ void list_runs(support::DiagnosticBuilder& d, const Plan& plan, const std::vecto
   if (runs.size() > kListed) d.note(fmt::format("... and {} more", runs.size() - kListed));
 }
 
+// A table that a running batch has locked (batch/batch_output.cpp) is not replaced under it.
+// On success `fd` holds the lock (or is -1: nothing to lock) until the caller closes it.
+bool not_being_written(const std::string& path, Session& s, int& fd) {
+  fd = -1;
+  struct stat st {};
+  if (path.empty() || path == "-" || ::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+    return true;
+  fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) == 0) return true;
+  ::close(fd);
+  fd = -1;
+  s.diags()
+      .emit_global(support::Code::output_unwritable,
+                   fmt::format("cannot write `{}`: a sinew batch is writing it", path))
+      .note("the table was left as it is")
+      .help("merge into another file, or wait for that batch to finish");
+  return false;
+}
+
 }  // namespace
 
 CLI::App* add_merge(CLI::App& app, MergeArgs& args) {
@@ -129,7 +152,9 @@ int run_merge(const MergeArgs& args) {
     if (doubled.empty() && missing.empty()) {
       std::string text = header_text(ref.plan, ref.format, Shard{0, 1});
       for (const auto& [r, where] : runs) text += where.second->text;
-      write_output(text, args.output, s);
+      int lock = -1;
+      if (not_being_written(args.output, s, lock)) write_output(text, args.output, s);
+      if (lock >= 0) ::close(lock);
     }
   }
   s.render(CommonOptions{});

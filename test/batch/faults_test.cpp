@@ -112,6 +112,25 @@ TEST_CASE("a second writer on a locked table is refused; the table is left intac
   CHECK(shell(kSweep + " -o locked.csv").exit == 0);
 }
 
+TEST_CASE("merge into a table a batch is writing is refused; the table is left intact",
+          "[batch][faults]") {
+  const std::string& whole = full_table();
+  write(path("shard.csv"), whole);
+  write(path("busy.csv"), "a batch is writing this\n");
+  int fd = ::open(path("busy.csv").c_str(), O_RDWR);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);  // as a running batch holds it
+  Outcome r = shell("\"$SINEW\" merge busy.csv shard.csv");
+  CHECK(r.exit == 2);
+  CHECK(has(r.err, "E0006"));
+  CHECK(slurp(path("busy.csv")) == "a batch is writing this\n");
+  ::close(fd);
+  r = shell("\"$SINEW\" merge busy.csv shard.csv");
+  INFO(r.err);
+  CHECK(r.exit == 0);
+  CHECK(slurp(path("busy.csv")) == whole);
+}
+
 TEST_CASE("two shards started on one -o at once: one table, never a mix", "[batch][faults]") {
   Outcome r = shell(kSweep + " --shard 0/2 -o both.csv 2>a.err & " + kSweep +
                     " --shard 1/2 -o both.csv 2>b.err; b=$?; wait $!; a=$?; "
