@@ -7,8 +7,8 @@
 #include "engine/api_internal.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/warning_flags.hpp"
-#include "lint/lint.hpp"
 #include "ir/print.hpp"
+#include "lint/lint.hpp"
 
 namespace sinew {
 namespace {
@@ -23,10 +23,8 @@ engine::CommonOptions common_options(const CompileOptions& options) {
 
 std::optional<ir::Model> compile_in(const CompileSource& source, engine::Session& session) {
   const engine::CommonOptions common = common_options(source.options);
-  auto policy = engine::parse_warning_flags(common.warning_flags, session);
-  auto options = engine::compile_options(common, session);
-  if (!policy || !options) return std::nullopt;
-  session.diags().set_policy(*policy);
+  auto options = engine::command_options(common, session);
+  if (!options) return std::nullopt;
   options->import_paths = source.options.import_paths;
   std::optional<ir::Model> model;
   if (source.path) {

@@ -4,6 +4,7 @@
 
 #include "engine/solve_report.hpp"
 #include "engine/surface_report.hpp"
+#include "engine/warning_flags.hpp"
 #include "ir/verify.hpp"
 
 namespace sinew::engine {
@@ -28,6 +29,15 @@ std::optional<frontend::Override> parse_override(const std::string& option, cons
 }
 
 }  // namespace
+
+std::optional<frontend::CompileOptions> command_options(const CommonOptions& options,
+                                                        Session& session) {
+  auto policy = parse_warning_flags(options.warning_flags, session);
+  auto compile = compile_options(options, session);
+  if (!policy || !compile) return std::nullopt;
+  session.diags().set_policy(*policy);
+  return compile;
+}
 
 std::optional<frontend::CompileOptions> compile_options(const CommonOptions& options,
                                                         Session& session) {

@@ -6,8 +6,8 @@
 
 #include "engine/session.hpp"
 #include "frontend/compile.hpp"
-#include "lint/lint.hpp"
 #include "ir/model.hpp"
+#include "lint/lint.hpp"
 #include "runtime/solve.hpp"
 
 namespace sinew::engine {
@@ -15,6 +15,12 @@ namespace sinew::engine {
 /// `--set` / `--variant` texts -> frontend overrides, each pointing into its own command-line
 /// buffer. A text without `=` or with an empty name is reported (E0005); returns nullopt then.
 std::optional<frontend::CompileOptions> compile_options(const CommonOptions& options,
+                                                        Session& session);
+
+/// The front half of every command that compiles one model: the -W flags become the
+/// session's severity policy, --set / --variant the CompileOptions. nullopt when either was
+/// malformed (reported).
+std::optional<frontend::CompileOptions> command_options(const CommonOptions& options,
                                                         Session& session);
 
 /// Compiles `path` and verifies the result. Returns nullopt when compiling reported an error

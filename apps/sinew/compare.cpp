@@ -98,7 +98,7 @@ std::optional<std::array<compare::ModelRun, 2>> solve_both(
     runs[k] = compare::solve_reference_cases(std::move(*models[k]), ref, solver, args.side);
   for (size_t k = 0; k < 2 && report; ++k)
     for (const auto& r : runs[k].results)
-      report_unsolved(runs[k].model, r, solver, session.diags());
+      report_result(runs[k].model, r, solver, session.diags());
   return runs;
 }
 

@@ -1,12 +1,12 @@
 // `sinew ir FILE`: print the verified IR as text (stable, diffable) or JSON.
 #include "apps/sinew/commands.hpp"
-#include "report/output.hpp"
 #include "engine/pipeline.hpp"
-#include "report/engine_names.hpp"
 #include "frontend/compile.hpp"
 #include "ir/json.hpp"
 #include "ir/print.hpp"
 #include "ir/verify.hpp"
+#include "report/engine_names.hpp"
+#include "report/output.hpp"
 
 namespace sinew::cli {
 
@@ -22,8 +22,7 @@ CLI::App* add_ir(CLI::App& app, IrArgs& args) {
 
 int run_ir(const IrArgs& args) {
   Session session;
-  auto options = compile_options(args.common, session);
-  if (options) {
+  if (auto options = command_options(args.common, session)) {
     size_t errors_before = session.diags().error_count();
     auto model = frontend::compile_file(args.file, session.sources(), session.diags(), *options);
     // A model that fails verification is still printed: the dump is what a bug report needs.

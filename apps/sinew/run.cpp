@@ -4,11 +4,11 @@
 #include <algorithm>
 
 #include "apps/sinew/commands.hpp"
-#include "report/output.hpp"
 #include "engine/pipeline.hpp"
-#include "report/results.hpp"
 #include "engine/warning_flags.hpp"
 #include "report/engine_names.hpp"
+#include "report/output.hpp"
+#include "report/results.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -98,10 +98,7 @@ CLI::App* add_run(CLI::App& app, RunArgs& args) {
 int run_run(const RunArgs& args) {
   Session session;
   int code = kOk;
-  auto policy = parse_warning_flags(args.common.warning_flags, session);
-  auto options = compile_options(args.common, session);
-  if (policy && options) {
-    session.diags().set_policy(*policy);
+  if (auto options = command_options(args.common, session)) {
     if (auto model = compile_and_verify(args.file, *options, session))
       code = solve_and_print(args, *model, session);
   }

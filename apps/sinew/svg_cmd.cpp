@@ -4,12 +4,12 @@
 #include "apps/sinew/commands.hpp"
 #include "apps/sinew/compare_run.hpp"
 #include "apps/sinew/extensor_commands.hpp"
-#include "report/output.hpp"
+#include "apps/sinew/svg_picture.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/solve_report.hpp"
-#include "apps/sinew/svg_picture.hpp"
 #include "engine/warning_flags.hpp"
 #include "report/engine_names.hpp"
+#include "report/output.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -58,16 +58,12 @@ CLI::App* add_svg(CLI::App& app, SvgArgs& args) {
 int run_svg(const SvgArgs& args) {
   Session session;
   int code = kOk;
-  auto policy = parse_warning_flags(args.common.warning_flags, session);
-  auto options = compile_options(args.common, session);
-  if (policy && options) {
-    session.diags().set_policy(*policy);
+  if (auto options = command_options(args.common, session)) {
     auto model = compile_and_verify(args.file, *options, session);
     auto which = model ? pick_case(args, *model, session) : std::nullopt;
     if (model && which) {
       runtime::SolverOptions solver = solver_options(args.common, args.solver);
-      runtime::CaseResult result = runtime::solve_case(*model, *which, solver);
-      report_unsolved(*model, result, solver, session.diags());
+      runtime::CaseResult result = solve_and_report(*model, *which, solver, session.diags());
       std::string title =
           args.title.empty() ? fmt::format("{} - case {}", model->source, result.name) : args.title;
       if (!write_output(svg::render_network(*model, result, title), args.output, session))
