@@ -5,29 +5,13 @@
 #include <cmath>
 #include <cstdint>
 
+#include "support/utf8.hpp"
+
 namespace sinew::support {
 
 namespace {
 /// Length of the well-formed UTF-8 sequence at s[i] (1 for ASCII), or 0 when it is not one
 /// (a stray continuation byte, a truncated or overlong sequence, a surrogate, > U+10FFFF).
-size_t utf8_length(std::string_view s, size_t i) {
-  const auto byte = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = byte(i);
-  if (c < 0x80) return 1;
-  const size_t n = c >= 0xC2 && c <= 0xDF   ? 2
-                   : c >= 0xE0 && c <= 0xEF ? 3
-                   : c >= 0xF0 && c <= 0xF4 ? 4
-                                            : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  uint32_t cp = c & (n == 2 ? 0x1Fu : n == 3 ? 0x0Fu : 0x07u);
-  for (size_t k = 1; k < n; ++k) {
-    if ((byte(i + k) & 0xC0u) != 0x80u) return 0;
-    cp = (cp << 6) | (byte(i + k) & 0x3Fu);
-  }
-  const bool bad = (n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) ||
-                   (cp >= 0xD800 && cp <= 0xDFFF);
-  return bad ? 0 : n;
-}
 }  // namespace
 
 // JSON must be UTF-8: a byte that is not part of a valid sequence (a file name or a source

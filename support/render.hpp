@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "support/diagnostics.hpp"
+#include "support/utf8.hpp"
 
 namespace sinew::support {
 
@@ -16,10 +17,6 @@ struct TextOptions {
   /// always hold every diagnostic.
   size_t error_limit = 0;
 };
-
-/// `s` with each byte that is not part of a valid UTF-8 sequence replaced by U+FFFD: JSON and
-/// SARIF must be UTF-8 whatever bytes a file name or a source line holds.
-std::string valid_utf8(std::string_view s);
 
 std::string render_text(const Diagnostic& d, const SourceManager& sm, const TextOptions& opt = {});
 /// Every diagnostic (suppressed ones skipped) followed by an "N errors, M warnings" summary.

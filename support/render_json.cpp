@@ -3,8 +3,8 @@
 #include "support/json_writer.hpp"
 #include "support/render.hpp"
 
-// Every string goes through valid_utf8: a file name or source line may hold any bytes, the
-// document must stay UTF-8.
+// Every string goes through the JsonWriter, which writes valid UTF-8 whatever bytes a file name
+// or a source line holds (json_escape).
 namespace sinew::support {
 namespace {
 
@@ -13,7 +13,7 @@ void write_span(JsonWriter& w, const Span& s, bool primary, const std::string& l
   const SourceFile& f = sm.file(s.file);
   LineCol a = f.line_col(s.begin), b = f.line_col(s.end);
   w.begin_object();
-  w.field("file", valid_utf8(f.path()));
+  w.field("file", f.path());
   w.field("byte_start", s.begin).field("byte_end", s.end);
   w.field("line_start", a.line).field("column_start", a.column);
   w.field("line_end", b.line).field("column_end", b.column);
@@ -22,7 +22,7 @@ void write_span(JsonWriter& w, const Span& s, bool primary, const std::string& l
   if (label.empty())
     w.null();
   else
-    w.value(valid_utf8(label));
+    w.value(label);
   w.end_object();
 }
 
@@ -37,7 +37,7 @@ std::string render_json(const std::vector<Diagnostic>& ds, const SourceManager& 
     const CodeInfo& info = code_info(d.code);
     w.begin_object();
     w.field("code", info.code).field("name", info.name);
-    w.field("level", severity_name(d.severity)).field("message", valid_utf8(d.message));
+    w.field("level", severity_name(d.severity)).field("message", d.message);
     // Kept as SARIF keeps them (`suppressions`): a `% sinew: allow` comment silenced it.
     w.field("suppressed", d.suppressed);
     w.key("spans").begin_array();
@@ -46,14 +46,14 @@ std::string render_json(const std::vector<Diagnostic>& ds, const SourceManager& 
     w.key("children").begin_array();
     for (const auto& c : d.children) {
       w.begin_object();
-      w.field("level", severity_name(c.level)).field("message", valid_utf8(c.message));
+      w.field("level", severity_name(c.level)).field("message", c.message);
       w.key("spans").begin_array();
       if (c.span && c.span->valid()) write_span(w, *c.span, true, "", sm);
       w.end_array();
       w.end_object();
     }
     w.end_array();
-    w.field("rendered", valid_utf8(render_text(d, sm)));
+    w.field("rendered", render_text(d, sm));
     w.end_object();
   }
   w.end_array();

@@ -70,7 +70,7 @@ void write_location(JsonWriter& w, const Span& s, const SourceManager& sm,
   w.field("byteOffset", s.begin).field("byteLength", s.end - s.begin);
   w.end_object();
   w.end_object();
-  if (!text.empty()) w.key("message").begin_object().field("text", valid_utf8(text)).end_object();
+  if (!text.empty()) w.key("message").begin_object().field("text", text).end_object();
   w.end_object();
 }
 
@@ -118,7 +118,7 @@ void write_result(JsonWriter& w, const Diagnostic& d, const SourceManager& sm,
   w.begin_object();
   w.field("ruleId", info.code).field("ruleIndex", index_of(rules, d.code));
   w.field("level", sarif_level(d.severity));
-  w.key("message").begin_object().field("text", valid_utf8(d.message)).end_object();
+  w.key("message").begin_object().field("text", d.message).end_object();
   w.key("locations").begin_array();
   write_location(w, d.primary()->span, sm, "");
   w.end_array();
@@ -157,7 +157,7 @@ void write_invocation(JsonWriter& w, const std::vector<Diagnostic>& ds,
         .field("index", index_of(notes, d.code))
         .end_object();
     w.field("level", sarif_level(d.severity));
-    w.key("message").begin_object().field("text", valid_utf8(d.message)).end_object();
+    w.key("message").begin_object().field("text", d.message).end_object();
     w.end_object();
   }
   w.end_array();
