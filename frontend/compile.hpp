@@ -29,6 +29,18 @@ struct CompileOptions {
 /// The folder `import NAME` reads stdlib modules from under `options` (empty: none found).
 std::string stdlib_dir(const CompileOptions& options = {});
 
+/// Where `import "text"` (`quoted`) or `import text` (a stdlib module) in the file `importing`
+/// is looked for, in order: the importing file's folder, then `import_paths`; the stdlib folder.
+std::vector<std::string> import_candidates(bool quoted, const std::string& text,
+                                           const std::string& importing,
+                                           const CompileOptions& options = {});
+
+/// The canonical path of the first of import_candidates() that is a regular file: the file the
+/// frontend imports. nullopt when none is.
+std::optional<std::string> resolve_import(bool quoted, const std::string& text,
+                                          const std::string& importing,
+                                          const CompileOptions& options = {});
+
 /// Loads `path` through `sm` (reporting a missing file, a directory, ... as diagnostics) and
 /// compiles it. Returns nullopt when any error was reported.
 std::optional<ir::Model> compile_file(const std::string& path, support::SourceManager& sm,

@@ -20,25 +20,41 @@ std::string canonical_path(const fs::path& p) {
   return ec ? p.lexically_normal().string() : c.string();
 }
 
+std::vector<std::string> import_candidates(bool quoted, const std::string& text,
+                                           const std::string& importing,
+                                           const CompileOptions& options) {
+  std::vector<std::string> out;
+  if (quoted) {
+    fs::path rel(text);
+    fs::path here = fs::path(importing).parent_path();
+    out.push_back((rel.is_absolute() ? rel : here / rel).string());
+    for (const auto& dir : options.import_paths) out.push_back((fs::path(dir) / rel).string());
+  } else if (const std::string dir = stdlib_dir(options); !dir.empty()) {
+    out.push_back((fs::path(dir) / (text + ".sinew")).string());
+  }
+  return out;
+}
+
+std::optional<std::string> resolve_import(bool quoted, const std::string& text,
+                                          const std::string& importing,
+                                          const CompileOptions& options) {
+  for (const auto& c : import_candidates(quoted, text, importing, options)) {
+    std::error_code ec;
+    if (fs::is_regular_file(c, ec)) return canonical_path(c);
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Expr& what) {
-  std::vector<fs::path> candidates;
-  if (what.kind == syntax::ExprKind::string) {
-    fs::path rel(what.text);
-    fs::path here = fs::path(sm_.file(file_stack_.back()).path()).parent_path();
-    candidates.push_back(rel.is_absolute() ? rel : here / rel);
-    for (const auto& dir : opt_.import_paths) candidates.push_back(fs::path(dir) / rel);
-  } else if (what.kind == syntax::ExprKind::name) {
-    const std::string dir = stdlib_dir(opt_);
-    if (!dir.empty()) candidates.push_back(fs::path(dir) / (what.text + ".sinew"));
-  } else {
+  const bool quoted = what.kind == syntax::ExprKind::string;
+  if (!quoted && what.kind != syntax::ExprKind::name) {
     diags_.emit(Code::wrong_type, what.span,
                 "`import` takes a file name in quotes or a stdlib module", "not a file or module");
     return std::nullopt;
   }
-  for (const auto& c : candidates) {
-    std::error_code ec;
-    if (fs::is_regular_file(c, ec)) return canonical_path(c);
-  }
+  const std::string& importing = sm_.file(file_stack_.back()).path();
+  if (auto found = resolve_import(quoted, what.text, importing, opt_)) return found;
+  const std::vector<std::string> candidates = import_candidates(quoted, what.text, importing, opt_);
   auto b = diags_.emit(Code::import_not_found, what.span,
                        what.kind == syntax::ExprKind::string
                            ? "cannot find file `" + what.text + "` to import"
@@ -50,7 +66,7 @@ std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Exp
     if (candidates.empty())
       b.note("no stdlib folder was found: set SINEW_PATH to a folder holding `stdlib/`");
   } else {
-    for (const auto& c : candidates) b.note("looked for `" + c.string() + "`");
+    for (const auto& c : candidates) b.note("looked for `" + c + "`");
   }
   (void)s;
   return std::nullopt;
