@@ -1,0 +1,57 @@
+// Documents for editors (the language server, the coming studio): the buffers an editor has
+// open, whose text stands in for the file on disk — for the document itself and for every
+// `import` of it — and the one check of a document, the same as `sinew check`'s.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/session.hpp"
+#include "frontend/compile.hpp"
+#include "ir/model.hpp"
+
+namespace sinew::engine {
+
+struct Document {
+  std::string path;  ///< canonical (DocumentStore::key)
+  std::string text;
+  int64_t version = 0;
+};
+
+/// The open documents, by canonical path.
+class DocumentStore {
+ public:
+  /// The key of `path`: its canonical form, or its lexical normal form when it has none.
+  static std::string key(const std::string& path);
+
+  /// Opens `path` (or replaces the buffer of an open one).
+  void open(const std::string& path, std::string text, int64_t version);
+  /// Replaces the text of an open document; false when `path` is not open.
+  bool change(const std::string& path, std::string text, int64_t version);
+  /// false when `path` was not open.
+  bool close(const std::string& path);
+  const Document* find(const std::string& path) const;
+  const std::map<std::string, Document>& documents() const { return docs_; }
+
+ private:
+  std::map<std::string, Document> docs_;
+};
+
+/// Everything `sinew check` says about one document, with the sources its spans point into.
+struct CheckedDocument {
+  std::unique_ptr<Session> session;  ///< never null
+  support::FileId file;              ///< the document; invalid when it could not be read
+  std::optional<ir::Model> model;    ///< the verified IR, when it compiled
+  std::vector<support::Diagnostic> diagnostics;  ///< in source order, suppressed ones left out
+};
+
+/// Compiles, verifies and lints `path` as `sinew check` does (under the nearest
+/// `.sinew-lint.json`), reading every document open in `store` from its buffer. An internal
+/// error is E0009 among the diagnostics, never an exception.
+CheckedDocument check_document(const DocumentStore& store, const std::string& path,
+                               const frontend::CompileOptions& options = {});
+
+}  // namespace sinew::engine
