@@ -1,0 +1,102 @@
+// DocumentIndex::describe: the hover text of a name, from its statement and the verified IR.
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "engine/document_index.hpp"
+#include "frontend/units.hpp"
+
+namespace sinew::engine {
+namespace {
+
+std::string vec(const ir::Vec3& v) { return fmt::format("({:g}, {:g}, {:g})", v[0], v[1], v[2]); }
+
+std::string origin(const ir::Model& m, ir::ProvId prov) {
+  if (!prov.valid() || prov.index() >= m.provenance.size()) return {};
+  std::string out;
+  for (const auto& f : m.prov(prov).frames) out += "\n- " + f.what;
+  return out.empty() ? out : "\n\ngenerated:" + out;
+}
+
+std::string node_text(const ir::Model& m, const ir::Node& n) {
+  std::string out = fmt::format("{} node at {} mm, radius {:g} mm", ir::to_string(n.kind),
+                                vec(n.position), n.radius);
+  if (n.bone) out += fmt::format(", on bone `{}` at t = {:g}", m.element(*n.bone).name, n.t);
+  return out + origin(m, n.prov);
+}
+
+std::string element_text(const ir::Model& m, const ir::Element& e) {
+  std::string path;
+  for (auto id : e.path) path += (path.empty() ? "" : " -> ") + m.node(id).name;
+  return fmt::format(
+             "{} {}: rest length {:g} mm, E {:g} N/mm², radius {:g} mm, EA {:g} N, "
+             "law `{}`",
+             ir::to_string(e.kind), path, e.rest_length, e.modulus, e.radius, e.law.ea,
+             ir::to_string(e.law.kind)) +
+         origin(m, e.prov);
+}
+
+std::string surface_text(const ir::Model& m, const ir::Surface& s) {
+  return fmt::format("{} of radius {:g} mm, {} {} mm", ir::to_string(s.kind), s.radius,
+                     s.kind == ir::SurfaceKind::sphere ? "centre" : "through", vec(s.center)) +
+         origin(m, s.prov);
+}
+
+std::string param_text(const ir::Param& p) {
+  auto unit = frontend::find_unit(p.unit);
+  if (p.unit.empty() || !unit) return fmt::format("value {:g}", p.value);
+  std::string internal = frontend::internal_unit(unit->dim);
+  std::string out = fmt::format("value {:g} {}", p.value / unit->to_internal, p.unit);
+  if (internal != p.unit) out += fmt::format(" (= {:g} {})", p.value, internal);
+  return out;
+}
+
+// The IR's facts about `name` (as written at the use, or at the definition), if any.
+std::string ir_text(const ir::Model& m, const NameDef& def, const std::string& name) {
+  switch (def.kind) {
+    case NameKind::node:
+      if (auto id = m.find_node(name)) return node_text(m, m.node(*id));
+      break;
+    case NameKind::element:
+      if (auto id = m.find_element(name)) return element_text(m, m.element(*id));
+      break;
+    case NameKind::surface:
+      for (const auto& s : m.surfaces)
+        if (s.name == name) return surface_text(m, s);
+      break;
+    case NameKind::param:
+      for (const auto& p : m.params)
+        if (p.name == name) return param_text(p);
+      break;
+    case NameKind::variant:
+      for (const auto& v : m.variants)
+        if (v.name == name) return fmt::format("chosen: `{}`", v.chosen);
+      break;
+    default:
+      break;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string DocumentIndex::describe(const NameDef& def, std::string_view written_at_use) const {
+  const support::SourceManager& sm = checked_.session->sources();
+  const support::SourceFile& file = sm.file(def.stmt_span.file);
+  std::string out = fmt::format("**{}** `{}`", to_string(def.kind), def.written);
+  if (!def.head.empty()) out += fmt::format(" ({})", def.head);
+  if (checked_.model) {
+    std::string facts;
+    if (!written_at_use.empty()) facts = ir_text(*checked_.model, def, std::string(written_at_use));
+    if (facts.empty()) facts = ir_text(*checked_.model, def, def.written);
+    if (!facts.empty()) out += "\n\n" + facts;
+  }
+  const support::LineCol at = file.line_col(def.stmt_span.begin);
+  std::string_view line = file.line_text(at.line);
+  if (line.size() > 200) line = line.substr(0, 200);
+  out += fmt::format("\n\n```sinew\n{}\n```\n\ndefined at {}:{}", line,
+                     std::filesystem::path(file.path()).filename().string(), at.line);
+  return out;
+}
+
+}  // namespace sinew::engine
