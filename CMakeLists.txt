@@ -36,6 +36,7 @@ add_subdirectory(runtime)
 add_subdirectory(engine)
 add_subdirectory(report)
 add_subdirectory(batch)
+add_subdirectory(lsp)
 add_subdirectory(apps/sinew)
 include(cmake/SinewInstall.cmake)  # cmake --install: the package (docs/install.md)
 

@@ -54,4 +54,10 @@ struct HelpArgs {
 CLI::App* add_help(CLI::App& app, HelpArgs& args);
 int run_help(const CLI::App& app, const HelpArgs& args);
 
+struct LspArgs {
+  bool stdio = true;
+};
+CLI::App* add_lsp(CLI::App& app, LspArgs& args);
+int run_lsp(const LspArgs& args);
+
 }  // namespace sinew::cli

@@ -50,6 +50,8 @@ int dispatch(int argc, char** argv) {
   CLI::App* ir_cmd = add_ir(app, ir);
   CLI::App* explain_cmd = add_explain(app, explain);
   CLI::App* help_cmd = add_help(app, help);
+  LspArgs lsp;
+  CLI::App* lsp_cmd = add_lsp(app, lsp);
   BatchArgs batch;
   MergeArgs merge;
   CLI::App* batch_cmd = add_batch(app, batch);
@@ -65,6 +67,7 @@ int dispatch(int argc, char** argv) {
   if (ir_cmd->parsed()) return run_ir(ir);
   if (explain_cmd->parsed()) return run_explain(explain);
   if (help_cmd->parsed()) return run_help(app, help);
+  if (lsp_cmd->parsed()) return run_lsp(lsp);
   if (batch_cmd->parsed()) return run_batch(batch);
   if (merge_cmd->parsed()) return run_merge(merge);
   if (extensor.parsed()) return extensor.run();

@@ -1,0 +1,162 @@
+// hover, definition, references, documentSymbol, rename: from the document's index.
+#include <cctype>
+#include <set>
+
+#include "lsp/positions.hpp"
+#include "lsp/server.hpp"
+
+namespace sinew::lsp {
+namespace {
+
+using engine::NameDef;
+using engine::NameKind;
+
+// LSP's SymbolKind numbers.
+int symbol_kind(NameKind k) {
+  switch (k) {
+    case NameKind::node:
+      return 19;  // Object
+    case NameKind::element:
+      return 8;  // Field
+    case NameKind::surface:
+      return 11;  // Interface
+    case NameKind::let:
+      return 13;  // Variable
+    case NameKind::param:
+      return 14;  // Constant
+    case NameKind::variant:
+      return 10;  // Enum
+    case NameKind::submodel:
+      return 5;  // Class
+    case NameKind::port:
+      return 26;  // TypeParameter
+    case NameKind::parameter:
+      return 7;  // Property
+    case NameKind::instance:
+      return 23;  // Struct
+    case NameKind::mirror:
+      return 23;  // Struct
+    case NameKind::case_block:
+      return 24;  // Event
+    case NameKind::loop_variable:
+      return 3;  // Namespace
+  }
+  return 13;
+}
+
+}  // namespace
+
+Server::Analysis& Server::analysis(const Json& params) {
+  const std::string uri = params.at("textDocument").at("uri");
+  auto it = analyses_.find(uri);
+  if (it == analyses_.end()) throw RpcError{kInvalidParams, "`" + uri + "` is not open"};
+  return it->second;
+}
+
+engine::DocumentIndex& Server::index(Analysis& a) {
+  if (!a.index) a.index = std::make_unique<engine::DocumentIndex>(a.checked);
+  return *a.index;
+}
+
+uint32_t Server::offset(Analysis& a, const Json& params) {
+  const Json& p = params.at("position");
+  if (!a.checked.file.valid()) return 0;
+  std::string_view text = a.checked.session->sources().file(a.checked.file).text();
+  return offset_of(text, {p.at("line").get<uint32_t>(), p.at("character").get<uint32_t>()});
+}
+
+Json Server::hover(const Json& params) {
+  Analysis& a = analysis(params);
+  if (!a.checked.file.valid()) return nullptr;
+  const auto& file = a.checked.session->sources().file(a.checked.file);
+  auto id = engine::identifier_at(file.text(), offset(a, params));
+  if (!id) return nullptr;
+  std::string name(file.text().substr(id->first, id->second - id->first));
+  auto defs = index(a).find(name);
+  if (defs.empty()) return nullptr;
+  std::string written = engine::written_name_at(file.text(), id->first, id->second);
+  std::string text;
+  for (size_t i = 0; i < defs.size() && i < 3; ++i)
+    text += (i ? "\n\n---\n\n" : "") + index(a).describe(*defs[i], written);
+  return {{"contents", {{"kind", "markdown"}, {"value", text}}},
+          {"range", range_of(file, id->first, id->second)}};
+}
+
+Json Server::definition(const Json& params) {
+  Analysis& a = analysis(params);
+  Json out = Json::array();
+  if (!a.checked.file.valid()) return out;
+  const auto& sm = a.checked.session->sources();
+  std::string_view text = sm.file(a.checked.file).text();
+  auto id = engine::identifier_at(text, offset(a, params));
+  if (!id) return out;
+  for (const NameDef* d : index(a).find(text.substr(id->first, id->second - id->first)))
+    out.push_back(location(d->name_span, sm));
+  return out;
+}
+
+Json Server::references(const Json& params) {
+  Analysis& a = analysis(params);
+  Json out = Json::array();
+  if (!a.checked.file.valid()) return out;
+  const auto& sm = a.checked.session->sources();
+  std::string_view text = sm.file(a.checked.file).text();
+  auto id = engine::identifier_at(text, offset(a, params));
+  if (!id) return out;
+  std::string_view name = text.substr(id->first, id->second - id->first);
+  const bool declarations =
+      params.value("context", Json::object()).value("includeDeclaration", true);
+  std::set<std::pair<int32_t, uint32_t>> defined;
+  for (const NameDef* d : index(a).find(name))
+    defined.insert({d->name_span.file.value, d->name_span.begin});
+  for (const auto& span : index(a).occurrences(name))
+    if (declarations || !defined.count({span.file.value, span.begin}))
+      out.push_back(location(span, sm));
+  return out;
+}
+
+namespace {
+
+Json symbols(const std::vector<NameDef>& defs, const support::SourceFile& file) {
+  Json out = Json::array();
+  for (const auto& d : defs) {
+    if (d.kind == NameKind::loop_variable && d.children.empty()) continue;
+    Json s = {{"name", d.kind == NameKind::loop_variable ? "for " + d.name : d.written},
+              {"detail", d.head.empty() ? std::string(engine::to_string(d.kind)) : d.head},
+              {"kind", symbol_kind(d.kind)},
+              {"range", range_of(file, d.full_span.begin, d.full_span.end)},
+              {"selectionRange", range_of(file, d.name_span.begin, d.name_span.end)}};
+    if (!d.children.empty()) s["children"] = symbols(d.children, file);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace
+
+Json Server::document_symbol(const Json& params) {
+  Analysis& a = analysis(params);
+  if (!a.checked.file.valid() || index(a).files().empty()) return Json::array();
+  const auto& file = a.checked.session->sources().file(a.checked.file);
+  return symbols(index(a).files()[0].defs, file);
+}
+
+Json Server::rename(const Json& params) {
+  const std::string new_name = params.at("newName");
+  bool ok = !new_name.empty() && !std::isdigit(static_cast<unsigned char>(new_name[0]));
+  for (char c : new_name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  if (!ok) throw RpcError{kInvalidParams, "`" + new_name + "` is not a name"};
+  Analysis& a = analysis(params);
+  if (!a.checked.file.valid()) throw RpcError{kInvalidParams, "the document could not be read"};
+  std::string_view text = a.checked.session->sources().file(a.checked.file).text();
+  auto id = engine::identifier_at(text, offset(a, params));
+  if (!id || index(a).find(text.substr(id->first, id->second - id->first)).empty())
+    throw RpcError{kInvalidParams, "there is no defined name here to rename"};
+  Json refs = references(params);  // includeDeclaration defaults to true
+  Json changes = Json::object();
+  for (const auto& r : refs)
+    changes[r["uri"].get<std::string>()].push_back({{"range", r["range"]}, {"newText", new_name}});
+  return {{"changes", changes}};
+}
+
+}  // namespace sinew::lsp

@@ -1,0 +1,154 @@
+#include "lsp/server.hpp"
+
+#include <exception>
+#include <new>
+
+#include "engine/session.hpp"
+#include "lsp/positions.hpp"
+#include "lsp/transport.hpp"
+
+namespace sinew::lsp {
+namespace {
+
+Json error_response(const Json& id, int code, const std::string& message) {
+  return {{"jsonrpc", "2.0"}, {"id", id}, {"error", {{"code", code}, {"message", message}}}};
+}
+
+bool valid_id(const Json& id) { return id.is_number_integer() || id.is_string(); }
+
+}  // namespace
+
+std::string path_for_uri(const std::string& uri) {
+  std::string path = path_of_uri(uri);
+  return path.empty() ? uri : path;
+}
+
+void Server::send(const Json& msg) {
+  // Our strings may quote invalid UTF-8 from a model: replaced, never an exception.
+  write_message(out_, msg.dump(-1, ' ', false, Json::error_handler_t::replace));
+}
+
+void Server::protocol_error(int code, const std::string& message) {
+  send(error_response(nullptr, code, message));
+}
+
+bool Server::handle(const std::string& body) {
+  Json msg = Json::parse(body, nullptr, false);
+  if (msg.is_discarded()) {
+    protocol_error(kParseError, "the message is not JSON");
+    return true;
+  }
+  if (!msg.is_object()) {
+    protocol_error(kInvalidRequest, "a message is a JSON object (batches are not used by LSP)");
+    return true;
+  }
+  auto method = msg.find("method");
+  if (method == msg.end()) return true;  // a response: the server sends no requests
+  if (!method->is_string()) {
+    send(error_response(msg.value("id", Json()), kInvalidRequest, "`method` is not a string"));
+    return true;
+  }
+  if (*method == "exit") return false;
+  dispatch(msg);
+  return true;
+}
+
+void Server::dispatch(const Json& msg) {
+  const std::string method = msg["method"];
+  const Json params = msg.value("params", Json::object());
+  const bool is_request = msg.contains("id");
+  if (!is_request) {
+    try {
+      if (initialized_ && !shutdown_) notification(method, params);
+    } catch (const std::exception&) {
+      // A notification has no answer: a malformed one is dropped.
+    }
+    return;
+  }
+  const Json& id = msg["id"];
+  if (!valid_id(id)) {
+    send(error_response(nullptr, kInvalidRequest, "`id` is neither a number nor a string"));
+    return;
+  }
+  try {
+    if (!initialized_ && method != "initialize")
+      throw RpcError{kServerNotInitialized, "the server is not initialized"};
+    if (shutdown_) throw RpcError{kInvalidRequest, "the server is shut down"};
+    send({{"jsonrpc", "2.0"}, {"id", id}, {"result", request(method, params)}});
+  } catch (const RpcError& e) {
+    send(error_response(id, e.code, e.message));
+  } catch (const Json::exception& e) {
+    send(error_response(id, kInvalidParams, std::string("invalid params: ") + e.what()));
+  } catch (const std::bad_alloc&) {
+    send(error_response(id, kInternalError, "out of memory"));
+  } catch (const std::exception& e) {
+    send(error_response(id, kInternalError, std::string("internal error: ") + e.what()));
+  }
+}
+
+Json Server::request(const std::string& method, const Json& params) {
+  if (method == "initialize") return initialize(params);
+  if (method == "shutdown") {
+    shutdown_ = true;
+    return nullptr;
+  }
+  if (method == "textDocument/hover") return hover(params);
+  if (method == "textDocument/definition") return definition(params);
+  if (method == "textDocument/references") return references(params);
+  if (method == "textDocument/documentSymbol") return document_symbol(params);
+  if (method == "textDocument/completion") return completion(params);
+  if (method == "textDocument/rename") return rename(params);
+  throw RpcError{kMethodNotFound, "unknown method `" + method + "`"};
+}
+
+void Server::notification(const std::string& method, const Json& params) {
+  if (method == "textDocument/didOpen") return did_open(params);
+  if (method == "textDocument/didChange") return did_change(params);
+  if (method == "textDocument/didClose") return did_close(params);
+  // initialized, $/cancelRequest, $/setTrace, didSave, workspace/...: nothing to do.
+}
+
+Json Server::initialize(const Json& params) {
+  if (initialized_) throw RpcError{kInvalidRequest, "`initialize` was already received"};
+  (void)params;
+  initialized_ = true;
+  Json caps = {
+      {"positionEncoding", "utf-16"},
+      {"textDocumentSync", {{"openClose", true}, {"change", 1}}},  // full text
+      {"hoverProvider", true},
+      {"definitionProvider", true},
+      {"referencesProvider", true},
+      {"documentSymbolProvider", true},
+      {"renameProvider", true},
+      {"completionProvider", {{"triggerCharacters", {"/", "."}}}},
+  };
+  return {{"capabilities", caps},
+          {"serverInfo", {{"name", "sinew"}, {"version", std::string(engine::version())}}}};
+}
+
+int serve(std::istream& in, std::ostream& out) {
+  Server server(out);
+  Reader reader(in);
+  for (;;) {
+    if (!out) return 1;  // the client is gone (a closed pipe)
+    Incoming m = reader.next();
+    switch (m.kind) {
+      case Incoming::eof:
+        return server.exit_code();
+      case Incoming::too_large:
+        server.protocol_error(kInvalidRequest, "a message of " + std::to_string(m.length) +
+                                                   " bytes is over the limit of " +
+                                                   std::to_string(kMaxMessageBytes) +
+                                                   " bytes; skipped");
+        break;
+      case Incoming::bad_header:
+        server.protocol_error(kParseError, "unreadable message header: " + m.error);
+        break;
+      case Incoming::message:
+        if (!server.handle(m.body)) return server.exit_code();
+        break;
+    }
+  }
+}
+
+}  // namespace sinew::lsp

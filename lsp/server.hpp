@@ -1,0 +1,97 @@
+// The language server: JSON-RPC 2.0 messages of LSP 3.17, one at a time, in order. Document
+// sync is full text; every open or change checks the document through the engine (the same
+// compile + verify + lint as `sinew check`) and publishes its diagnostics. Requests about a
+// document read the last check of it (and an index of its names built on first use).
+#pragma once
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "engine/document_index.hpp"
+#include "engine/documents.hpp"
+
+namespace sinew::lsp {
+
+using Json = nlohmann::json;
+
+/// JSON-RPC error codes (and LSP's).
+enum ErrorCode : int {
+  kParseError = -32700,
+  kInvalidRequest = -32600,
+  kMethodNotFound = -32601,
+  kInvalidParams = -32602,
+  kInternalError = -32603,
+  kServerNotInitialized = -32002,
+};
+
+/// Thrown by a request handler: answered as an error response.
+struct RpcError {
+  int code;
+  std::string message;
+};
+
+class Server {
+ public:
+  explicit Server(std::ostream& out) : out_(out) {}
+
+  /// Handles one message body. false once `exit` was received.
+  bool handle(const std::string& body);
+  /// An error response with a null id (a message that could not be read).
+  void protocol_error(int code, const std::string& message);
+  /// 0 after `shutdown`, else 1 (LSP's exit codes).
+  int exit_code() const { return shutdown_ ? 0 : 1; }
+
+ private:
+  struct Analysis {
+    engine::CheckedDocument checked;
+    std::unique_ptr<engine::DocumentIndex> index;  ///< built on first use
+    std::vector<std::string> published;            ///< URIs this check sent diagnostics to
+  };
+
+  void dispatch(const Json& msg);
+  Json request(const std::string& method, const Json& params);
+  void notification(const std::string& method, const Json& params);
+  Json initialize(const Json& params);
+  void did_open(const Json& params);
+  void did_change(const Json& params);
+  void did_close(const Json& params);
+  void check(const std::string& uri);
+  void publish(Analysis& a, const std::string& uri);
+
+  // features.cpp
+  Json hover(const Json& params);
+  Json definition(const Json& params);
+  Json references(const Json& params);
+  Json document_symbol(const Json& params);
+  Json completion(const Json& params);
+  Json rename(const Json& params);
+
+  /// The analysis of params.textDocument.uri; InvalidParams when it is not open.
+  Analysis& analysis(const Json& params);
+  engine::DocumentIndex& index(Analysis& a);
+  /// The byte offset of params.position in the analysed document.
+  uint32_t offset(Analysis& a, const Json& params);
+  std::string uri_of(support::FileId file, const support::SourceManager& sm) const;
+  Json location(support::Span span, const support::SourceManager& sm) const;
+  void send(const Json& msg);
+
+  std::ostream& out_;
+  engine::DocumentStore store_;
+  std::map<std::string, Analysis> analyses_;       ///< by URI
+  std::map<std::string, std::string> uri_by_key_;  ///< canonical path -> the client's URI
+  bool initialized_ = false, shutdown_ = false;
+};
+
+/// Reads messages from `in` until `exit` or the end of the input; the exit code.
+int serve(std::istream& in, std::ostream& out);
+
+/// The document key (a path) of `uri`: its path for a file URI, else the URI itself.
+std::string path_for_uri(const std::string& uri);
+
+/// A range of `file` from byte span [begin, end), in UTF-16 positions.
+Json range_of(const support::SourceFile& file, uint32_t begin, uint32_t end);
+
+}  // namespace sinew::lsp

@@ -1,0 +1,143 @@
+// Document sync (didOpen / didChange / didClose) and publishDiagnostics.
+#include <map>
+
+#include "lsp/positions.hpp"
+#include "lsp/server.hpp"
+
+namespace sinew::lsp {
+namespace {
+
+int severity(support::Severity s) {
+  switch (s) {
+    case support::Severity::error:
+      return 1;
+    case support::Severity::warning:
+      return 2;
+    case support::Severity::note:
+      return 3;
+    case support::Severity::help:
+      return 4;
+  }
+  return 1;
+}
+
+// An incremental change (a client may send one although the server asks for full text).
+void apply_change(std::string& text, const Json& change) {
+  if (!change.contains("range")) {
+    text = change.at("text").get<std::string>();
+    return;
+  }
+  const Json& r = change["range"];
+  auto pos = [&](const Json& p) {
+    return offset_of(text, {p.at("line").get<uint32_t>(), p.at("character").get<uint32_t>()});
+  };
+  uint32_t b = pos(r.at("start")), e = pos(r.at("end"));
+  if (e < b) std::swap(b, e);
+  text.replace(b, e - b, change.at("text").get<std::string>());
+}
+
+}  // namespace
+
+Json range_of(const support::SourceFile& file, uint32_t begin, uint32_t end) {
+  Position b = position_of(file, begin), e = position_of(file, end < begin ? begin : end);
+  return {{"start", {{"line", b.line}, {"character", b.character}}},
+          {"end", {{"line", e.line}, {"character", e.character}}}};
+}
+
+std::string Server::uri_of(support::FileId file, const support::SourceManager& sm) const {
+  const std::string& path = sm.file(file).path();
+  auto it = uri_by_key_.find(path);
+  return it != uri_by_key_.end() ? it->second : uri_of_path(path);
+}
+
+Json Server::location(support::Span span, const support::SourceManager& sm) const {
+  return {{"uri", uri_of(span.file, sm)},
+          {"range", range_of(sm.file(span.file), span.begin, span.end)}};
+}
+
+void Server::did_open(const Json& params) {
+  const Json& doc = params.at("textDocument");
+  const std::string uri = doc.at("uri");
+  const std::string key = engine::DocumentStore::key(path_for_uri(uri));
+  store_.open(key, doc.at("text").get<std::string>(), doc.value("version", int64_t{0}));
+  uri_by_key_[key] = uri;
+  check(uri);
+}
+
+void Server::did_change(const Json& params) {
+  const Json& doc = params.at("textDocument");
+  const std::string uri = doc.at("uri");
+  const engine::Document* open = store_.find(path_for_uri(uri));
+  if (!open) return;  // a change to a document never opened: nothing to apply it to
+  std::string text = open->text;
+  for (const auto& change : params.at("contentChanges")) apply_change(text, change);
+  store_.change(open->path, std::move(text), doc.value("version", open->version + 1));
+  check(uri);
+}
+
+void Server::did_close(const Json& params) {
+  const std::string uri = params.at("textDocument").at("uri");
+  store_.close(path_for_uri(uri));
+  auto it = analyses_.find(uri);
+  if (it == analyses_.end()) return;
+  for (const auto& target : it->second.published)  // clear what this document showed
+    send({{"jsonrpc", "2.0"},
+          {"method", "textDocument/publishDiagnostics"},
+          {"params", {{"uri", target}, {"diagnostics", Json::array()}}}});
+  analyses_.erase(it);
+}
+
+void Server::check(const std::string& uri) {
+  Analysis fresh;
+  fresh.checked = engine::check_document(store_, path_for_uri(uri));
+  auto it = analyses_.find(uri);
+  if (it != analyses_.end()) fresh.published = std::move(it->second.published);
+  Analysis& a = analyses_[uri] = std::move(fresh);
+  publish(a, uri);
+}
+
+void Server::publish(Analysis& a, const std::string& uri) {
+  const support::SourceManager& sm = a.checked.session->sources();
+  std::map<std::string, Json> by_uri{{uri, Json::array()}};
+  for (const auto& target : a.published) by_uri.emplace(target, Json::array());  // to clear
+  for (const auto& d : a.checked.diagnostics) {
+    Json out = {{"severity", severity(d.severity)},
+                {"code", std::string(support::code_info(d.code).code)},
+                {"source", "sinew"}};
+    std::string message = d.message;
+    Json related = Json::array();
+    for (size_t i = 1; i < d.labels.size(); ++i)
+      if (!d.labels[i].text.empty() && d.labels[i].span.valid())
+        related.push_back(
+            {{"location", location(d.labels[i].span, sm)}, {"message", d.labels[i].text}});
+    for (const auto& c : d.children) {
+      std::string line = std::string(support::severity_name(c.level)) + ": " + c.message;
+      if (c.span && c.span->valid())
+        related.push_back({{"location", location(*c.span, sm)}, {"message", line}});
+      else
+        message += "\n" + line;
+    }
+    out["message"] = message;
+    if (!related.empty()) out["relatedInformation"] = related;
+    const support::Label* primary = d.primary();
+    std::string target = uri;
+    if (primary && primary->span.valid()) {
+      target = uri_of(primary->span.file, sm);
+      out["range"] = range_of(sm.file(primary->span.file), primary->span.begin, primary->span.end);
+    } else {
+      out["range"] = {{"start", {{"line", 0}, {"character", 0}}},
+                      {"end", {{"line", 0}, {"character", 0}}}};
+    }
+    by_uri[target].push_back(std::move(out));
+  }
+  a.published.clear();
+  for (auto& [target, list] : by_uri) {
+    if (!list.empty()) a.published.push_back(target);
+    Json params = {{"uri", target}, {"diagnostics", std::move(list)}};
+    if (target == uri)
+      if (const auto* doc = store_.find(path_for_uri(uri))) params["version"] = doc->version;
+    send({{"jsonrpc", "2.0"}, {"method", "textDocument/publishDiagnostics"}, {"params", params}});
+  }
+}
+
+}  // namespace sinew::lsp
