@@ -1,0 +1,17 @@
+# `sinew lsp` driven by a scripted client (lsp_client.py): a whole session, and hostile input.
+# lsp_latency.py measures diagnostics after a change (docs/lsp.md); it is not a test.
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME lsp_session
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lsp_session_test.py
+                   $<TARGET_FILE:sinew> ${CMAKE_CURRENT_BINARY_DIR}/session)
+  add_test(NAME lsp_robustness
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lsp_robustness_test.py
+                   $<TARGET_FILE:sinew>)
+  set_tests_properties(lsp_session lsp_robustness PROPERTIES TIMEOUT 120)
+endif()
+
+# The protocol pieces without a process: framing, UTF-16 positions, URIs.
+sinew_test(NAME lsp_tests
+  SOURCES transport_test.cpp positions_test.cpp
+  DEPS sinew::lsp)

@@ -1,0 +1,86 @@
+"""A small scripted LSP client for the tests: starts `sinew lsp`, frames JSON-RPC messages,
+reads the server's messages on a thread, and waits for the one a test wants."""
+import json
+import os
+import queue
+import subprocess
+import threading
+import time
+
+
+class Client:
+    def __init__(self, binary, cwd=None):
+        self.proc = subprocess.Popen([os.path.abspath(binary), "lsp"], stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, cwd=cwd)
+        self.messages = queue.Queue()
+        self.next_id = 1
+        self.reader = threading.Thread(target=self._read, daemon=True)
+        self.reader.start()
+
+    def _read(self):
+        out = self.proc.stdout
+        while True:
+            headers = {}
+            while True:
+                line = out.readline()
+                if not line:
+                    self.messages.put(None)
+                    return
+                line = line.decode("ascii").strip()
+                if not line:
+                    break
+                key, _, value = line.partition(":")
+                headers[key.strip().lower()] = value.strip()
+            body = out.read(int(headers["content-length"]))
+            self.messages.put(json.loads(body.decode("utf-8")))
+
+    def send_raw(self, data):
+        self.proc.stdin.write(data)
+        self.proc.stdin.flush()
+
+    def send(self, message):
+        body = json.dumps(message).encode("utf-8")
+        self.send_raw(b"Content-Length: %d\r\n\r\n" % len(body) + body)
+
+    def notify(self, method, params=None):
+        self.send({"jsonrpc": "2.0", "method": method, "params": params or {}})
+
+    def request(self, method, params=None, wait=True):
+        rid = self.next_id
+        self.next_id += 1
+        self.send({"jsonrpc": "2.0", "id": rid, "method": method, "params": params or {}})
+        return self.response(rid) if wait else rid
+
+    def wait(self, predicate, timeout=30):
+        """The first message (skipping others) for which predicate holds."""
+        deadline = time.monotonic() + timeout
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise AssertionError("timed out waiting for a message")
+            message = self.messages.get(timeout=left)
+            if message is None:
+                raise AssertionError("the server closed its output")
+            if predicate(message):
+                return message
+
+    def response(self, rid, timeout=30):
+        return self.wait(lambda m: m.get("id") == rid and "method" not in m, timeout)
+
+    def diagnostics(self, uri, timeout=30):
+        return self.wait(lambda m: m.get("method") == "textDocument/publishDiagnostics"
+                         and m["params"]["uri"] == uri, timeout)["params"]
+
+    def initialize(self, root_uri=None):
+        result = self.request("initialize", {"processId": None, "rootUri": root_uri,
+                                             "capabilities": {}})
+        self.notify("initialized")
+        return result
+
+    def close(self, timeout=30):
+        """Closes the server's input; its exit code."""
+        try:
+            self.proc.stdin.close()
+        except BrokenPipeError:
+            pass
+        return self.proc.wait(timeout=timeout)

@@ -1,0 +1,223 @@
+"""A whole LSP session against `sinew lsp`: initialize, diagnostics on open (two errors, one
+after non-ASCII text on its line, one in an imported file), a change that fixes one, hover,
+definition into an imported file, references, documentSymbol, completion, rename, shutdown,
+exit. Usage: lsp_session_test.py SINEW WORKDIR"""
+import os
+import pathlib
+import sys
+
+from lsp_client import Client
+
+PARTS = """% parts imported by main.sinew
+P = JOINT 10 10 0 1 /GROUNDED
+let span = 20 mm
+X = JOINT 0 0 0 1 oops=1
+"""
+
+MAIN = """import "parts.sinew"
+% the LSP session's model
+let L = 12 mm
+param stiff = 1 GPa
+A = JOINT 0 0 0 1 /GROUNDED
+B = JOINT 10 0 0 1
+T1 = TENDON A B L stiff 0.5
+let s = "café ☃ 𝄞"; let bad = nope
+T2 = TENDON B Q 10 1e9 0.5
+T3 = TENDON B P span 1e9 0.5
+case I {
+  load B (0, -1, 0) N
+}
+"""
+
+
+def utf16(text):
+    return len(text.encode("utf-16-le")) // 2
+
+
+def where(text, needle, nth=0):
+    """(line, UTF-16 character) of the nth occurrence of needle."""
+    at = -1
+    for _ in range(nth + 1):
+        at = text.index(needle, at + 1)
+    line = text.count("\n", 0, at)
+    start = text.rfind("\n", 0, at) + 1
+    return line, utf16(text[start:at])
+
+
+def rng(text, needle, nth=0):
+    line, ch = where(text, needle, nth)
+    return {"start": {"line": line, "character": ch},
+            "end": {"line": line, "character": ch + utf16(needle)}}
+
+
+def pos(text, needle, nth=0, into=0):
+    line, ch = where(text, needle, nth)
+    return {"line": line, "character": ch + into}
+
+
+def errors(params):
+    return sorted((d["code"], d["range"]["start"]["line"], d["range"]["start"]["character"],
+                   d["range"]["end"]["character"])
+                  for d in params["diagnostics"] if d["severity"] == 1)
+
+
+def check(condition, what):
+    if not condition:
+        raise AssertionError(what)
+
+
+def main():
+    binary, work = sys.argv[1], pathlib.Path(sys.argv[2])
+    work.mkdir(parents=True, exist_ok=True)
+    (work / "parts.sinew").write_text(PARTS, encoding="utf-8")
+    (work / "main.sinew").write_text("% on disk: replaced by the editor's buffer\n")
+    main_uri = (work / "main.sinew").resolve().as_uri()
+    parts_uri = (work / "parts.sinew").resolve().as_uri()
+    c = Client(binary, cwd=str(work))
+    init = c.initialize(work.resolve().as_uri())["result"]
+    caps = init["capabilities"]
+    check(caps["textDocumentSync"]["change"] == 1, "full sync")
+    for cap in ("hoverProvider", "definitionProvider", "referencesProvider",
+                "documentSymbolProvider", "renameProvider", "completionProvider"):
+        check(cap in caps, cap)
+
+    # didOpen: the buffer (not the disk) is checked; E0302 after non-ASCII text, E0201 at `Q`.
+    c.notify("textDocument/didOpen", {"textDocument": {
+        "uri": main_uri, "languageId": "sinew", "version": 1, "text": MAIN}})
+    first = {}
+    for _ in range(2):
+        d = c.wait(lambda m: m.get("method") == "textDocument/publishDiagnostics")["params"]
+        first[d["uri"]] = d
+    opened = first[main_uri]
+    check(opened["version"] == 1, "the version is echoed")
+    got = errors(opened)
+    nope, q = rng(MAIN, "nope"), rng(MAIN, "Q")
+    want = sorted([("E0302", nope["start"]["line"], nope["start"]["character"],
+                    nope["end"]["character"]),
+                   ("E0201", q["start"]["line"], q["start"]["character"], q["end"]["character"])])
+    check(got == want, f"errors on open: {got} != {want}")
+    byte_col = MAIN.splitlines()[7].encode("utf-8").index(b"nope")
+    check(nope["start"]["character"] != byte_col, "the test line has multi-byte text")
+    for d in opened["diagnostics"]:
+        check(d["source"] == "sinew" and d["code"][0] in "EWS", f"code and source: {d}")
+    # The imported file's mistake goes to its own URI, with the import line as related.
+    parts = first[parts_uri]
+    part_errors = [d for d in parts["diagnostics"] if d["severity"] == 1]
+    check(len(part_errors) == 1 and part_errors[0]["range"] == rng(PARTS, "oops"),
+          f"imported file: {parts}")
+    related = part_errors[0].get("relatedInformation", [])
+    check(any(r["location"]["uri"] == main_uri and r["location"]["range"]["start"]["line"] == 0
+              for r in related), f"the import line is related: {related}")
+
+    # didChange: `nope` -> `L` fixes one error; the other stays at its range.
+    fixed = MAIN.replace("nope", "L")
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 2},
+                                        "contentChanges": [{"text": fixed}]})
+    changed = c.diagnostics(main_uri)
+    check(changed["version"] == 2, "version 2")
+    q2 = rng(fixed, "Q")
+    check(errors(changed) == [("E0201", q2["start"]["line"], q2["start"]["character"],
+                               q2["end"]["character"])], f"after the fix: {errors(changed)}")
+    # Fix the other (and the imported file's, in a buffer) so the model compiles: hover has IR.
+    good = fixed.replace("B Q", "B A")
+    c.notify("textDocument/didOpen", {"textDocument": {
+        "uri": parts_uri, "languageId": "sinew", "version": 1,
+        "text": PARTS.replace(" oops=1", "")}})
+    c.diagnostics(parts_uri)
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 3},
+                                        "contentChanges": [{"text": good}]})
+    clean = c.diagnostics(main_uri)
+    check(errors(clean) == [], f"clean: {clean}")
+
+    doc = {"uri": main_uri}
+    hover = c.request("textDocument/hover", {"textDocument": doc,
+                                             "position": pos(good, "A B L", 0, 0)})["result"]
+    text = hover["contents"]["value"]
+    check("node" in text and "grounded" in text and "A = JOINT" in text, f"hover A: {text}")
+    hover = c.request("textDocument/hover", {"textDocument": doc,
+                                             "position": pos(good, "stiff 0.5", 0, 2)})["result"]
+    check("param" in hover["contents"]["value"] and "1 GPa" in hover["contents"]["value"],
+          f"hover stiff: {hover}")
+    hover = c.request("textDocument/hover", {"textDocument": doc,
+                                             "position": pos(good, "T1 =", 0, 1)})["result"]
+    check("tendon" in hover["contents"]["value"] and "rest length 12 mm" in
+          hover["contents"]["value"], f"hover T1: {hover}")
+
+    # definition of P: in the imported file.
+    defs = c.request("textDocument/definition", {"textDocument": doc,
+                                                 "position": pos(good, "B P", 0, 2)})["result"]
+    check(defs == [{"uri": parts_uri, "range": rng(PARTS, "P")}], f"definition: {defs}")
+    defs = c.request("textDocument/definition", {"textDocument": doc,
+                                                 "position": pos(good, "span 1e9")})["result"]
+    check(defs and defs[0]["uri"] == parts_uri, f"definition of span: {defs}")
+
+    # references of B: its definition and four uses.
+    refs = c.request("textDocument/references", {
+        "textDocument": doc, "position": pos(good, "B = JOINT"),
+        "context": {"includeDeclaration": True}})["result"]
+    check(len(refs) == 5 and all(r["uri"] == main_uri for r in refs), f"references: {refs}")
+    refs = c.request("textDocument/references", {
+        "textDocument": doc, "position": pos(good, "B = JOINT"),
+        "context": {"includeDeclaration": False}})["result"]
+    check(len(refs) == 4, f"references without the declaration: {refs}")
+
+    symbols = c.request("textDocument/documentSymbol", {"textDocument": doc})["result"]
+    names = [s["name"] for s in symbols]
+    for n in ("L", "stiff", "A", "B", "T1", "T2", "T3", "I"):
+        check(n in names, f"outline has {n}: {names}")
+    check(next(s for s in symbols if s["name"] == "I")["range"]["end"]["line"] ==
+          good.count("\n") - 1, "a case's range runs to its `}`")
+
+    # completion: statement kinds, names, flags, stdlib modules.
+    typing = good + "T4 = TEN"
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 4},
+                                        "contentChanges": [{"text": typing}]})
+    c.diagnostics(main_uri)
+    end = {"line": typing.count("\n"), "character": len("T4 = TEN")}
+    items = c.request("textDocument/completion", {"textDocument": doc, "position": end})["result"]
+    labels = [i["label"] for i in items["items"]]
+    check("TENDON" in labels and "JOINT" not in labels, f"completion TEN: {labels}")
+    typing2 = good + "T4 = TENDON A "
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 5},
+                                        "contentChanges": [{"text": typing2}]})
+    c.diagnostics(main_uri)
+    end = {"line": typing2.count("\n"), "character": len("T4 = TENDON A ")}
+    labels = [i["label"] for i in c.request("textDocument/completion", {
+        "textDocument": doc, "position": end})["result"]["items"]]
+    for want in ("A", "B", "P", "L", "span", "mm", "toe_linear"):
+        check(want in labels, f"completion has {want}: {labels}")
+    typing3 = good + "C = JOINT 1 2 3 1 /GR\nimport "
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 6},
+                                        "contentChanges": [{"text": typing3}]})
+    c.diagnostics(main_uri)
+    flag_at = {"line": typing3.count("\n") - 1, "character": len("C = JOINT 1 2 3 1 /GR")}
+    labels = [i["label"] for i in c.request("textDocument/completion", {
+        "textDocument": doc, "position": flag_at})["result"]["items"]]
+    check(labels == ["GROUNDED", "GROUND"], f"flags: {labels}")
+    labels = [i["label"] for i in c.request("textDocument/completion", {
+        "textDocument": doc, "position": {"line": typing3.count("\n"),
+                                          "character": len("import ")}})["result"]["items"]]
+    check("materials" in labels, f"stdlib modules: {labels}")
+
+    # rename B -> Bee: every occurrence, one document.
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 7},
+                                        "contentChanges": [{"text": good}]})
+    c.diagnostics(main_uri)
+    edit = c.request("textDocument/rename", {"textDocument": doc, "position": pos(good, "B = "),
+                                             "newName": "Bee"})["result"]
+    check(list(edit["changes"]) == [main_uri] and len(edit["changes"][main_uri]) == 5,
+          f"rename: {edit}")
+    bad = c.request("textDocument/rename", {"textDocument": doc, "position": pos(good, "B = "),
+                                            "newName": "1x"})
+    check(bad["error"]["code"] == -32602, f"rename to a non-name: {bad}")
+
+    c.notify("textDocument/didClose", {"textDocument": {"uri": main_uri}})
+    check(c.request("shutdown")["result"] is None, "shutdown")
+    c.notify("exit")
+    rc = c.proc.wait(timeout=30)
+    check(rc == 0, f"exit after shutdown: {rc}")
+    print("lsp session: ok")
+
+
+if __name__ == "__main__":
+    main()
