@@ -78,6 +78,28 @@ std::string ir_text(const ir::Model& m, const NameDef& def, const std::string& n
   return {};
 }
 
+// The IR names that start with `prefix`, of nodes, elements and surfaces: what a loop's `J[i]`
+// or an instance `radial` generated.
+// With `suffix`: the names that end with it (a submodel body's `GC` as `radial.GC`, `ulnar.GC`).
+std::string generated(const ir::Model& m, const std::string& prefix, bool suffix = false) {
+  std::vector<std::string> names;
+  auto add = [&](const std::string& name) {
+    const bool match =
+        suffix ? name.size() > prefix.size() &&
+                     name.compare(name.size() - prefix.size(), prefix.size(), prefix) == 0
+               : name.compare(0, prefix.size(), prefix) == 0;
+    if (match) names.push_back(name);
+  };
+  for (const auto& n : m.nodes) add(n.name);
+  for (const auto& e : m.elements) add(e.name);
+  for (const auto& s : m.surfaces) add(s.name);
+  if (names.empty()) return {};
+  std::string out =
+      fmt::format("generates {} entit{}: ", names.size(), names.size() == 1 ? "y" : "ies");
+  for (size_t i = 0; i < names.size() && i < 8; ++i) out += (i ? ", `" : "`") + names[i] + "`";
+  return out + (names.size() > 8 ? ", ..." : "");
+}
+
 }  // namespace
 
 std::string DocumentIndex::describe(const NameDef& def, std::string_view written_at_use) const {
@@ -89,6 +111,12 @@ std::string DocumentIndex::describe(const NameDef& def, std::string_view written
     std::string facts;
     if (!written_at_use.empty()) facts = ir_text(*checked_.model, def, std::string(written_at_use));
     if (facts.empty()) facts = ir_text(*checked_.model, def, def.written);
+    if (facts.empty() && (def.kind == NameKind::instance || def.kind == NameKind::mirror))
+      facts = generated(*checked_.model, def.name + ".");
+    else if (facts.empty() && def.written.find('[') != std::string::npos)
+      facts = generated(*checked_.model, def.name + "[");
+    if (facts.empty() && def.kind <= NameKind::surface)
+      facts = generated(*checked_.model, "." + def.written, true);
     if (!facts.empty()) out += "\n\n" + facts;
   }
   const support::LineCol at = file.line_col(def.stmt_span.begin);
