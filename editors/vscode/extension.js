@@ -1,0 +1,25 @@
+// The sinew extension: starts `sinew lsp` (the `sinew.path` setting) as the language server of
+// `.sinew` files. Needs the vscode-languageclient package (`npm install` in this folder).
+const vscode = require("vscode");
+const { LanguageClient, TransportKind } = require("vscode-languageclient/node");
+
+let client;
+
+function activate(context) {
+  const command = vscode.workspace.getConfiguration("sinew").get("path") || "sinew";
+  const server = { command, args: ["lsp"], transport: TransportKind.stdio };
+  client = new LanguageClient(
+    "sinew",
+    "sinew",
+    { run: server, debug: server },
+    { documentSelector: [{ scheme: "file", language: "sinew" }] }
+  );
+  context.subscriptions.push(client);
+  return client.start();
+}
+
+function deactivate() {
+  return client ? client.stop() : undefined;
+}
+
+module.exports = { activate, deactivate };
