@@ -141,6 +141,26 @@ Json Server::document_symbol(const Json& params) {
   return symbols(index(a).files()[0].defs, file);
 }
 
+Json Server::workspace_symbol(const Json& params) {
+  std::string query = params.value("query", "");
+  for (char& c : query) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  Json out = Json::array();
+  std::set<std::pair<std::string, uint32_t>> seen;  // a file imported by two documents: once
+  for (auto& [uri, a] : analyses_) {
+    const auto& sm = a.checked.session->sources();
+    for (const NameDef* d : index(a).all()) {
+      std::string name = d->written;
+      for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (name.find(query) == std::string::npos) continue;
+      if (!seen.insert({sm.file(d->name_span.file).path(), d->name_span.begin}).second) continue;
+      out.push_back({{"name", d->written},
+                     {"kind", symbol_kind(d->kind)},
+                     {"location", location(d->name_span, sm)}});
+    }
+  }
+  return out;
+}
+
 Json Server::rename(const Json& params) {
   const std::string new_name = params.at("newName");
   bool ok = !new_name.empty() && !std::isdigit(static_cast<unsigned char>(new_name[0]));

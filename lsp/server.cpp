@@ -98,6 +98,7 @@ Json Server::request(const std::string& method, const Json& params) {
   if (method == "textDocument/documentSymbol") return document_symbol(params);
   if (method == "textDocument/completion") return completion(params);
   if (method == "textDocument/rename") return rename(params);
+  if (method == "workspace/symbol") return workspace_symbol(params);
   throw RpcError{kMethodNotFound, "unknown method `" + method + "`"};
 }
 
@@ -120,6 +121,7 @@ Json Server::initialize(const Json& params) {
       {"referencesProvider", true},
       {"documentSymbolProvider", true},
       {"renameProvider", true},
+      {"workspaceSymbolProvider", true},
       {"completionProvider", {{"triggerCharacters", {"/", "."}}}},
   };
   return {{"capabilities", caps},

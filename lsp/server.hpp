@@ -68,6 +68,7 @@ class Server {
   Json document_symbol(const Json& params);
   Json completion(const Json& params);
   Json rename(const Json& params);
+  Json workspace_symbol(const Json& params);
 
   /// The analysis of params.textDocument.uri; InvalidParams when it is not open.
   Analysis& analysis(const Json& params);

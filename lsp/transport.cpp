@@ -1,5 +1,6 @@
 #include "lsp/transport.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <limits>
@@ -95,9 +96,15 @@ Incoming Reader::next() {
     skip_ = length;
     return out;
   }
-  out.body.resize(length);
-  in_.read(out.body.data(), static_cast<std::streamsize>(length));
-  if (static_cast<size_t>(in_.gcount()) < length) return Incoming{};  // ended mid-message
+  // Grown as the bytes arrive: a header's claim alone allocates nothing.
+  char chunk[1 << 16];
+  while (out.body.size() < length) {
+    const size_t want = std::min(sizeof chunk, length - out.body.size());
+    in_.read(chunk, static_cast<std::streamsize>(want));
+    const auto got = static_cast<size_t>(in_.gcount());
+    out.body.append(chunk, got);
+    if (got < want) return Incoming{};  // ended mid-message
+  }
   return out;
 }
 

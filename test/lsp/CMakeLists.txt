@@ -11,7 +11,17 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
   set_tests_properties(lsp_session lsp_robustness PROPERTIES TIMEOUT 120)
 endif()
 
-# The protocol pieces without a process: framing, UTF-16 positions, URIs.
+# The protocol pieces without a process: framing, UTF-16 positions, URIs; serve() over a whole
+# session and over mutated ones.
 sinew_test(NAME lsp_tests
-  SOURCES transport_test.cpp positions_test.cpp
+  SOURCES transport_test.cpp positions_test.cpp serve_test.cpp
   DEPS sinew::lsp)
+
+# The server's input fuzzed (`cmake --preset fuzz`, then `--target fuzz_lsp`).
+if(SINEW_FUZZ)
+  add_executable(fuzz_lsp fuzz_lsp.cpp)
+  target_link_libraries(fuzz_lsp PRIVATE sinew::lsp)
+  target_compile_options(fuzz_lsp PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_lsp PRIVATE -fsanitize=fuzzer)
+  sinew_warnings(fuzz_lsp)
+endif()

@@ -168,6 +168,10 @@ def main():
     check(next(s for s in symbols if s["name"] == "I")["range"]["end"]["line"] ==
           good.count("\n") - 1, "a case's range runs to its `}`")
 
+    found = c.request("workspace/symbol", {"query": "sp"})["result"]
+    check(sorted(s["name"] for s in found) == ["span"] and found[0]["location"]["uri"] ==
+          parts_uri, f"workspace symbols: {found}")
+
     # completion: statement kinds, names, flags, stdlib modules.
     typing = good + "T4 = TEN"
     c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 4},
