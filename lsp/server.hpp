@@ -58,7 +58,9 @@ class Server {
   void did_open(const Json& params);
   void did_change(const Json& params);
   void did_close(const Json& params);
+  /// Checks `uri` and re-checks the open documents that import it.
   void check(const std::string& uri);
+  void check_one(const std::string& uri);
   void publish(Analysis& a, const std::string& uri);
 
   // features.cpp

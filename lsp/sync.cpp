@@ -88,6 +88,21 @@ void Server::did_close(const Json& params) {
 }
 
 void Server::check(const std::string& uri) {
+  check_one(uri);
+  // Other open documents that import this one (as their last check read them) see its new text.
+  const std::string key = engine::DocumentStore::key(path_for_uri(uri));
+  std::vector<std::string> importers;
+  for (auto& [other, a] : analyses_) {
+    if (other == uri) continue;
+    const auto& files = index(a).files();
+    const auto& sm = a.checked.session->sources();
+    for (size_t i = 1; i < files.size(); ++i)
+      if (sm.file(files[i].file).path() == key) importers.push_back(other);
+  }
+  for (const auto& other : importers) check_one(other);
+}
+
+void Server::check_one(const std::string& uri) {
   Analysis fresh;
   fresh.checked = engine::check_document(store_, path_for_uri(uri));
   auto it = analyses_.find(uri);

@@ -123,7 +123,12 @@ def main():
     c.notify("textDocument/didOpen", {"textDocument": {
         "uri": parts_uri, "languageId": "sinew", "version": 1,
         "text": PARTS.replace(" oops=1", "")}})
-    c.diagnostics(parts_uri)
+    # main.sinew imports the buffer just opened: it is checked again (its error there cleared).
+    own = c.wait(lambda m: m.get("method") == "textDocument/publishDiagnostics" and
+                 m["params"]["uri"] == parts_uri and m["params"].get("version") == 1)["params"]
+    check(errors(own) == [], f"parts fixed in its buffer: {own}")
+    again = c.diagnostics(main_uri)
+    check(again["version"] == 2 and len(errors(again)) == 1, f"main re-checked: {again}")
     c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 3},
                                         "contentChanges": [{"text": good}]})
     clean = c.diagnostics(main_uri)
