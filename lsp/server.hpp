@@ -62,6 +62,8 @@ class Server {
   void check(const std::string& uri);
   void check_one(const std::string& uri);
   void publish(Analysis& a, const std::string& uri);
+  /// One diagnostic as LSP's: notes and helps with a place are relatedInformation.
+  Json diagnostic(const support::Diagnostic& d, const support::SourceManager& sm) const;
 
   // features.cpp
   Json hover(const Json& params);

@@ -111,39 +111,42 @@ void Server::check_one(const std::string& uri) {
   publish(a, uri);
 }
 
+Json Server::diagnostic(const support::Diagnostic& d, const support::SourceManager& sm) const {
+  Json out = {{"severity", severity(d.severity)},
+              {"code", std::string(support::code_info(d.code).code)},
+              {"source", "sinew"}};
+  std::string message = d.message;
+  Json related = Json::array();
+  for (size_t i = 1; i < d.labels.size(); ++i)
+    if (!d.labels[i].text.empty() && d.labels[i].span.valid())
+      related.push_back(
+          {{"location", location(d.labels[i].span, sm)}, {"message", d.labels[i].text}});
+  for (const auto& c : d.children) {
+    std::string line = std::string(support::severity_name(c.level)) + ": " + c.message;
+    if (c.span && c.span->valid())
+      related.push_back({{"location", location(*c.span, sm)}, {"message", line}});
+    else
+      message += "\n" + line;  // no place to point at: part of the message
+  }
+  out["message"] = message;
+  if (!related.empty()) out["relatedInformation"] = related;
+  const support::Label* primary = d.primary();
+  if (primary && primary->span.valid())
+    out["range"] = range_of(sm.file(primary->span.file), primary->span.begin, primary->span.end);
+  else  // a diagnostic of no place (a missing file): the document's start
+    out["range"] = {{"start", {{"line", 0}, {"character", 0}}},
+                    {"end", {{"line", 0}, {"character", 0}}}};
+  return out;
+}
+
 void Server::publish(Analysis& a, const std::string& uri) {
   const support::SourceManager& sm = a.checked.session->sources();
   std::map<std::string, Json> by_uri{{uri, Json::array()}};
   for (const auto& target : a.published) by_uri.emplace(target, Json::array());  // to clear
   for (const auto& d : a.checked.diagnostics) {
-    Json out = {{"severity", severity(d.severity)},
-                {"code", std::string(support::code_info(d.code).code)},
-                {"source", "sinew"}};
-    std::string message = d.message;
-    Json related = Json::array();
-    for (size_t i = 1; i < d.labels.size(); ++i)
-      if (!d.labels[i].text.empty() && d.labels[i].span.valid())
-        related.push_back(
-            {{"location", location(d.labels[i].span, sm)}, {"message", d.labels[i].text}});
-    for (const auto& c : d.children) {
-      std::string line = std::string(support::severity_name(c.level)) + ": " + c.message;
-      if (c.span && c.span->valid())
-        related.push_back({{"location", location(*c.span, sm)}, {"message", line}});
-      else
-        message += "\n" + line;
-    }
-    out["message"] = message;
-    if (!related.empty()) out["relatedInformation"] = related;
     const support::Label* primary = d.primary();
-    std::string target = uri;
-    if (primary && primary->span.valid()) {
-      target = uri_of(primary->span.file, sm);
-      out["range"] = range_of(sm.file(primary->span.file), primary->span.begin, primary->span.end);
-    } else {
-      out["range"] = {{"start", {{"line", 0}, {"character", 0}}},
-                      {"end", {{"line", 0}, {"character", 0}}}};
-    }
-    by_uri[target].push_back(std::move(out));
+    const bool placed = primary && primary->span.valid();
+    by_uri[placed ? uri_of(primary->span.file, sm) : uri].push_back(diagnostic(d, sm));
   }
   a.published.clear();
   for (auto& [target, list] : by_uri) {
