@@ -1,7 +1,9 @@
 // hover, definition, references, documentSymbol, rename: from the document's index.
 #include <cctype>
+#include <optional>
 #include <set>
 
+#include "frontend/compile.hpp"
 #include "lsp/positions.hpp"
 #include "lsp/server.hpp"
 
@@ -82,13 +84,41 @@ Json Server::hover(const Json& params) {
           {"range", range_of(file, id->first, id->second)}};
 }
 
+namespace {
+
+// The file of the `import "file"` / `import module` statement on the line of `at`, if any.
+std::optional<std::string> import_at(std::string_view text, uint32_t at, const std::string& path) {
+  size_t start = at == 0 ? 0 : text.rfind('\n', at - 1);
+  start = start == std::string_view::npos || at == 0 ? 0 : start + 1;
+  std::string_view line = text.substr(start, text.find('\n', start) - start);
+  const size_t lead = line.find_first_not_of(" \t");
+  if (lead == std::string_view::npos || line.substr(lead, 7) != "import ") return std::nullopt;
+  std::string_view what = line.substr(lead + 7);
+  what = what.substr(std::min(what.find_first_not_of(" \t"), what.size()));
+  const bool quoted = !what.empty() && what[0] == '"';
+  size_t end = quoted ? what.find('"', 1) : what.find_first_of(" \t%;\r");
+  if (quoted && end == std::string_view::npos) return std::nullopt;
+  std::string name(quoted ? what.substr(1, end - 1) : what.substr(0, end));
+  return frontend::resolve_import(quoted, name, path);
+}
+
+}  // namespace
+
 Json Server::definition(const Json& params) {
   Analysis& a = analysis(params);
   Json out = Json::array();
   if (!a.checked.file.valid()) return out;
   const auto& sm = a.checked.session->sources();
   std::string_view text = sm.file(a.checked.file).text();
-  auto id = engine::identifier_at(text, offset(a, params));
+  const uint32_t at = offset(a, params);
+  if (auto file = import_at(text, at, sm.file(a.checked.file).path())) {
+    auto open = uri_by_key_.find(*file);
+    return Json::array({{{"uri", open != uri_by_key_.end() ? open->second : uri_of_path(*file)},
+                         {"range",
+                          {{"start", {{"line", 0}, {"character", 0}}},
+                           {"end", {{"line", 0}, {"character", 0}}}}}}});
+  }
+  auto id = engine::identifier_at(text, at);
   if (!id) return out;
   for (const NameDef* d : index(a).find(text.substr(id->first, id->second - id->first)))
     out.push_back(location(d->name_span, sm));

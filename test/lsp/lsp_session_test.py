@@ -153,6 +153,9 @@ def main():
                                                  "position": pos(good, "B P", 0, 2)})["result"]
     check(defs == [{"uri": parts_uri, "range": rng(PARTS, "P")}], f"definition: {defs}")
     defs = c.request("textDocument/definition", {"textDocument": doc,
+                                                 "position": pos(good, "parts.sinew")})["result"]
+    check([d["uri"] for d in defs] == [parts_uri], f"definition of an import: {defs}")
+    defs = c.request("textDocument/definition", {"textDocument": doc,
                                                  "position": pos(good, "span 1e9")})["result"]
     check(defs and defs[0]["uri"] == parts_uri, f"definition of span: {defs}")
 
