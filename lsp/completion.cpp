@@ -88,6 +88,23 @@ void stdlib_modules(Items& items) {
       items.add(entry.path().stem().string(), kModule, "stdlib module");
 }
 
+// On `x = Band ...`, an instance of a submodel: its parameters as `name=` first.
+void submodel_arguments(const engine::DocumentIndex& index, const std::string& before,
+                        Items& items) {
+  const size_t eq = before.find('=');
+  if (eq == std::string::npos) return;
+  size_t b = before.find_first_not_of(" \t", eq + 1), e = b;
+  while (e < before.size() && ident_char(before[e])) ++e;
+  if (b == std::string::npos || e == b || e == before.size()) return;
+  for (const engine::NameDef* d : index.find(before.substr(b, e - b))) {
+    if (d->kind != engine::NameKind::submodel) continue;
+    for (const auto& c : d->children)
+      if (c.kind == engine::NameKind::parameter || c.kind == engine::NameKind::port)
+        items.add(c.name + "=", kProperty,
+                  std::string(engine::to_string(c.kind)) + " of " + d->name);
+  }
+}
+
 }  // namespace
 
 Json Server::completion(const Json& params) {
@@ -111,6 +128,7 @@ Json Server::completion(const Json& params) {
     stdlib_modules(items);
     return items.json();
   }
+  submodel_arguments(index(a), before, items);
   for (const engine::NameDef* d : index(a).all())
     items.add(d->name, item_kind(d->kind),
               std::string(engine::to_string(d->kind)) + (d->head.empty() ? "" : " " + d->head));

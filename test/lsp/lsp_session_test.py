@@ -211,8 +211,17 @@ def main():
                                           "character": len("import ")}})["result"]["items"]]
     check("materials" in labels, f"stdlib modules: {labels}")
 
-    # rename B -> Bee: every occurrence, one document.
+    sub = good.replace("case I {", "submodel Band(X1, X2, width = 1 mm) {\n}\nb = Band A B \ncase I {")
     c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 7},
+                                        "contentChanges": [{"text": sub}]})
+    c.diagnostics(main_uri)
+    line, ch = where(sub, "b = Band A B ")
+    labels = [i["label"] for i in c.request("textDocument/completion", {
+        "textDocument": doc, "position": {"line": line, "character": ch + 13}})["result"]["items"]]
+    check(labels[:3] == ["X1=", "X2=", "width="], f"submodel arguments first: {labels[:5]}")
+
+    # rename B -> Bee: every occurrence, one document.
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 8},
                                         "contentChanges": [{"text": good}]})
     c.diagnostics(main_uri)
     edit = c.request("textDocument/rename", {"textDocument": doc, "position": pos(good, "B = "),
