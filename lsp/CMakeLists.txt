@@ -2,4 +2,5 @@
 # over the engine's documents for editors. The driver links it; it reads and writes streams.
 sinew_library(NAME lsp
   SOURCES transport.cpp positions.cpp server.cpp sync.cpp features.cpp completion.cpp
+          signature.cpp
   DEPS sinew::engine nlohmann_json::nlohmann_json)

@@ -220,6 +220,16 @@ def main():
         "textDocument": doc, "position": {"line": line, "character": ch + 13}})["result"]["items"]]
     check(labels[:3] == ["X1=", "X2=", "width="], f"submodel arguments first: {labels[:5]}")
 
+    help = c.request("textDocument/signatureHelp", {
+        "textDocument": doc, "position": {"line": line, "character": ch + 13}})["result"]
+    check(help["signatures"][0]["label"] == "Band X1 X2 width=" and help["activeParameter"] == 2,
+          f"signature of an instance: {help}")
+    line, ch = where(sub, "T1 = TENDON A B L")
+    help = c.request("textDocument/signatureHelp", {
+        "textDocument": doc, "position": {"line": line, "character": ch + 16}})["result"]
+    check(help["signatures"][0]["label"] == "TENDON Ja Jb L K R" and help["activeParameter"] == 2,
+          f"signature of a link: {help}")
+
     # rename B -> Bee: every occurrence, one document.
     c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 8},
                                         "contentChanges": [{"text": good}]})
