@@ -14,6 +14,7 @@ class Client:
                                      stdout=subprocess.PIPE, cwd=cwd)
         self.messages = queue.Queue()
         self.next_id = 1
+        self.skipped = []  # the last messages wait() passed over, for a failure's report
         self.reader = threading.Thread(target=self._read, daemon=True)
         self.reader.start()
 
@@ -56,13 +57,17 @@ class Client:
         deadline = time.monotonic() + timeout
         while True:
             left = deadline - time.monotonic()
-            if left <= 0:
-                raise AssertionError("timed out waiting for a message")
-            message = self.messages.get(timeout=left)
-            if message is None:
-                raise AssertionError("the server closed its output")
+            try:
+                message = self.messages.get(timeout=max(left, 0.001))
+            except queue.Empty:
+                message = False
+            if message is False or message is None:
+                what = "timed out waiting" if message is False else "the server closed its output"
+                raise AssertionError(f"{what} (exit code {self.proc.poll()}); last messages "
+                                     f"passed over: {self.skipped[-5:]}")
             if predicate(message):
                 return message
+            self.skipped = self.skipped[-4:] + [message]
 
     def response(self, rid, timeout=30):
         return self.wait(lambda m: m.get("id") == rid and "method" not in m, timeout)
