@@ -61,4 +61,10 @@ struct CompletionArgs {
 CLI::App* add_completion(CLI::App& app, CompletionArgs& args);
 int run_completion(const CLI::App& app, const CompletionArgs& args);
 
+struct LspArgs {
+  bool stdio = true;
+};
+CLI::App* add_lsp(CLI::App& app, LspArgs& args);
+int run_lsp(const LspArgs& args);
+
 }  // namespace sinew::cli

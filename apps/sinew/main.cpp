@@ -51,6 +51,8 @@ int dispatch(int argc, char** argv) {
   CLI::App* explain_cmd = add_explain(app, explain);
   CLI::App* help_cmd = add_help(app, help);
   CompletionArgs completion;
+  LspArgs lsp;
+  CLI::App* lsp_cmd = add_lsp(app, lsp);
   BatchArgs batch;
   MergeArgs merge;
   CLI::App* batch_cmd = add_batch(app, batch);
@@ -68,6 +70,7 @@ int dispatch(int argc, char** argv) {
   if (explain_cmd->parsed()) return run_explain(explain);
   if (help_cmd->parsed()) return run_help(app, help);
   if (completion_cmd->parsed()) return run_completion(app, completion);
+  if (lsp_cmd->parsed()) return run_lsp(lsp);
   if (batch_cmd->parsed()) return run_batch(batch);
   if (merge_cmd->parsed()) return run_merge(merge);
   if (extensor.parsed()) return extensor.run();
