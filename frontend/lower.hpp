@@ -23,7 +23,9 @@ struct NameRef {
   support::Span span;
 };
 
-/// A definition in one namespace (joints/nodes, links/elements, surfaces).
+/// A definition in one namespace (joints/nodes, links/elements, surfaces). A statement with an
+/// error still defines its name (so later uses are not reported as unknown) with id -1: there
+/// is no entity behind it, and a reference to it is dropped silently.
 struct Defined {
   int32_t id = -1;
   support::Span span;

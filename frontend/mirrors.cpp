@@ -94,6 +94,7 @@ void Lowerer::record_swaps(const MirrorRequest& r, const std::vector<bool>& used
   for (size_t i = 0; i + 1 < r.swaps.size(); i += 2) {
     auto a = nodes_.find(r.swaps[i].key), b = nodes_.find(r.swaps[i + 1].key);
     if (a != nodes_.end() && b != nodes_.end()) {
+      if (a->second.id < 0 || b->second.id < 0) continue;  // a joint with an error
       record.nodes.push_back({ir::NodeId(a->second.id), ir::NodeId(b->second.id)});
       continue;
     }
@@ -189,7 +190,7 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
     } else if (p.slot == Pending::element_path || p.slot == Pending::surface_anchor) {
       // A connection to a node outside the instance maps to itself: it must be on the plane.
       auto outside = nodes_.find(p.ref.key);
-      if (outside != nodes_.end()) {
+      if (outside != nodes_.end() && outside->second.id >= 0) {
         const auto& pos = model_.nodes[static_cast<size_t>(outside->second.id)].position;
         ir::Vec3 rel{pos[0] - r.point[0], pos[1] - r.point[1], pos[2] - r.point[2]};
         double off = std::abs(dot(rel, r.normal));

@@ -149,7 +149,7 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
   std::vector<NameRef> contacts;
   if (const syntax::Arg* c = keyword(s, "contact"))
     contact_refs(*c, contacts);  // a bad one: just dropped
-  if (!define(nodes_, name, id, "joint") || !ok) return;
+  if (!define(nodes_, name, ok ? id : -1, "joint") || !ok) return;
   n.prov = provenance(s.span);
   model_.nodes.push_back(std::move(n));
   if (bone_ref) defer(Pending::insertion_bone, std::move(*bone_ref), id, -1);
@@ -196,7 +196,7 @@ void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
   }
   if (const syntax::Arg* law = keyword(s, "law")) ok = apply_law(*law, e) && ok;
   int32_t id = static_cast<int32_t>(model_.elements.size());
-  if (!define(elements_, name, id, "link") || !ok) return;
+  if (!define(elements_, name, ok ? id : -1, "link") || !ok) return;
   e.path.resize(path.size());
   for (size_t i = 0; i < path.size(); ++i)
     defer(Pending::element_path, std::move(path[i]), id, static_cast<int32_t>(i));

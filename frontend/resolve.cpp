@@ -44,6 +44,7 @@ void Lowerer::resolve(const Pending& p) {
     return;
   }
   int32_t id = it->second.id;
+  if (id < 0) return;  // its definition had an error, reported there
   switch (p.slot) {
     case Pending::element_path:
       model_.elements[static_cast<size_t>(p.owner)].path[static_cast<size_t>(p.index)] =
@@ -165,7 +166,7 @@ void Lowerer::finish() {
                   "not defined");
       continue;
     }
-    if (!is_bone(it->second.id, bone, "a cylinder")) continue;
+    if (it->second.id < 0 || !is_bone(it->second.id, bone, "a cylinder")) continue;
     const auto& e = model_.elements[static_cast<size_t>(it->second.id)];
     auto& s = model_.surfaces[static_cast<size_t>(surface)];
     s.anchor_a = e.path.front();
