@@ -1,0 +1,28 @@
+# The mutation test of issue 14 (test/mutation/README.md): seeded mutants of every example and
+# golden through the sinew binary, under a time and a memory limit. A bounded subset here; the
+# long campaign is `run_mutants.py --count 10000` by hand (docs/robustness.md).
+if(NOT TARGET sinew)
+  return()
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  return()
+endif()
+
+# A sanitizer build is ~10x slower and its shadow memory defeats RLIMIT_AS: fewer mutants, a
+# longer time limit, no address-space limit (run_mutants.py --asan).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+  set(sinew_mutation_default 100)
+  set(sinew_mutation_args --asan --timeout 60)
+else()
+  set(sinew_mutation_default 400)
+  set(sinew_mutation_args --timeout 20 --mem-mb 2048)
+endif()
+set(SINEW_MUTATION_COUNT ${sinew_mutation_default} CACHE STRING "mutants of the mutation CTest")
+
+add_test(NAME mutation_smoke
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_mutants.py
+                 --binary $<TARGET_FILE:sinew> --root ${PROJECT_SOURCE_DIR} --seed 20261217
+                 --count ${SINEW_MUTATION_COUNT} --jobs 2 --keep ${CMAKE_CURRENT_BINARY_DIR}/failures
+                 ${sinew_mutation_args})
+set_tests_properties(mutation_smoke PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS mutation)
