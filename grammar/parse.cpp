@@ -115,9 +115,11 @@ class Driver {
   FlatTree tree_;           // reused by every unit
   FailureTracker tracker_;  // reused by every unit
   size_t pos_ = 0;
-  size_t checked_line_end_ = 0;
-  size_t dropped_blocks_ = 0;  // open blocks beyond kMaxBlockDepth  // lines before this offset
-                               // passed the nesting pre-check
+  size_t checked_line_end_ = 0;  // lines before this offset passed the nesting pre-check
+  size_t dropped_blocks_ = 0;    // open blocks beyond kMaxBlockDepth
+  /// Where the last unmatched `}` was reported: more on the same line are not reported again
+  /// (a line of 10^5 `}` was 10^5 errors, each rendering a 100 KB line).
+  size_t unmatched_close_ = std::string_view::npos;
   bool ok_ = true;
 };
 
@@ -254,9 +256,13 @@ void Driver::close_block(NodeRef n) {
     return;
   }
   if (blocks_.empty()) {
+    ok_ = false;
+    const bool same_line = unmatched_close_ != std::string_view::npos &&
+                           text_.find('\n', unmatched_close_) >= close.begin;
+    if (same_line) return;
+    unmatched_close_ = close.begin;
     diags_.emit(Code::syntax_error, Span{file_, close.begin, close.begin + 1}, "unexpected `}`",
                 "no block is open here");
-    ok_ = false;
     return;
   }
   Block& top = blocks_.back();
