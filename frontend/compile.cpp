@@ -41,7 +41,7 @@ std::optional<ir::Model> compile_file(const std::string& path, support::SourceMa
                         "cannot read `" + path + "`" + read_error_reason(sm.last_load_errno()));
       return std::nullopt;
     case support::LoadError::too_large:
-      diags.emit_global(Code::file_too_large, "`" + path + "` is larger than 4 GiB");
+      diags.emit_global(Code::file_too_large, "`" + path + "` is larger than 256 MiB");
       return std::nullopt;
   }
   if (!file.valid()) {

@@ -13,6 +13,11 @@ using support::Code;
 using syntax::Stmt;
 namespace fs = std::filesystem;
 
+namespace {
+/// A file importing a file importing ..., at most this deep.
+constexpr size_t kMaxImportDepth = 64;
+}  // namespace
+
 // Never throws: /dev/stdin and `<(...)` resolve to `pipe:[N]`, which has no canonical form.
 std::string canonical_path(const fs::path& p) {
   std::error_code ec;
@@ -78,6 +83,17 @@ void Lowerer::import(const Stmt& s) {
     return;
   }
   if (!imported_.insert(*path).second) return;  // each file once
+  if (file_stack_.size() >= kMaxImportDepth) {
+    // Each level recurses, and every entity of the deepest file carries a frame per level:
+    // a chain of 3,000 imports took 77 s and 2 GB.
+    diags_
+        .emit(Code::expansion_limit, s.span,
+              "imports are nested more than " + std::to_string(kMaxImportDepth) + " files deep",
+              "one file too many")
+        .help("import the files side by side from one file, not each from the one before");
+    limit_hit_ = true;
+    return;
+  }
   support::LoadError error = support::LoadError::none;
   support::FileId f = sm_.load(*path, &error);
   if (error != support::LoadError::none || !f.valid()) {

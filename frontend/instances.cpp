@@ -66,6 +66,7 @@ void Lowerer::instance(const Stmt& s, const NameRef& name) {
             "one level too many")
         .note("a submodel's body may instantiate submodels, at most " +
               std::to_string(kMaxInstanceDepth) + " levels down from the model");
+    limit_hit_ = true;  // a tree of such chains would report it at every leaf
     return;
   }
   std::vector<const syntax::SubItem*> ports, params;

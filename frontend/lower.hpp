@@ -151,6 +151,11 @@ class Lowerer {
   void push_context(support::Child frame);
   void pop_context();
   bool count_generated(support::Span where);
+  /// Charges `bytes` of model against opt_.memory_limit; false (reported at `where`, with the
+  /// instance chain) once it is exceeded, which ends elaboration.
+  bool charge(size_t bytes, support::Span where);
+  /// The bytes an entity named `name` with `frames` provenance frames costs.
+  static size_t entity_bytes(const std::string& name, const std::vector<ir::Frame>& frames);
 
   support::SourceManager& sm_;
   support::DiagnosticEngine& diags_;
@@ -178,6 +183,8 @@ class Lowerer {
   std::vector<support::Child> context_;  ///< outermost first
   std::shared_ptr<const std::vector<support::Child>> context_snapshot_;
   size_t generated_ = 0;  ///< statements executed, against opt_.expansion_limit
+  size_t charged_ = 0;    ///< bytes of entities made, against opt_.memory_limit
+  std::unordered_map<std::string, size_t> mirror_depth_;  ///< image -> mirrors of mirrors
   bool limit_hit_ = false;
   int suggestions_left_ = 0;
   /// Errors already counted when this file began (an earlier file of `check a b`): not ours.

@@ -6,6 +6,7 @@
 // pairs it with its image (P <-> Q): then the image connects to the partner, and the pair is
 // recorded so that lint W1013 checks the partner really is the reflection.
 #include <cmath>
+#include <cstdint>
 
 #include "frontend/direction.hpp"
 #include "frontend/lower.hpp"
@@ -26,6 +27,10 @@ ir::Vec3 reflect_point(const ir::Vec3& p, const ir::Vec3& o, const ir::Vec3& n) 
   ir::Vec3 r = reflect_dir(rel, n);
   return {r[0] + o[0], r[1] + o[1], r[2] + o[2]};
 }
+/// Images of images, at most this deep.
+constexpr size_t kMaxMirrorDepth = 64;
+/// The depth recorded for an image that was not made (too deep): its own images are dropped.
+constexpr size_t kFailedMirror = SIZE_MAX;
 bool starts_with(const std::string& s, const std::string& prefix) {
   return s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
 }
@@ -57,6 +62,27 @@ void Lowerer::mirror(const Stmt& s, const NameRef& name) {
                 "zero vector");
     return;
   }
+  // An image of an image copies every provenance frame of its source and adds one: a chain
+  // of 2,000 mirrors made 2 GB of frames. Bounded like instances.
+  auto depth = mirror_depth_.find(src->key);
+  if (depth != mirror_depth_.end() && depth->second == kFailedMirror) {
+    mirror_depth_[name.key] = kFailedMirror;  // reported at the mirror that was too deep
+    return;
+  }
+  const size_t level = depth == mirror_depth_.end() ? 1 : depth->second + 1;
+  if (level > kMaxMirrorDepth) {
+    mirror_depth_[name.key] = kFailedMirror;
+    diags_
+        .emit(Code::expansion_limit, src->span,
+              "mirrors of mirrors are nested more than " + std::to_string(kMaxMirrorDepth) +
+                  " levels deep",
+              "an image " + std::to_string(level - 1) + " mirrors deep")
+        .help(
+            "mirror the instance itself: an image of an image is its source again, or a "
+            "rotation");
+    return;
+  }
+  mirror_depth_[name.key] = level;
   MirrorRequest r;
   if (const syntax::Arg* swap = keyword(s, "swap")) {
     if (!node_refs(*swap, "a swapped node", r.swaps)) return;
@@ -115,6 +141,7 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
   std::string frame = "in instance `" + r.image.key + "` (mirror of `" + r.source.key + "`)";
   auto image_prov = [&](ir::ProvId src) {
     ir::Provenance p = model_.prov(src);
+    charge(entity_bytes(to, p.frames) + frame.size(), r.span);
     p.frames.push_back(ir::Frame{frame, r.span});
     model_.provenance.push_back(std::move(p));
     return ir::ProvId(static_cast<int32_t>(model_.provenance.size() - 1));

@@ -58,8 +58,12 @@ bool Lowerer::define(std::unordered_map<std::string, Defined>& ns, const NameRef
 }
 
 ir::ProvId Lowerer::provenance(support::Span span) {
+  size_t bytes = 256 + sizeof(ir::Provenance) + prefix_.size();
+  for (const auto& c : context_) bytes += sizeof(ir::Frame) + c.message.size();
+  charge(bytes, span);  // past the limit: this entity is still made, elaboration stops
   ir::Provenance p;
   p.span = span;
+  p.frames.reserve(context_.size());
   for (auto it = context_.rbegin(); it != context_.rend(); ++it)
     p.frames.push_back(ir::Frame{it->message, it->span.value_or(support::Span{})});
   model_.provenance.push_back(std::move(p));

@@ -156,7 +156,8 @@ void restore_sphere_sides(ir::Model& m) {
 
 void Lowerer::finish() {
   suggestions_left_ = kSuggestionBudget;
-  for (const MirrorRequest& r : mirrors_) apply_mirror(r);
+  for (const MirrorRequest& r : mirrors_)
+    if (!limit_hit_) apply_mirror(r);
   for (const Pending& p : pending_) resolve(p);
   restore_sphere_sides(model_);
   for (const auto& [surface, bone] : bone_cylinders_) {

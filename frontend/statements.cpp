@@ -105,6 +105,30 @@ bool Lowerer::count_generated(support::Span where) {
   return false;
 }
 
+size_t Lowerer::entity_bytes(const std::string& name, const std::vector<ir::Frame>& frames) {
+  // The entity's record (a node is ~200 bytes), its name, and each frame with its text.
+  size_t bytes = 256 + name.size() + sizeof(ir::Provenance);
+  for (const ir::Frame& f : frames) bytes += sizeof(ir::Frame) + f.what.size();
+  return bytes;
+}
+
+bool Lowerer::charge(size_t bytes, support::Span where) {
+  if (limit_hit_) return false;
+  charged_ += bytes;
+  if (charged_ <= opt_.memory_limit) return true;
+  limit_hit_ = true;
+  diags_
+      .emit(Code::expansion_limit, where,
+            "the model grows past " + std::to_string(opt_.memory_limit >> 20) +
+                " MiB of entities here",
+            "memory limit reached here")
+      .note(
+          "instances, loops and mirrors may build at most this much; a submodel that "
+          "instantiates the next one twice doubles the model at each level")
+      .note("the limit is CompileOptions::memory_limit");
+  return false;
+}
+
 void Lowerer::stmt(const Stmt& s) {
   if (!count_generated(s.span)) return;
   switch (s.kind) {

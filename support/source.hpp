@@ -53,8 +53,10 @@ enum class LoadError { none, not_found, is_directory, unreadable, too_large };
 
 class SourceManager {
  public:
-  /// Largest file accepted: offsets are 32-bit.
-  static constexpr uint64_t kMaxFileBytes = 0xFFFFFFF0u;
+  /// Largest file accepted (offsets are 32-bit; a 50 MB netlist takes ~3 GB to compile, and a
+  /// 2 GB file was read whole before failing): a regular file larger is refused by its size
+  /// before it is read, a pipe once this much has been read.
+  static constexpr uint64_t kMaxFileBytes = uint64_t{256} << 20;
 
   /// The name of the file read from standard input.
   static constexpr std::string_view kStdinName = "<stdin>";

@@ -14,9 +14,11 @@ endif()
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
   set(sinew_mutation_default 100)
   set(sinew_mutation_args --asan --timeout 60)
+  set(sinew_mutation_asan ON)
 else()
   set(sinew_mutation_default 400)
   set(sinew_mutation_args --timeout 20 --mem-mb 2048)
+  set(sinew_mutation_asan OFF)
 endif()
 set(SINEW_MUTATION_COUNT ${sinew_mutation_default} CACHE STRING "mutants of the mutation CTest")
 
@@ -26,3 +28,11 @@ add_test(NAME mutation_smoke
                  --count ${SINEW_MUTATION_COUNT} --jobs 2 --keep ${CMAKE_CURRENT_BINARY_DIR}/failures
                  ${sinew_mutation_args})
 set_tests_properties(mutation_smoke PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS mutation)
+
+# The blow-ups of issue 14 (a submodel tree, mirrors of mirrors, 10^5 `}`, 3,000 imports, a
+# 2 GB file), generated at run time: each a diagnostic with its code, within seconds.
+add_test(NAME mutation_limits
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/limits_test.py
+                 $<TARGET_FILE:sinew> ${CMAKE_CURRENT_BINARY_DIR}/limits
+                 $<$<BOOL:${sinew_mutation_asan}>:--asan>)
+set_tests_properties(mutation_limits PROPERTIES TIMEOUT 600 LABELS mutation)
