@@ -15,4 +15,10 @@ bool parse_input(std::string_view text);
 /// then verifies and lints the IR when compilation succeeded. Returns true for a clean model.
 bool compile_input(std::string_view text);
 
+/// The whole pipeline as `sinew check` and `sinew run` go through it (engine/pipeline.hpp):
+/// compile and verify, lint, then solve the first cases with both solvers under a small
+/// iteration cap and report the results. Aborts when a converged case holds a non-finite
+/// tension, length or position (a silent wrong answer). Returns true when it compiled clean.
+bool pipeline_input(std::string_view text);
+
 }  // namespace sinew::fuzz

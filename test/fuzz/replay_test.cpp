@@ -48,6 +48,7 @@ TEST_CASE("seed corpus is present and parses without crashing", "[fuzz]") {
     const std::string text = read_bytes(path);
     if (sinew::fuzz::parse_input(text)) ++clean;
     sinew::fuzz::compile_input(text);
+    sinew::fuzz::pipeline_input(text);
   }
   // The seeds are mostly real models: most of them must parse cleanly, or the corpus is stale.
   CHECK(clean * 2 >= files.size());
@@ -60,6 +61,7 @@ TEST_CASE("every regression input returns normally", "[fuzz]") {
     const std::string text = read_bytes(path);
     sinew::fuzz::parse_input(text);
     sinew::fuzz::compile_input(text);
+    sinew::fuzz::pipeline_input(text);
     SUCCEED();
   }
 }
@@ -92,6 +94,7 @@ TEST_CASE("hand-written hostile inputs return normally", "[fuzz]") {
     INFO(text.substr(0, 40));
     sinew::fuzz::parse_input(text);
     sinew::fuzz::compile_input(text);
+    sinew::fuzz::pipeline_input(text);
     SUCCEED();
   }
 }
