@@ -9,15 +9,17 @@ if(NOT Python3_Interpreter_FOUND)
   return()
 endif()
 
+# The time limit is generous: a generated submodel tree runs into the memory limit of
+# elaboration (1 GiB of entities) after ~20 s on the loaded 2-core machine.
 # A sanitizer build is ~10x slower and its shadow memory defeats RLIMIT_AS: fewer mutants, a
 # longer time limit, no address-space limit (run_mutants.py --asan).
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
   set(sinew_mutation_default 100)
-  set(sinew_mutation_args --asan --timeout 60)
+  set(sinew_mutation_args --asan --timeout 300)
   set(sinew_mutation_asan ON)
 else()
   set(sinew_mutation_default 400)
-  set(sinew_mutation_args --timeout 20 --mem-mb 2048)
+  set(sinew_mutation_args --timeout 60 --mem-mb 2048)
   set(sinew_mutation_asan OFF)
 endif()
 set(SINEW_MUTATION_COUNT ${sinew_mutation_default} CACHE STRING "mutants of the mutation CTest")

@@ -17,6 +17,7 @@ import json
 import math
 import os
 import pathlib
+import re
 import resource
 import shutil
 import signal
@@ -30,6 +31,8 @@ import mutate  # noqa: E402
 
 CHECK_CODES = {0, 1, 2}
 RUN_CODES = {0, 1, 2, 3}
+# E0009 as a diagnostic's code (text or JSON), not quoted in a source line.
+INTERNAL = re.compile(r'error\[E0009\]|"code": ?"E0009"')
 SANITIZER = ('ERROR: AddressSanitizer', 'ERROR: LeakSanitizer', 'runtime error:',
              'ERROR: UndefinedBehaviorSanitizer')
 
@@ -112,7 +115,7 @@ def exit_problem(rc, err, allowed):
         return 'sanitizer', 'a sanitizer report'
     if rc < 0 or rc >= 128:
         return 'signal', f'killed by signal {-rc if rc < 0 else rc - 128}'
-    if 'E0009' in err:
+    if INTERNAL.search(err):
         return 'internal', 'an internal error (E0009)'
     if rc not in allowed:
         return 'exit', f'exit code {rc} is not one of {sorted(allowed)}'
