@@ -161,6 +161,7 @@ std::string plan_json(const Plan& plan) {
   j["solver"] = {{"name", plan.solver},
                  {"threshold_N", plan.threshold},
                  {"under_relaxation", plan.under_relaxation},
+                 {"tolerance_N", plan.tolerance},
                  {"max_iterations", plan.max_iterations}};
   return j.dump();
 }
@@ -196,6 +197,7 @@ std::optional<Plan> plan_from_json(const std::string& text) {
     plan.solver = s.at("name").get<std::string>();
     plan.threshold = s.at("threshold_N").get<double>();
     plan.under_relaxation = s.at("under_relaxation").get<double>();
+    plan.tolerance = s.value("tolerance_N", 1e-9);  // tables written before --tolerance
     plan.max_iterations = s.at("max_iterations").get<int>();
     return plan;
   } catch (const nlohmann::json::exception&) {

@@ -54,6 +54,7 @@ struct Plan {
   std::string solver = "newton";
   double threshold = 0.25;        ///< N (relax)
   double under_relaxation = 0.5;  ///< relax
+  double tolerance = 1e-9;        ///< N (newton)
   int max_iterations = 0;
 
   size_t param_points() const;

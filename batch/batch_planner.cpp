@@ -205,6 +205,7 @@ std::optional<Plan> make_plan(const Request& req, Session& s) {
   plan.solver = req.solver;
   plan.threshold = req.threshold;
   plan.under_relaxation = req.under_relaxation;
+  plan.tolerance = req.tolerance;
   plan.max_iterations = req.max_iterations;
   bool ok = true;
   std::map<std::string, bool> seen;

@@ -28,6 +28,7 @@ struct Request {
   uint64_t seed = 0;
   std::string solver = "newton";
   double threshold = 0.25, under_relaxation = 0.5;  ///< N; fraction (relax)
+  double tolerance = 1e-9;                          ///< N (newton)
   int max_iterations = 0;
 };
 

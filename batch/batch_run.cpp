@@ -48,6 +48,7 @@ runtime::SolverOptions solver_of(const Plan& plan) {
   CommonOptions common;
   common.threshold = plan.threshold;
   common.under_relaxation = plan.under_relaxation;
+  common.tolerance = plan.tolerance;
   common.max_iterations = plan.max_iterations;
   return solver_options(common, plan.solver);
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <type_traits>
@@ -16,7 +17,8 @@ using support::Code;
 const std::vector<std::string> kKeys = {
     "files",          "params", "variants", "sets",        "cases",
     "sample",         "seed",   "solver",   "threshold_N", "under_relaxation",
-    "max_iterations", "format", "output",   "jobs",        "shard"};
+    "max_iterations", "format", "output",   "jobs",        "shard",
+    "tolerance_N"};
 
 struct Reader {
   Session& session;
@@ -128,6 +130,19 @@ std::optional<T> number(const Json& j, const std::string& key, Reader& r) {
   return j.get<T>();
 }
 
+// A positive number of newtons, or a fraction in (0, 1]: what the command line also checks.
+std::optional<double> positive(const Json& j, const std::string& key, Reader& r, double most) {
+  auto n = number<double>(j, key, r);
+  if (n && !(*n > 0 && *n <= most)) {
+    r.error(key,
+            most < HUGE_VAL ? fmt::format("`{}` must be in (0, {}]", key, most)
+                            : fmt::format("`{}` must be a positive number of newtons", key),
+            fmt::format("{} here", *n));
+    return std::nullopt;
+  }
+  return n;
+}
+
 std::optional<std::string> text_value(const Json& j, const std::string& key, Reader& r) {
   if (j.is_string()) return j.get<std::string>();
   r.error(key, fmt::format("`{}` must be a string", key), "not a string");
@@ -154,9 +169,11 @@ void read_key(const std::string& key, const Json& v, Reader& r, Request& req, Sp
   } else if (key == "max_iterations") {
     if (auto n = number<unsigned>(v, key, r)) req.max_iterations = static_cast<int>(*n);
   } else if (key == "threshold_N") {
-    if (auto n = number<double>(v, key, r)) req.threshold = *n;
+    if (auto n = positive(v, key, r, HUGE_VAL)) req.threshold = *n;
+  } else if (key == "tolerance_N") {
+    if (auto n = positive(v, key, r, HUGE_VAL)) req.tolerance = *n;
   } else if (key == "under_relaxation") {
-    if (auto n = number<double>(v, key, r)) req.under_relaxation = *n;
+    if (auto n = positive(v, key, r, 1.0)) req.under_relaxation = *n;
   } else if (key == "solver") {
     auto s = text_value(v, key, r);
     if (s && *s != "newton" && *s != "relax") r.error(key, "`solver` is \"newton\" or \"relax\"");

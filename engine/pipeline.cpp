@@ -108,6 +108,7 @@ runtime::SolverOptions solver_options(const CommonOptions& options, const std::s
   runtime::SolverOptions out;
   out.solver = solver == "relax" ? runtime::SolverKind::relax : runtime::SolverKind::newton;
   out.threshold = options.threshold;
+  out.tolerance = options.tolerance;
   out.under_relaxation = options.under_relaxation;
   out.max_iterations = options.max_iterations;
   return out;

@@ -20,6 +20,7 @@ struct CommonOptions {
   std::string color = "auto";               ///< auto | always | never
   std::string diagnostics_format = "text";  ///< text | json | sarif
   double threshold = 0.25;                  ///< N, relax's stopping residual
+  double tolerance = 1e-9;                  ///< N, newton's stopping residual
   double under_relaxation = 0.5;            ///< relax: fraction of each displacement applied
   int max_iterations = 0;                   ///< 0: the solver's default cap
   std::vector<std::string> sets;            ///< --set NAME=VALUE

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "lint/lint.hpp"
 
 namespace sinew::engine {
@@ -66,9 +68,10 @@ void report_floor(const ir::Model& model, const runtime::CaseResult& result,
       "newton stopped at a largest residual of {:.3g} N, within the rounding of the forces "
       "that meet at every node: no step can lower it",
       r.residual));
-  d.help(
-      "the results are as balanced as doubles allow; a tolerance relative to the forces "
-      "in the model avoids this warning");
+  d.help(fmt::format(
+      "the results are as balanced as doubles allow; a tolerance at or above the floor "
+      "(`--tolerance {:.1e}` on the command line) accepts them without this warning",
+      std::max(r.floor, r.residual) * 1.5));
   add_frames(d, model, r.worst_node);
 }
 

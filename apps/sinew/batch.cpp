@@ -67,6 +67,7 @@ std::optional<Request> build_request(BatchArgs& a, Session& s) {
   if (given(a, "--seed")) req.seed = a.seed;
   if (given(a, "--solver")) req.solver = a.solver;
   if (given(a, "--threshold")) req.threshold = a.common.threshold;
+  if (given(a, "--tolerance")) req.tolerance = a.common.tolerance;
   if (given(a, "--under-relaxation")) req.under_relaxation = a.common.under_relaxation;
   if (given(a, "--max-iterations")) req.max_iterations = a.common.max_iterations;
   if (spec.format && !given(a, "--format")) a.format = *spec.format;

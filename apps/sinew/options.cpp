@@ -40,6 +40,10 @@ void add_common_options(CLI::App& sub, CommonOptions& o) {
                  "relax: stop when every residual is below N newtons (0.25)")
       ->check(
           finite_number(0, HUGE_VAL, true, "expected a positive number of newtons", "POSITIVE"));
+  sub.add_option("--tolerance", o.tolerance,
+                 "newton: stop when the largest residual is below N newtons (1e-9)")
+      ->check(
+          finite_number(0, HUGE_VAL, true, "expected a positive number of newtons", "POSITIVE"));
   sub.add_option("--under-relaxation", o.under_relaxation,
                  "relax: fraction of each displacement applied, in (0, 1] (0.5)")
       ->check(finite_number(1e-6, 1.0, false, "expected a number in [1e-6, 1]", "[1e-6, 1]"));

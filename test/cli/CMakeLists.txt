@@ -34,6 +34,13 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
                    $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_ci)
 endif()
 
+# newton's --tolerance on run, svg and batch (and a spec's tolerance_N), the floor rule of S7005.
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_tolerance
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tolerance_test.py
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tolerance)
+endif()
+
 # sinew completion: bash/zsh/fish scripts parse and name every option; the man page renders.
 if(TARGET sinew AND Python3_Interpreter_FOUND)
   add_test(NAME cli_completion
