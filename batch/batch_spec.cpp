@@ -15,10 +15,9 @@ using Json = nlohmann::ordered_json;
 using support::Code;
 
 const std::vector<std::string> kKeys = {
-    "files",          "params", "variants", "sets",        "cases",
-    "sample",         "seed",   "solver",   "threshold_N", "under_relaxation",
-    "max_iterations", "format", "output",   "jobs",        "shard",
-    "tolerance_N"};
+    "files",  "params",      "variants",         "sets",           "cases",  "sample", "seed",
+    "solver", "threshold_N", "under_relaxation", "max_iterations", "format", "output", "jobs",
+    "shard",  "tolerance_N"};
 
 struct Reader {
   Session& session;
