@@ -22,9 +22,8 @@ std::string read_error_reason(int error_number) {
   return error_number == 0 ? std::string() : std::string(": ") + std::strerror(error_number);
 }
 
-std::optional<ir::Model> compile_file(const std::string& path, support::SourceManager& sm,
-                                      support::DiagnosticEngine& diags,
-                                      const CompileOptions& options) {
+std::optional<support::FileId> load_source(const std::string& path, support::SourceManager& sm,
+                                           support::DiagnosticEngine& diags) {
   support::LoadError error = support::LoadError::none;
   support::FileId file = sm.load(path, &error);
   switch (error) {
@@ -48,7 +47,15 @@ std::optional<ir::Model> compile_file(const std::string& path, support::SourceMa
     diags.emit_global(Code::file_unreadable, "cannot read `" + path + "`");
     return std::nullopt;
   }
-  return compile(file, sm, diags, options);
+  return file;
+}
+
+std::optional<ir::Model> compile_file(const std::string& path, support::SourceManager& sm,
+                                      support::DiagnosticEngine& diags,
+                                      const CompileOptions& options) {
+  std::optional<support::FileId> file = load_source(path, sm, diags);
+  if (!file) return std::nullopt;
+  return compile(*file, sm, diags, options);
 }
 
 std::optional<ir::Model> compile(support::FileId file, support::SourceManager& sm,

@@ -45,6 +45,11 @@ std::optional<std::string> resolve_import(bool quoted, const std::string& text,
                                           const std::string& importing,
                                           const CompileOptions& options = {});
 
+/// Loads `path` through `sm`, reporting a missing file, a directory, an unreadable or too
+/// large one (E0001-E0004); nullopt then.
+std::optional<support::FileId> load_source(const std::string& path, support::SourceManager& sm,
+                                           support::DiagnosticEngine& diags);
+
 /// Loads `path` through `sm` (reporting a missing file, a directory, ... as diagnostics) and
 /// compiles it. Returns nullopt when any error was reported.
 std::optional<ir::Model> compile_file(const std::string& path, support::SourceManager& sm,

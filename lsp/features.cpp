@@ -3,6 +3,7 @@
 #include <optional>
 #include <set>
 
+#include "engine/format.hpp"
 #include "frontend/compile.hpp"
 #include "lsp/positions.hpp"
 #include "lsp/server.hpp"
@@ -207,6 +208,20 @@ Json Server::rename(const Json& params) {
   for (const auto& r : refs)
     changes[r["uri"].get<std::string>()].push_back({{"range", r["range"]}, {"newText", new_name}});
   return {{"changes", changes}};
+}
+
+// `sinew fmt`'s layout of the buffer as one edit of the whole text; none when it is laid out
+// already or does not parse (the syntax errors are in its diagnostics).
+Json Server::formatting(const Json& params) {
+  Analysis& a = analysis(params);
+  if (!a.checked.file.valid()) return Json::array();
+  const auto& file = a.checked.session->sources().file(a.checked.file);
+  engine::Session session;
+  const support::FileId id = session.sources().add(file.path(), std::string(file.text()));
+  std::optional<std::string> laid_out = engine::format_file(id, session);
+  if (!laid_out || *laid_out == file.text()) return Json::array();
+  const auto size = static_cast<uint32_t>(file.text().size());
+  return Json::array({{{"range", range_of(file, 0, size)}, {"newText", *laid_out}}});
 }
 
 }  // namespace sinew::lsp

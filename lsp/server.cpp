@@ -98,6 +98,7 @@ Json Server::request(const std::string& method, const Json& params) {
   if (method == "textDocument/documentSymbol") return document_symbol(params);
   if (method == "textDocument/completion") return completion(params);
   if (method == "textDocument/rename") return rename(params);
+  if (method == "textDocument/formatting") return formatting(params);
   if (method == "workspace/symbol") return workspace_symbol(params);
   if (method == "textDocument/signatureHelp") return signature_help(params);
   throw RpcError{kMethodNotFound, "unknown method `" + method + "`"};
@@ -122,6 +123,7 @@ Json Server::initialize(const Json& params) {
       {"referencesProvider", true},
       {"documentSymbolProvider", true},
       {"renameProvider", true},
+      {"documentFormattingProvider", true},
       {"workspaceSymbolProvider", true},
       {"signatureHelpProvider", {{"triggerCharacters", {" "}}}},
       {"completionProvider", {{"triggerCharacters", {"/", "."}}}},

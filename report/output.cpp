@@ -57,7 +57,11 @@ bool write_replacing(const std::string& text, const std::string& path, Session& 
     report(session, path, std::strerror(errno));
     return false;
   }
-  bool ok = write_fd(fd, text) && ::fsync(fd) == 0;
+  // A file replaced keeps its permissions (`sinew fmt` rewrites models in place).
+  struct stat old {};
+  bool ok = true;
+  if (::stat(path.c_str(), &old) == 0) ok = ::fchmod(fd, old.st_mode & 07777) == 0;
+  ok = ok && write_fd(fd, text) && ::fsync(fd) == 0;
   int saved = errno;
   ok = ::close(fd) == 0 && ok;
   if (ok && ::rename(tmp.c_str(), path.c_str()) != 0) ok = false;

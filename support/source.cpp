@@ -95,8 +95,11 @@ FileId SourceManager::load(const std::string& path, LoadError* error) {
   }
   if (*error != LoadError::none) return {};
   // A UTF-8 byte-order mark (some Windows editors write one) is not part of the text.
-  if (std::string_view(text).substr(0, kBom.size()) == kBom) text.erase(0, kBom.size());
-  return add(name, std::move(text));
+  const bool bom = std::string_view(text).substr(0, kBom.size()) == kBom;
+  if (bom) text.erase(0, kBom.size());
+  FileId id = add(name, std::move(text));
+  if (bom) files_.back()->set_had_bom();
+  return id;
 }
 
 FileId SourceManager::add(std::string path, std::string text) {

@@ -41,8 +41,12 @@ class SourceFile {
   /// The text of 1-based line `line`, without its newline.
   std::string_view line_text(uint32_t line) const;
   uint32_t line_count() const { return static_cast<uint32_t>(line_starts_.size()); }
+  /// The file on disk began with a UTF-8 byte-order mark (dropped from text()).
+  bool had_bom() const { return had_bom_; }
+  void set_had_bom() { had_bom_ = true; }
 
  private:
+  bool had_bom_ = false;
   std::string path_;
   std::string text_;
   std::vector<uint32_t> line_starts_;

@@ -61,6 +61,14 @@ struct CompletionArgs {
 CLI::App* add_completion(CLI::App& app, CompletionArgs& args);
 int run_completion(const CLI::App& app, const CompletionArgs& args);
 
+struct FmtArgs {
+  std::vector<std::string> files;
+  bool check = false;
+  CommonOptions common;  ///< --color and --diagnostics-format only
+};
+CLI::App* add_fmt(CLI::App& app, FmtArgs& args);
+int run_fmt(const FmtArgs& args);
+
 struct LspArgs {
   bool stdio = true;
 };

@@ -41,6 +41,13 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
                    $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tolerance)
 endif()
 
+# sinew fmt: one layout, idempotent, the IR unchanged, over every model file and messy layouts.
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_fmt
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fmt_test.py
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fmt)
+endif()
+
 # sinew completion: bash/zsh/fish scripts parse and name every option; the man page renders.
 if(TARGET sinew AND Python3_Interpreter_FOUND)
   add_test(NAME cli_completion

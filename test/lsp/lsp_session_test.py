@@ -78,7 +78,8 @@ def main():
     caps = init["capabilities"]
     check(caps["textDocumentSync"]["change"] == 1, "full sync")
     for cap in ("hoverProvider", "definitionProvider", "referencesProvider",
-                "documentSymbolProvider", "renameProvider", "completionProvider"):
+                "documentSymbolProvider", "renameProvider", "completionProvider",
+                "documentFormattingProvider"):
         check(cap in caps, cap)
 
     # didOpen: the buffer (not the disk) is checked; E0302 after non-ASCII text, E0201 at `Q`.
@@ -241,6 +242,23 @@ def main():
     bad = c.request("textDocument/rename", {"textDocument": doc, "position": pos(good, "B = "),
                                             "newName": "1x"})
     check(bad["error"]["code"] == -32602, f"rename to a non-name: {bad}")
+
+    # formatting: the whole buffer as `sinew fmt` lays it out, once; nothing when laid out.
+    messy = good.replace("B = ", "B  =  ", 1)
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 9},
+                                        "contentChanges": [{"text": messy}]})
+    c.diagnostics(main_uri)
+    edits = c.request("textDocument/formatting", {"textDocument": doc, "options": {
+        "tabSize": 2, "insertSpaces": True}})["result"]
+    check(len(edits) == 1 and edits[0]["newText"].count("B = ") == good.count("B = ")
+          and "B  =" not in edits[0]["newText"] and edits[0]["range"]["start"] == {
+              "line": 0, "character": 0}, f"formatting: {edits}")
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 10},
+                                        "contentChanges": [{"text": edits[0]["newText"]}]})
+    c.diagnostics(main_uri)
+    again = c.request("textDocument/formatting", {"textDocument": doc, "options": {
+        "tabSize": 2, "insertSpaces": True}})["result"]
+    check(again == [], f"formatting a laid out buffer: {again}")
 
     c.notify("textDocument/didClose", {"textDocument": {"uri": main_uri}})
     check(c.request("shutdown")["result"] is None, "shutdown")
