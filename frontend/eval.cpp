@@ -203,7 +203,7 @@ std::optional<Value> Evaluator::eval_name(const Expr& e) {
   if (broken_ && broken_->count(e.text)) return std::nullopt;  // its definition failed
   auto b = diags_.emit(Code::unknown_name, e.span, "unknown name `" + e.text + "`", "not defined");
   if (auto close = support::closest_name(e.text, scopes_.visible_names()))
-    b.help("did you mean `" + *close + "`?");
+    b.fix_if(e.span, e.text, *close, "did you mean `" + *close + "`?");
   return std::nullopt;
 }
 

@@ -87,7 +87,7 @@ std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Exp
   if (what.kind == syntax::ExprKind::name) {
     const std::vector<std::string> modules = stdlib_modules(opt_);
     if (auto close = support::closest_name(what.text, modules))
-      b.help("did you mean `" + *close + "`?");
+      b.fix_if(what.span, what.text, *close, "did you mean `" + *close + "`?");
     if (!modules.empty())
       b.note("the stdlib modules are " + fmt::format("`{}`", fmt::join(modules, "`, `")));
     else

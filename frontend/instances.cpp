@@ -122,7 +122,7 @@ void Lowerer::instance(const Stmt& s, const NameRef& name) {
       auto b = diags_.emit(Code::unknown_argument, a.key_span,
                            "`" + s.head + "` has no parameter or port `" + a.key + "`", "unknown");
       if (auto close = support::closest_name(a.key, names))
-        b.help("did you mean `" + *close + "`?");
+        b.fix_if(a.key_span, a.key, *close, "did you mean `" + *close + "`?");
       if (!names.empty())
         b.note("`" + s.head + "` takes " + fmt::format("`{}`", fmt::join(names, "`, `")));
       ok = false;

@@ -191,7 +191,7 @@ bool Lowerer::check_args(const syntax::Stmt& s, size_t min_positional, size_t ma
     auto b = diags_.emit(Code::unknown_argument, a.key_span,
                          "`" + s.head + "` has no argument `" + a.key + "`", "unknown argument");
     if (auto close = support::closest_name(a.key, allowed))
-      b.help("did you mean `" + *close + "`?");
+      b.fix_if(a.key_span, a.key, *close, "did you mean `" + *close + "`?");
     ok = false;
   }
   return ok;

@@ -88,7 +88,7 @@ bool Lowerer::apply_node_flags(const Stmt& s, ir::Node& n) {
       auto b = diags_.emit(Code::unknown_flag, a.span, "unknown flag `/" + a.key + "`",
                            "not a joint flag");
       if (auto close = support::closest_name(f, {"GROUNDED", "HINGE", "SLIDER"}))
-        b.help("did you mean `/" + *close + "`?");
+        b.fix_if(a.span, "/" + a.key, "/" + *close, "did you mean `/" + *close + "`?");
       ok = false;
     }
   }

@@ -63,7 +63,7 @@ void Lowerer::resolve(const Pending& p) {
     } else if (suggestions_left_ > 0) {
       --suggestions_left_;
       if (auto close = support::closest_name(p.ref.key, names_of(ns)))
-        b.help("did you mean `" + *close + "`?");
+        b.fix_if(p.ref.span, p.ref.key, *close, "did you mean `" + *close + "`?");
     }
     b.commit();
     for (size_t i = 0; i < p.context->size(); ++i) diags_.pop_context();
@@ -219,8 +219,12 @@ void Lowerer::finish() {
     const Binding* let = scopes_.find(opt_.sets[i].name);
     if (let && !let->is_param && !let->is_variant) {
       b.label(let->defined_at, "a `let`, fixed in the model");
-      b.help("to set it from the command line, declare it `param " + opt_.sets[i].name +
-             " = ...` instead of `let`");
+      // The fix, when the let's span starts at its keyword: `let` -> `param`.
+      const support::Span keyword{let->defined_at.file, let->defined_at.begin,
+                                  let->defined_at.begin + 3};
+      b.fix_if(keyword, "let", "param",
+               "to set it from the command line, declare it `param " + opt_.sets[i].name +
+                   " = ...` instead of `let`");
     } else if (auto close = support::closest_name(opt_.sets[i].name, params)) {
       b.help("did you mean `" + *close + "`?");
     }

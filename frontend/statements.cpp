@@ -281,7 +281,8 @@ void Lowerer::decl(const Stmt& s) {
                        "not a statement kind");
   std::string upper = s.head;
   for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (auto close = support::closest_name(upper, kinds)) b.help("did you mean `" + *close + "`?");
+  if (auto close = support::closest_name(upper, kinds))
+    b.fix_if(s.head_span, s.head, *close, "did you mean `" + *close + "`?");
 }
 
 }  // namespace sinew::frontend

@@ -210,6 +210,32 @@ Json Server::rename(const Json& params) {
   return {{"changes", changes}};
 }
 
+// The machine-applicable fixes (did-you-mean, `let` -> `param`) of the diagnostics whose fix
+// touches the requested range, each a quick fix that edits this document.
+Json Server::code_action(const Json& params) {
+  Analysis& a = analysis(params);
+  Json out = Json::array();
+  if (!a.checked.file.valid()) return out;
+  const auto& file = a.checked.session->sources().file(a.checked.file);
+  const Json& range = params.at("range");
+  const auto at = [&](const Json& p) {
+    return offset_of(file.text(),
+                     {p.at("line").get<uint32_t>(), p.at("character").get<uint32_t>()});
+  };
+  const uint32_t from = at(range.at("start")), to = at(range.at("end"));
+  const std::string uri = params.at("textDocument").at("uri");
+  for (const auto& d : a.checked.diagnostics)
+    for (const auto& f : d.fixes) {
+      if (f.span.file != a.checked.file || f.span.end < from || f.span.begin > to) continue;
+      Json edit = {{"range", range_of(file, f.span.begin, f.span.end)}, {"newText", f.replacement}};
+      out.push_back({{"title", f.message},
+                     {"kind", "quickfix"},
+                     {"isPreferred", d.fixes.size() == 1},
+                     {"edit", {{"changes", {{uri, Json::array({edit})}}}}}});
+    }
+  return out;
+}
+
 // `sinew fmt`'s layout of the buffer as one edit of the whole text; none when it is laid out
 // already or does not parse (the syntax errors are in its diagnostics).
 Json Server::formatting(const Json& params) {

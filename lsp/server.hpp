@@ -73,6 +73,7 @@ class Server {
   Json completion(const Json& params);
   Json rename(const Json& params);
   Json formatting(const Json& params);
+  Json code_action(const Json& params);
   Json workspace_symbol(const Json& params);
   Json signature_help(const Json& params);  // signature.cpp
 

@@ -58,6 +58,22 @@ DiagnosticBuilder& DiagnosticBuilder::help(std::string message, std::optional<Sp
   d_.children.push_back({Severity::help, std::move(message), span});
   return *this;
 }
+DiagnosticBuilder& DiagnosticBuilder::fix(Span span, std::string replacement,
+                                          std::string message) {
+  d_.children.push_back({Severity::help, message, std::nullopt});
+  d_.fixes.push_back({std::move(message), span, std::move(replacement)});
+  return *this;
+}
+DiagnosticBuilder& DiagnosticBuilder::fix_if(Span span, std::string_view written,
+                                             std::string replacement, std::string message) {
+  bool same = false;
+  if (engine_ && span.valid() && span.end >= span.begin) {
+    std::string_view text = engine_->sources().file(span.file).text();
+    same = span.end <= text.size() && text.substr(span.begin, span.end - span.begin) == written;
+  }
+  if (!same) return help(std::move(message));
+  return fix(span, std::move(replacement), std::move(message));
+}
 void DiagnosticBuilder::commit() {
   if (!engine_) return;
   auto* e = engine_;
@@ -67,7 +83,7 @@ void DiagnosticBuilder::commit() {
 
 DiagnosticBuilder DiagnosticEngine::emit(Code code, Span primary, std::string message,
                                          std::string label) {
-  Diagnostic d{code, code_info(code).default_severity, std::move(message), {}, {}, false};
+  Diagnostic d{code, code_info(code).default_severity, std::move(message), {}, {}, false, {}};
   if (primary.valid()) d.labels.push_back({primary, std::move(label), true});
   return DiagnosticBuilder(this, std::move(d));
 }

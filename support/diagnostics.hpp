@@ -47,6 +47,14 @@ struct Child {
   std::optional<Span> span;
 };
 
+/// A machine-applicable fix: replace the text of `span` by `replacement` (an editor's code
+/// action, JSON's and SARIF's `fixes`). Its message is also a help line of the diagnostic.
+struct Fix {
+  std::string message;
+  Span span;
+  std::string replacement;
+};
+
 struct Diagnostic {
   Code code;
   Severity severity;
@@ -54,6 +62,7 @@ struct Diagnostic {
   std::vector<Label> labels;  ///< labels[0] is the primary span when present
   std::vector<Child> children;
   bool suppressed = false;  ///< suppressed in source: kept for SARIF, not printed
+  std::vector<Fix> fixes;   ///< machine-applicable edits (each also a help line)
 
   const Label* primary() const;
 };
@@ -75,6 +84,12 @@ class DiagnosticBuilder {
   DiagnosticBuilder& label(Span span, std::string text);
   DiagnosticBuilder& note(std::string message, std::optional<Span> span = std::nullopt);
   DiagnosticBuilder& help(std::string message, std::optional<Span> span = std::nullopt);
+  /// A help line `message` and the fix it describes: `span`'s text becomes `replacement`.
+  DiagnosticBuilder& fix(Span span, std::string replacement, std::string message);
+  /// As fix(), when the text of `span` is `written` (a name reached through a loop index is
+  /// not what its statement spells); else only the help line.
+  DiagnosticBuilder& fix_if(Span span, std::string_view written, std::string replacement,
+                            std::string message);
   /// Marks the diagnostic suppressed (e.g. by a `% sinew: allow(CODE)` comment): it is kept
   /// for SARIF and JSON but not printed as text nor counted.
   DiagnosticBuilder& suppress(bool on = true) {

@@ -53,6 +53,17 @@ std::string render_json(const std::vector<Diagnostic>& ds, const SourceManager& 
       w.end_object();
     }
     w.end_array();
+    if (!d.fixes.empty()) {  // machine-applicable: replace each span's text
+      w.key("fixes").begin_array();
+      for (const auto& f : d.fixes) {
+        w.begin_object();
+        w.field("message", f.message).field("replacement", f.replacement);
+        w.key("span");
+        write_span(w, f.span, true, "", sm);
+        w.end_object();
+      }
+      w.end_array();
+    }
     w.field("rendered", render_text(d, sm));
     w.end_object();
   }

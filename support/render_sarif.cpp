@@ -112,6 +112,29 @@ void write_descriptors(JsonWriter& w, std::string_view key, const std::vector<Co
   w.end_array();
 }
 
+// SARIF's `fixes`: each a description and one artifact change replacing a region's text.
+void write_fixes(JsonWriter& w, const Diagnostic& d, const SourceManager& sm) {
+  w.key("fixes").begin_array();
+  for (const auto& f : d.fixes) {
+    const SourceFile& file = sm.file(f.span.file);
+    LineCol a = file.line_col(f.span.begin), b = file.line_col(f.span.end);
+    w.begin_object();
+    w.key("description").begin_object().field("text", f.message).end_object();
+    w.key("artifactChanges").begin_array().begin_object();
+    write_artifact(w, file.path());
+    w.key("replacements").begin_array().begin_object();
+    w.key("deletedRegion").begin_object();
+    w.field("startLine", a.line).field("startColumn", a.column);
+    w.field("endLine", b.line).field("endColumn", b.column);
+    w.end_object();
+    w.key("insertedContent").begin_object().field("text", f.replacement).end_object();
+    w.end_object().end_array();
+    w.end_object().end_array();
+    w.end_object();
+  }
+  w.end_array();
+}
+
 void write_result(JsonWriter& w, const Diagnostic& d, const SourceManager& sm,
                   const std::vector<Code>& rules) {
   const CodeInfo& info = code_info(d.code);
@@ -128,6 +151,7 @@ void write_result(JsonWriter& w, const Diagnostic& d, const SourceManager& sm,
   for (const auto& c : d.children)
     if (c.span && c.span->valid()) write_location(w, *c.span, sm, c.message);
   w.end_array();
+  if (!d.fixes.empty()) write_fixes(w, d, sm);
   if (d.suppressed)
     w.key("suppressions")
         .begin_array()

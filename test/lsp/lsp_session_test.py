@@ -79,7 +79,7 @@ def main():
     check(caps["textDocumentSync"]["change"] == 1, "full sync")
     for cap in ("hoverProvider", "definitionProvider", "referencesProvider",
                 "documentSymbolProvider", "renameProvider", "completionProvider",
-                "documentFormattingProvider"):
+                "documentFormattingProvider", "codeActionProvider"):
         check(cap in caps, cap)
 
     # didOpen: the buffer (not the disk) is checked; E0302 after non-ASCII text, E0201 at `Q`.
@@ -259,6 +259,23 @@ def main():
     again = c.request("textDocument/formatting", {"textDocument": doc, "options": {
         "tabSize": 2, "insertSpaces": True}})["result"]
     check(again == [], f"formatting a laid out buffer: {again}")
+
+    # a code action: the did-you-mean of a typo, as an edit of its range.
+    typo = edits[0]["newText"].replace("T1 = TENDON A B L stiff", "T1 = TENDON A B L stif")
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 11},
+                                        "contentChanges": [{"text": typo}]})
+    c.diagnostics(main_uri)
+    at = rng(typo, "stif 0.5")
+    at["end"]["character"] = at["start"]["character"] + 4
+    actions = c.request("textDocument/codeAction", {"textDocument": doc, "range": at,
+                                                    "context": {"diagnostics": []}})["result"]
+    want = {"changes": {main_uri: [{"range": at, "newText": "stiff"}]}}
+    check(len(actions) == 1 and actions[0]["kind"] == "quickfix" and actions[0]["edit"] == want
+          and "stiff" in actions[0]["title"], f"code action: {actions}")
+    elsewhere = c.request("textDocument/codeAction", {"textDocument": doc, "range": {
+        "start": {"line": 0, "character": 0}, "end": {"line": 0, "character": 1}},
+        "context": {"diagnostics": []}})["result"]
+    check(elsewhere == [], f"a code action away from the typo: {elsewhere}")
 
     c.notify("textDocument/didClose", {"textDocument": {"uri": main_uri}})
     check(c.request("shutdown")["result"] is None, "shutdown")
