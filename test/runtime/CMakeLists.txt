@@ -8,3 +8,7 @@ sinew_test(NAME runtime_tests
 sinew_test(NAME runtime_alloc_tests
   SOURCES alloc_test.cpp
   DEPS sinew::runtime)
+# Moment arms and joint torques: closed forms and exact-vs-finite-difference (runtime/arms.hpp).
+sinew_test(NAME runtime_arms_tests
+  SOURCES arms_test.cpp arms_fd_test.cpp
+  DEPS sinew::runtime Eigen3::Eigen)
