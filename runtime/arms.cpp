@@ -49,6 +49,7 @@ std::vector<const ir::Wrap*> wraps_of(const ir::Element& e, size_t k) {
 struct PathPoint {
   Vector3d p;
   bool turns = false;
+  int32_t surface = -1;  ///< a tangent point: its surface
 };
 
 /// The corner points of segment k: a, then each touched surface's entry and exit, then b.
@@ -66,8 +67,8 @@ std::vector<PathPoint> segment_points(const ir::Model& m, std::span<const ir::Ve
     for (size_t i = 0; i < pieces.size(); ++i) {
       if (!pieces[i].wrapped) continue;
       const bool turns = j && j->surface_moves[wraps[i]->surface.index()];
-      out.push_back({pieces[i].tangent_a, turns});
-      out.push_back({pieces[i].tangent_b, turns});
+      out.push_back({pieces[i].tangent_a, turns, wraps[i]->surface.value});
+      out.push_back({pieces[i].tangent_b, turns, wraps[i]->surface.value});
     }
   }
   out.push_back({b, turns_node(e.path[k + 1])});
@@ -123,6 +124,32 @@ bool crosses(const ir::Model& m, std::span<const ir::Vec3> x, ir::ElementId id, 
 
 namespace {
 
+/// Per unit tension, the moment about `axis` through the joint of the support the ground
+/// gives the fixed surfaces that turn with the joint, through element e's wraps over them:
+/// the surface's force on each arc balances the pulls of the straight parts at its tangent
+/// points, so its moment is minus theirs (exact for spheres and cylinders).
+double fixed_surface_moment(const ir::Model& m, std::span<const ir::Vec3> x, ir::ElementId id,
+                            const Joint& j, const Vector3d& axis) {
+  const ir::Element& e = m.element(id);
+  const Vector3d c = vec(x[j.node.index()]);
+  const auto pull = [](const Vector3d& from, const Vector3d& to) {
+    const Vector3d d = to - from;
+    return d.norm() > 0 ? Vector3d(d.normalized()) : Vector3d::Zero();
+  };
+  double moment = 0;
+  for (size_t k = 0; k + 1 < e.path.size(); ++k) {
+    const std::vector<PathPoint> pts = segment_points(m, x, e, k, &j);
+    for (size_t i = 1; i + 2 < pts.size(); i += 2) {  // arcs: (1,2), (3,4), ...
+      const ir::Surface& s = m.surface(ir::SurfaceId(pts[i].surface));
+      if (s.anchor_a || s.anchor_b || !pts[i].turns) continue;
+      const Vector3d arm = (pts[i].p - c).cross(pull(pts[i].p, pts[i - 1].p)) +
+                           (pts[i + 1].p - c).cross(pull(pts[i + 1].p, pts[i + 2].p));
+      moment -= arm.dot(axis);
+    }
+  }
+  return moment;
+}
+
 /// The moment about `axis` through the joint of the loads, support reactions and contact
 /// forces at the nodes that turn (an insertion's reaction is left out: its bone's end
 /// nodes' reactions already hold it).
@@ -165,7 +192,13 @@ JointMechanics joint_mechanics(const ir::Model& m, const CaseResult& c,
       if (crosses(m, x, id, j)) crossing.push_back(id);
     }
     for (size_t ai = 0; ai < j.axes.size(); ++ai) {
-      JointTorque t{ji, ai, 0, node_moment(m, c, lc, j, vec(j.axes[ai].axis))};
+      const Vector3d axis = vec(j.axes[ai].axis);
+      JointTorque t{ji, ai, 0, node_moment(m, c, lc, j, axis)};
+      for (size_t i = 0; i < m.elements.size(); ++i) {
+        const ir::ElementId id(static_cast<int32_t>(i));
+        if (!m.element(id).wraps.empty())
+          t.other += c.elements[i].tension * fixed_surface_moment(m, x, id, j, axis);
+      }
       for (ir::ElementId id : crossing) {
         const double r = -length_rate(m, x, id, j, j.axes[ai].axis);
         const double moment = c.elements[id.index()].tension * r;

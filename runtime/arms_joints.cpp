@@ -5,10 +5,11 @@
 // 2. any other bone turns with the skeleton bone nearest to its midpoint, its path nodes too;
 // 3. an insertion turns with its bone;
 // 4. any other node turns with the skeleton bone nearest to it (distance to the bone's line
-//    segment at the solved positions): via points and network nodes are taken as fixed in
-//    the frame of the nearest bone;
+//    segment at the solved positions; a tie goes to the bone first in element order): via
+//    points and network nodes are taken as fixed in the frame of the nearest bone;
 // 5. an anchored surface turns with its anchor (a cylinder with either anchor that is not the
-//    joint node); a fixed surface never turns.
+//    joint node); a fixed surface (the ground holds it) turns with the skeleton bone nearest
+//    to its centre (a joint's sphere, centred between two bones, with the first of them).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -24,7 +25,7 @@ namespace {
 using Eigen::Vector3d;
 
 Vector3d vec(const ir::Vec3& v) { return {v[0], v[1], v[2]}; }
-ir::Vec3 arr(const Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+ir::Vec3 arr(const Vector3d& v) { return {v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}; }  // no -0
 
 bool is_bar(const ir::Element& e) {
   return e.kind == ir::ElementKind::bone && e.path.size() >= 2 && e.path.front() != e.path.back();
@@ -69,7 +70,8 @@ double segment_distance(const Vector3d& p, const Vector3d& a, const Vector3d& b)
   return (p - (a + t * d)).norm();
 }
 
-/// The skeleton bar nearest to point p (its line segment at positions x).
+/// The skeleton bar nearest to point p (its line segment at positions x); of bars equally
+/// near (within rounding: a node beside a joint), the first in element order.
 size_t nearest_bar(const ir::Model& m, std::span<const ir::Vec3> x,
                    const std::vector<size_t>& skeleton, const Vector3d& p) {
   size_t best = skeleton.front();
@@ -78,7 +80,7 @@ size_t nearest_bar(const ir::Model& m, std::span<const ir::Vec3> x,
     const ir::Element& e = m.elements[i];
     const double d =
         segment_distance(p, vec(x[e.path.front().index()]), vec(x[e.path.back().index()]));
-    if (d < best_d) best_d = d, best = i;
+    if (d < best_d - 1e-9 * (1 + d)) best_d = d, best = i;  // a tie keeps the earlier bone
   }
   return best;
 }
@@ -115,9 +117,15 @@ void assign_sides(const ir::Model& m, std::span<const ir::Vec3> x,
   j.node_moves.assign(n, false);
   for (size_t k = 0; k < n; ++k) j.node_moves[k] = side[k] == 1;
   j.surface_moves.assign(m.surfaces.size(), false);
-  for (size_t s = 0; s < m.surfaces.size(); ++s)
-    for (const auto& anchor : {m.surfaces[s].anchor_a, m.surfaces[s].anchor_b})
+  for (size_t s = 0; s < m.surfaces.size(); ++s) {
+    const ir::Surface& surf = m.surfaces[s];
+    if (!surf.anchor_a && !surf.anchor_b) {  // fixed: rides on the bone nearest its centre
+      j.surface_moves[s] = moving[nearest_bar(m, x, skeleton, vec(surf.center))];
+      continue;
+    }
+    for (const auto& anchor : {surf.anchor_a, surf.anchor_b})
       if (anchor && j.node_moves[anchor->index()]) j.surface_moves[s] = true;
+  }
 }
 
 /// A unit normal of the plane of the skeleton's bends, for a joint whose bones are in line:

@@ -1,7 +1,8 @@
 // The exact moment arm (runtime/arms.hpp) against central finite differences of the wrapped
 // path length, on a family of random skeletons: three bones in 3D (two ball joints, three
-// axes each), strands with via points over fixed spheres, a sphere anchored at a joint and a
-// cylinder anchored to a bone, single wraps and sequences of two surfaces.
+// axes each), strands with via points over fixed spheres (which ride on the bone nearest
+// their centre), a sphere anchored at a joint and a cylinder anchored to a bone, single wraps
+// and sequences of two surfaces.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -94,8 +95,9 @@ ir::Model random_model(Random& r, int strands) {
   return b.m;
 }
 
-/// Positions with the joint's turning nodes rotated by `angle` about `axis` through it.
-std::vector<ir::Vec3> turned(const ir::Model& m, const runtime::Joint& j, const ir::Vec3& axis,
+/// The model turned about `axis` through the joint by `angle`: the nodes that turn (returned
+/// positions) and the fixed surfaces that turn (centre and axis, in the copy `m`).
+std::vector<ir::Vec3> turned(ir::Model& m, const runtime::Joint& j, const ir::Vec3& axis,
                              double angle) {
   const Vector3d c = vec(m.node(j.node).position);
   const Eigen::AngleAxisd rot(angle, vec(axis));
@@ -104,7 +106,21 @@ std::vector<ir::Vec3> turned(const ir::Model& m, const runtime::Joint& j, const 
     const Vector3d p = vec(m.nodes[k].position);
     x.push_back(j.node_moves[k] ? arr(c + rot * (p - c)) : m.nodes[k].position);
   }
+  for (size_t s = 0; s < m.surfaces.size(); ++s) {
+    ir::Surface& surf = m.surfaces[s];
+    if (surf.anchor_a || !j.surface_moves[s]) continue;
+    surf.center = arr(c + rot * (vec(surf.center) - c));
+    surf.axis = arr(rot * vec(surf.axis));
+  }
   return x;
+}
+
+/// dL/dtheta of element e by central differences (h rad).
+double central_difference(const ir::Model& m, const runtime::Joint& j, const ir::Vec3& axis,
+                          ir::ElementId e, double h) {
+  ir::Model plus = m, minus = m;
+  const auto xp = turned(plus, j, axis, h), xm = turned(minus, j, axis, -h);
+  return (runtime::path_length(plus, xp, e) - runtime::path_length(minus, xm, e)) / (2 * h);
 }
 
 }  // namespace
@@ -125,10 +141,7 @@ TEST_CASE("moment arms equal central differences of the wrapped length on random
         const ir::ElementId e(static_cast<int32_t>(i));
         if (m.element(e).kind == ir::ElementKind::bone || !runtime::crosses(m, x, e, j)) continue;
         for (const auto& axis : j.axes) {
-          const double h = 1e-5;
-          const double fd = (runtime::path_length(m, turned(m, j, axis.axis, h), e) -
-                             runtime::path_length(m, turned(m, j, axis.axis, -h), e)) /
-                            (2 * h);
+          const double fd = central_difference(m, j, axis.axis, e, 1e-5);
           const double exact = runtime::length_rate(m, x, e, j, axis.axis);
           INFO("seed " << seed << " element " << m.element(e).name << " joint "
                        << m.node(j.node).name << " axis " << axis.name);
