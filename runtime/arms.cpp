@@ -150,9 +150,18 @@ double fixed_surface_moment(const ir::Model& m, std::span<const ir::Vec3> x, ir:
   return moment;
 }
 
+/// Node k's contacts are all with surfaces that turn: the contact is internal to the side that
+/// turns (its push on the surface reaches that surface's anchors).
+bool on_turning_surface(const ir::Model& m, const Joint& j, size_t k) {
+  const auto& contacts = m.nodes[k].contacts;
+  return !contacts.empty() && std::all_of(contacts.begin(), contacts.end(), [&](ir::SurfaceId s) {
+    return j.surface_moves[s.index()];
+  });
+}
+
 /// The moment about `axis` through the joint of the loads, support reactions and contact
 /// forces at the nodes that turn (an insertion's reaction is left out: its bone's end
-/// nodes' reactions already hold it).
+/// nodes' reactions already hold it; so is a contact with a surface that turns too).
 double node_moment(const ir::Model& m, const CaseResult& c, const ir::LoadCase* lc, const Joint& j,
                    const Vector3d& axis) {
   const Vector3d centre = vec(c.nodes[j.node.index()].position);
@@ -165,7 +174,7 @@ double node_moment(const ir::Model& m, const CaseResult& c, const ir::LoadCase* 
     const NodeResult& n = c.nodes[k];
     Vector3d f = force[k];
     if (n.reaction && m.nodes[k].kind != ir::NodeKind::insertion) f += vec(*n.reaction);
-    if (n.contact) f += vec(*n.contact);
+    if (n.contact && !on_turning_surface(m, j, k)) f += vec(*n.contact);
     moment += (vec(n.position) - centre).cross(f).dot(axis);
   }
   return moment;
