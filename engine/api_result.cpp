@@ -6,6 +6,7 @@
 
 #include "engine/api_internal.hpp"
 #include "engine/pipeline.hpp"
+#include "runtime/arms.hpp"
 
 namespace sinew {
 namespace {
@@ -35,6 +36,24 @@ const T& by_name(const std::vector<T>& items, const std::string& name, const cha
   return *it;
 }
 
+/// Moment arms and joint torques of a converged case (its loads found by the case's name).
+void add_mechanics(const ir::Model& m, const runtime::CaseResult& result, Result& out) {
+  std::optional<ir::CaseId> which;
+  for (size_t i = 0; i < m.cases.size(); ++i)
+    if (m.cases[i].name == result.name) which = ir::CaseId(static_cast<int32_t>(i));
+  const runtime::JointMechanics jm = runtime::joint_mechanics(m, result, which);
+  for (const runtime::MomentArm& a : jm.moment_arms) {
+    const runtime::JointAxis& ax = jm.joints[a.joint].axes[a.axis];
+    out.moment_arms.push_back({m.element(a.element).name, m.node(jm.joints[a.joint].node).name,
+                               ax.name, ax.axis, a.moment_arm});
+  }
+  for (const runtime::JointTorque& t : jm.torques) {
+    const runtime::JointAxis& ax = jm.joints[t.joint].axes[t.axis];
+    out.joint_torques.push_back(
+        {m.node(jm.joints[t.joint].node).name, ax.name, ax.axis, t.torque, t.other});
+  }
+}
+
 }  // namespace
 
 Result to_result(const Model::Impl& model, const runtime::CaseResult& result,
@@ -55,6 +74,7 @@ Result to_result(const Model::Impl& model, const runtime::CaseResult& result,
     const runtime::NodeResult& r = result.nodes[i];
     out.nodes.push_back({m.nodes[i].name, r.position, r.reaction, r.contact});
   }
+  add_mechanics(m, result, out);
   support::DiagnosticEngine diags(model.session->sources());
   engine::report_result(m, result, options, diags);
   out.diagnostics = snapshot(model.session, diags);

@@ -574,6 +574,40 @@ PYBIND11_MODULE(_sinew, m) {
           },
           "list of element kinds (bone, muscle, tendon, pulley, ligament).")
       .def_property_readonly(
+          "moment_arms",
+          [](const PyResult& r) {
+            py::list l;
+            for (const sinew::MomentArm& a : r.r.moment_arms) {
+              py::dict d;
+              d["element"] = a.element;
+              d["joint"] = a.joint;
+              d["axis_name"] = a.axis_name;
+              d["axis"] = vec(a.axis);
+              d["moment_arm_mm"] = a.moment_arm;
+              l.append(d);
+            }
+            return l;
+          },
+          "list of dicts (element, joint, axis_name, axis, moment_arm_mm): the moment arm "
+          "r = -dL/dtheta, mm, of every strand that crosses a joint, about each joint axis.")
+      .def_property_readonly(
+          "joint_torques",
+          [](const PyResult& r) {
+            py::list l;
+            for (const sinew::JointTorque& t : r.r.joint_torques) {
+              py::dict d;
+              d["joint"] = t.joint;
+              d["axis_name"] = t.axis_name;
+              d["axis"] = vec(t.axis);
+              d["torque_Nmm"] = t.torque;
+              d["other_torque_Nmm"] = t.other;
+              l.append(d);
+            }
+            return l;
+          },
+          "list of dicts (joint, axis_name, axis, torque_Nmm, other_torque_Nmm): the sum of "
+          "T r over the strands crossing each joint axis, N mm, and the moment of the rest.")
+      .def_property_readonly(
           "diagnostics",
           [](PyResult& r) {
             if (!r.diagnostics) r.diagnostics = python_diagnostics(r.r.diagnostics);

@@ -5,58 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "report/arms.hpp"
 #include "report/joints.hpp"
+#include "report/table.hpp"
 #include "support/json_writer.hpp"
 
 namespace sinew::cli {
 namespace {
-
-// Fixed 3 decimals for tables; "-" for a missing or non-finite number, never "-0.000".
-std::string fixed(double v) {
-  if (!std::isfinite(v)) return "-";
-  if (std::abs(v) < 0.0005) v = 0;
-  return fmt::format("{:.3f}", v);
-}
-
-// A column-aligned block: left-aligned text columns, right-aligned numeric ones.
-class Table {
- public:
-  Table(std::vector<std::string> header, std::vector<bool> numeric) : numeric_(std::move(numeric)) {
-    rows_.push_back(std::move(header));
-  }
-  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
-
-  std::string str() const {
-    std::vector<size_t> width(numeric_.size(), 0);
-    for (const auto& r : rows_)
-      for (size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size());
-    std::string out;
-    for (const auto& r : rows_) {
-      std::string line;
-      for (size_t c = 0; c < r.size(); ++c) {
-        if (c) line += "  ";
-        line += numeric_[c] ? fmt::format("{:>{}}", r[c], width[c])
-                            : fmt::format("{:<{}}", r[c], width[c]);
-      }
-      while (!line.empty() && line.back() == ' ') line.pop_back();
-      out += line + '\n';
-    }
-    return out;
-  }
-
- private:
-  std::vector<bool> numeric_;
-  std::vector<std::vector<std::string>> rows_;
-};
-
-// CSV: numbers in shortest round-trip form (empty if non-finite), text quoted when needed.
-std::string csv_num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
-std::string csv_text(std::string_view s) {
-  if (s.find_first_of(",\"\n") == std::string_view::npos) return std::string(s);
-  std::string out = "\"";
-  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
 
 std::string node_name(const ir::Model& m, ir::NodeId id) {
   return id.valid() && id.index() < m.nodes.size() ? m.node(id).name : std::string("?");
@@ -80,12 +35,13 @@ std::string case_heading(const ir::Model& m, const runtime::CaseResult& c) {
     return fmt::format("case `{}` ({}): converged in {} iterations{}, residual {:.3g} N\n", c.name,
                        solver_name(r.solver), r.iterations, strategy_note(r), r.residual);
   const std::string residual = r.status == runtime::Status::non_finite
-                                  ? std::string("a non-finite value")
-                                  : fmt::format("residual {:.3g} N", r.residual);
-  return fmt::format("case `{}` ({}): NOT solved ({}) after {} iterations, {} at node `{}`; no "
-                     "results\n",
-                     c.name, solver_name(r.solver), status_name(r.status), r.iterations, residual,
-                     node_name(m, r.worst_node));
+                                   ? std::string("a non-finite value")
+                                   : fmt::format("residual {:.3g} N", r.residual);
+  return fmt::format(
+      "case `{}` ({}): NOT solved ({}) after {} iterations, {} at node `{}`; no "
+      "results\n",
+      c.name, solver_name(r.solver), status_name(r.status), r.iterations, residual,
+      node_name(m, r.worst_node));
 }
 
 std::string element_table(const ir::Model& m, const runtime::CaseResult& c) {
@@ -266,9 +222,11 @@ void json_case(support::JsonWriter& w, const ir::Model& m, const runtime::CaseRe
     json_nodes(w, m, c);
     json_joints(w, m, c);
     json_contact(w, m, c);
+    json_mechanics(w, m, case_mechanics(m, c));
   } else {
     w.field("worst_node", node_name(m, r.worst_node));
     w.key("elements").begin_array().end_array().key("nodes").begin_array().end_array();
+    w.key("moment_arms").begin_array().end_array().key("joint_torques").begin_array().end_array();
   }
   w.end_object();
 }
@@ -312,7 +270,7 @@ std::string render_table(const ir::Model& model, const std::vector<runtime::Case
     if (!cases[i].report.converged()) continue;
     out += '\n' + element_table(model, cases[i]) + '\n' + node_table(model, cases[i]) +
            contact_table(model, cases[i]) + surface_table(model, cases[i]) +
-           joint_table(model, cases[i]);
+           joint_table(model, cases[i]) + mechanics_tables(model, case_mechanics(model, cases[i]));
   }
   return out;
 }

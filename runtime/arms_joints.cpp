@@ -4,12 +4,15 @@
 //    joint's distal bone without passing through the joint node turn; their end nodes too;
 // 2. any other bone turns with the skeleton bone nearest to its midpoint, its path nodes too;
 // 3. an insertion turns with its bone;
-// 4. any other node turns with the skeleton bone nearest to it (distance to the bone's line
+// 4. a grounded node off the bones stays with the side the ground holds, when the ground
+//    holds only one side (a grounded skeleton node other than the joint's on it);
+// 5. any other node turns with the skeleton bone nearest to it (distance to the bone's line
 //    segment at the solved positions; a tie goes to the bone first in element order): via
 //    points and network nodes are taken as fixed in the frame of the nearest bone;
-// 5. an anchored surface turns with its anchor (a cylinder with either anchor that is not the
-//    joint node); a fixed surface (the ground holds it) turns with the skeleton bone nearest
-//    to its centre (a joint's sphere, centred between two bones, with the first of them).
+// 6. an anchored surface turns with its anchor (a cylinder with either anchor that is not the
+//    joint node); a fixed surface (the ground holds it) stays with the side the ground holds
+//    as in 4, else turns with the skeleton bone nearest to its centre (a joint's sphere,
+//    centred between two bones, with the first of them).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -106,11 +109,19 @@ void assign_sides(const ir::Model& m, std::span<const ir::Vec3> x,
     for (ir::NodeId p : e.path)
       if (side[p.index()] < 0) side[p.index()] = bar_side[i];
   }
+  // Which sides the ground holds (a grounded skeleton node other than the joint's).
+  bool grounded[2] = {false, false};
+  for (size_t k = 0; k < n; ++k)
+    if (side[k] >= 0 && k != j.node.index() && m.nodes[k].kind == ir::NodeKind::grounded)
+      grounded[side[k]] = true;
+  const int ground_side = grounded[0] == grounded[1] ? -1 : (grounded[1] ? 1 : 0);
   for (size_t k = 0; k < n; ++k) {
     if (side[k] >= 0) continue;
     const ir::Node& node = m.nodes[k];
     if (node.kind == ir::NodeKind::insertion && node.bone && bar_side[node.bone->index()] >= 0)
       side[k] = bar_side[node.bone->index()];
+    else if (node.kind == ir::NodeKind::grounded && ground_side >= 0)
+      side[k] = ground_side;  // held by the ground, as that side's bones are
     else
       side[k] = moving[nearest_bar(m, x, skeleton, vec(x[k]))] ? 1 : 0;
   }
@@ -119,8 +130,9 @@ void assign_sides(const ir::Model& m, std::span<const ir::Vec3> x,
   j.surface_moves.assign(m.surfaces.size(), false);
   for (size_t s = 0; s < m.surfaces.size(); ++s) {
     const ir::Surface& surf = m.surfaces[s];
-    if (!surf.anchor_a && !surf.anchor_b) {  // fixed: rides on the bone nearest its centre
-      j.surface_moves[s] = moving[nearest_bar(m, x, skeleton, vec(surf.center))];
+    if (!surf.anchor_a && !surf.anchor_b) {  // fixed: with the ground, or the nearest bone
+      j.surface_moves[s] = ground_side >= 0 ? ground_side == 1
+                                            : moving[nearest_bar(m, x, skeleton, vec(surf.center))];
       continue;
     }
     for (const auto& anchor : {surf.anchor_a, surf.anchor_b})

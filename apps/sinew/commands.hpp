@@ -20,10 +20,22 @@ struct RunArgs {
   std::vector<std::string> cases;
   std::string solver = "newton";
   std::string format = "table";
+  std::string csv_table = "elements";  ///< --csv-table: which tidy CSV table
   std::string output;
 };
 CLI::App* add_run(CLI::App& app, RunArgs& args);
 int run_run(const RunArgs& args);
+
+struct SweepArgs {
+  CommonOptions common;
+  std::string file;
+  std::string joint;      ///< NAME=FROM..TO:STEP, deg
+  std::string case_name;  ///< empty: the first case
+  std::string format = "table";
+  std::string output;
+};
+CLI::App* add_sweep(CLI::App& app, SweepArgs& args);
+int run_sweep(const SweepArgs& args);
 
 struct CheckArgs {
   CommonOptions common;

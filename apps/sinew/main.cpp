@@ -46,6 +46,8 @@ int dispatch(int argc, char** argv) {
   ExplainArgs explain;
   HelpArgs help;
   CLI::App* run_cmd = add_run(app, run);
+  SweepArgs sweep;
+  CLI::App* sweep_cmd = add_sweep(app, sweep);
   CLI::App* check_cmd = add_check(app, check);
   CLI::App* ir_cmd = add_ir(app, ir);
   CLI::App* explain_cmd = add_explain(app, explain);
@@ -65,6 +67,7 @@ int dispatch(int argc, char** argv) {
     return parse_error(app, e, argc, argv);
   }
   if (run_cmd->parsed()) return run_run(run);
+  if (sweep_cmd->parsed()) return run_sweep(sweep);
   if (check_cmd->parsed()) return run_check(check);
   if (ir_cmd->parsed()) return run_ir(ir);
   if (explain_cmd->parsed()) return run_explain(explain);

@@ -6,6 +6,7 @@
 #include "apps/sinew/commands.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/warning_flags.hpp"
+#include "report/csv_tables.hpp"
 #include "report/engine_names.hpp"
 #include "report/output.hpp"
 #include "report/results.hpp"
@@ -60,7 +61,7 @@ std::optional<std::vector<std::optional<ir::CaseId>>> select_cases(const ir::Mod
 std::string render(const RunArgs& args, const ir::Model& m,
                    const std::vector<runtime::CaseResult>& results) {
   if (args.format == "json") return render_json(m, results);
-  if (args.format == "csv") return render_csv(m, results);
+  if (args.format == "csv") return render_csv_table(m, results, args.csv_table);
   return render_table(m, results);
 }
 
@@ -89,6 +90,10 @@ CLI::App* add_run(CLI::App& app, RunArgs& args) {
       ->check(CLI::IsMember({"newton", "relax"}));
   sub->add_option("--format", args.format, "table (default), csv or json")
       ->check(CLI::IsMember({"table", "csv", "json"}));
+  sub->add_option("--csv-table", args.csv_table,
+                  "with --format csv: elements (default), nodes, joints, moment_arms, "
+                  "joint_torques or wraps (one tidy table, docs/cli.md)")
+      ->check(CLI::IsMember(csv_table_names()));
   sub->add_option("-o,--output", args.output,
                   "write results here (whole or not at all) instead of stdout");
   add_common_options(*sub, args.common);

@@ -163,6 +163,26 @@ struct NodeResult {
   std::optional<Vec3> contact;   ///< N, force surfaces apply to the node
 };
 
+/// A strand's moment arm about one axis of a joint (docs/physics.md, "Moment arms"): a joint is
+/// a node where exactly two bones end; r = -dL/dtheta when the distal side turns about `axis`
+/// through the joint, exact. Only strands (not bones) that cross the joint are listed.
+struct MomentArm {
+  std::string element;
+  std::string joint;      ///< the joint's node
+  std::string axis_name;  ///< "flexion"; ball joints also "abduction" and "rotation"
+  Vec3 axis{};            ///< unit, the model's frame
+  double moment_arm = 0;  ///< mm, > 0 when the tension turns the joint the positive way
+};
+
+/// The moment of the strands that cross a joint about one of its axes.
+struct JointTorque {
+  std::string joint;
+  std::string axis_name;
+  Vec3 axis{};
+  double torque = 0;  ///< N mm, the sum of T r over the strands crossing the joint
+  double other = 0;   ///< N mm, loads, supports, contacts and bones on the distal side
+};
+
 /// One load case solved. `elements` and `nodes` are in the model's order.
 struct SINEW_API Result {
   std::string case_name;  ///< the case's name, or "default"
@@ -170,6 +190,8 @@ struct SINEW_API Result {
   SolveReport report;
   std::vector<ElementResult> elements;
   std::vector<NodeResult> nodes;
+  std::vector<MomentArm> moment_arms;      ///< empty when not converged or without joints
+  std::vector<JointTorque> joint_torques;  ///< one per joint and axis
   Diagnostics diagnostics;  ///< S7001 (not converged), S7004, S7010, ... pointing at the source
 
   /// Tension of element `name`, N; throws Error for an unknown name.

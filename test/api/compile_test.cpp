@@ -117,3 +117,37 @@ TEST_CASE("api: a string imports the stdlib") {
   REQUIRE(r.converged);
   CHECK(r.tension("T") == Approx(2).epsilon(1e-9));
 }
+
+TEST_CASE("api: moment arms and joint torques of a hinge (test/golden/cli/moment_arms.sinew)") {
+  // An extensor over a pulley of radius 5 mm (r = -5 mm), a straight flexor (r = 13.574 mm).
+  const char* text = R"(B = JOINT -40 0 0 1 /GROUNDED
+J = JOINT 0 0 0 5 /HINGE axis=(0, 0, 1)
+T = JOINT 20 -34.641016 0 1 /GROUNDED
+P = BONE B J 40 8e9 4
+D = BONE J T 40 8e9 4
+Y = CYLINDER (0, 0, 0) (0, 0, 1) 5
+OE = JOINT -5 5 0 0.5 /GROUNDED
+X = JOINT 6.830127 -1.830127 0 0.5 /GROUNDED
+O = JOINT -20 -8 0 0.5 /GROUNDED
+I = JOINT bone=D t=0.5
+EX = MUSCLE OE X 10 1e9 0.5 wrap=(over(Y, 0, -1)) law=force_source(20 N)
+FL = MUSCLE O I 30 1e9 0.5 law=force_source(10 N)
+case hold {
+  mode forces
+}
+)";
+  sinew::Compilation c = sinew::compile_string(text, "hinge.sinew");
+  REQUIRE(c);
+  sinew::Result r = c.model->solve();
+  REQUIRE(r.converged);
+  REQUIRE(r.moment_arms.size() == 2);
+  CHECK(r.moment_arms[0].element == "EX");
+  CHECK(r.moment_arms[0].joint == "J");
+  CHECK(r.moment_arms[0].axis_name == "flexion");
+  CHECK(r.moment_arms[0].axis[2] == Approx(-1));
+  CHECK(r.moment_arms[0].moment_arm == Approx(-5).epsilon(1e-6));
+  CHECK(r.moment_arms[1].moment_arm == Approx(13.5737).epsilon(1e-4));
+  REQUIRE(r.joint_torques.size() == 1);
+  CHECK(r.joint_torques[0].torque == Approx(20 * -5 + 10 * 13.5737).epsilon(1e-4));
+  CHECK(r.joint_torques[0].torque + r.joint_torques[0].other == Approx(0).margin(1e-6));
+}

@@ -10,6 +10,7 @@ location on every result, URIs that are valid RFC 3986 references). Runs from RO
 relative paths, as the goldens do.
 """
 import json
+import math
 import os
 import pathlib
 import re
@@ -263,7 +264,8 @@ def test_lint_md_comment_styles_work():
 
 
 def test_help_lists_every_command():
-    commands = ["run", "check", "ir", "explain", "help", "batch", "merge", "compare", "svg"]
+    commands = ["run", "sweep", "check", "ir", "explain", "help", "batch", "merge", "compare",
+                "svg"]
     p = subprocess.run([str(SINEW), "help"], capture_output=True, text=True)
     check(p.returncode == 0 and all(f"\n  {c} " in p.stdout for c in commands),
           f"sinew help: exit {p.returncode}, not every command listed:\n{p.stdout}")
@@ -301,6 +303,69 @@ def test_compare_reference_mistakes():
           f"E0031: exit {p.returncode}: {p.stderr[-400:]!r}")
 
 
+def test_run_moment_arms_json_and_csv():
+    # test/golden/cli/moment_arms.sinew: EX over a 5 mm pulley (r = -5 mm), FL straight
+    # (r = 13.5737 mm) about J's flexion axis (0, 0, -1); torque 35.737 N mm, balance 0.
+    model = ROOT / "test/golden/cli/moment_arms.sinew"
+    p = sinew("run", model, "--format", "json")
+    doc = parse(p.stdout, "run --format json (moment arms)")
+    if not check(p.returncode == 0 and doc is not None, f"run json: exit {p.returncode}"):
+        return
+    case = doc["cases"][0]
+    arms = {a["element"]: a for a in case["moment_arms"]}
+    check(set(arms) == {"EX", "FL"}, f"moment_arms: {case['moment_arms']}")
+    check(set(arms["EX"]) == {"element", "joint", "axis_name", "axis", "moment_arm_mm"},
+          f"moment_arms keys: {sorted(arms['EX'])}")
+    check(arms["EX"]["joint"] == "J" and arms["EX"]["axis"] == [0, 0, -1],
+          f"EX: {arms['EX']}")
+    check(abs(arms["EX"]["moment_arm_mm"] + 5) < 1e-9, f"EX arm: {arms['EX']}")
+    check(abs(arms["FL"]["moment_arm_mm"] - 13.5737) < 1e-4, f"FL arm: {arms['FL']}")
+    (t,) = case["joint_torques"]
+    check(abs(t["torque_Nmm"] - (20 * -5 + 10 * arms["FL"]["moment_arm_mm"])) < 1e-9
+          and abs(t["balance_Nmm"]) < 1e-9 and t["axis_name"] == "flexion", f"torque: {t}")
+    csv = sinew("run", model, "--format", "csv", "--csv-table", "moment_arms")
+    lines = csv.stdout.decode().splitlines()
+    check(csv.returncode == 0 and
+          lines[0] == "case,solver,element,joint,axis_name,axis_x,axis_y,axis_z,moment_arm_mm"
+          and len(lines) == 3 and lines[1].startswith("hold,newton,EX,J,flexion,0,0,-1,"),
+          f"csv moment_arms: exit {csv.returncode}: {lines}")
+    for table, header in (("nodes", "case,solver,node,kind,x_mm"), ("joints", "case,solver,joint,"),
+                          ("joint_torques", "case,solver,joint,axis_name"),
+                          ("wraps", "case,solver,element,segment,surface")):
+        q = sinew("run", model, "--format", "csv", "--csv-table", table)
+        out = q.stdout.decode().splitlines()
+        check(q.returncode == 0 and out[0].startswith(header) and len(out) > 1,
+              f"csv {table}: exit {q.returncode}: {out[:2]}")
+
+
+def test_sweep_excursions():
+    # test/golden/cli/moment_arms.sinew: EX wraps the 5 mm pulley at J with straight parts of
+    # 5 mm, so at flexion f its length is 10 + 5 f (rad) and its moment arm -5 mm.
+    model = ROOT / "test/golden/cli/moment_arms.sinew"
+    p = subprocess.run([str(SINEW), "sweep", str(model), "--joint", "J=60..90deg:10deg",
+                        "--format", "csv"], capture_output=True, text=True)
+    check(p.returncode == 0, f"sinew sweep: exit {p.returncode}: {p.stderr}")
+    lines = p.stdout.splitlines()
+    check(lines[0] == "joint,flexion_deg,element,length_mm,excursion_mm,moment_arm_mm",
+          f"sweep header: {lines[:1]}")
+    rows = [line.split(",") for line in lines[1:]]
+    ex = [r for r in rows if r[2] == "EX"]
+    check(len(ex) == 4 and len(rows) == 8, f"sweep rows: {rows}")
+    for r in ex:
+        f = math.radians(float(r[1]))
+        # (the model's coordinates are written to 1e-6 mm)
+        check(abs(float(r[3]) - (10 + 5 * f)) < 1e-6, f"EX length at {r[1]} deg: {r[3]}")
+        check(abs(float(r[4]) - 5 * (f - math.radians(60))) < 1e-6, f"EX excursion: {r[4]}")
+        check(abs(float(r[5]) + 5) < 1e-6, f"EX moment arm: {r[5]}")
+    bad = subprocess.run([str(SINEW), "sweep", str(model), "--joint", "J=90..60:10"],
+                         capture_output=True, text=True)
+    check(bad.returncode == 2 and "E0005" in bad.stderr, f"bad range: exit {bad.returncode}")
+    nojoint = subprocess.run([str(SINEW), "sweep", str(model), "--joint", "Q=0..10:5"],
+                             capture_output=True, text=True)
+    check(nojoint.returncode == 2 and "no joint `Q`" in nojoint.stderr,
+          f"unknown joint: exit {nojoint.returncode}: {nojoint.stderr}")
+
+
 def main():
     WORK.mkdir(parents=True, exist_ok=True)
     tests = [v for k, v in globals().items() if k.startswith("test_")]
@@ -318,3 +383,4 @@ def main():
 
 if __name__ == "__main__":
     sys.exit(main())
+

@@ -99,3 +99,20 @@ def test_diagnostics_of_a_solve_point_at_the_source():
     assert len(lost.report.attempts) >= 3  # newton's whole ladder was tried
     default = sinew.compile(text=text.replace("case c {", "% {").replace("N }", "N")).solve()
     assert default.case == "default"
+
+
+def test_moment_arms_and_joint_torques(root):
+    # test/golden/cli/moment_arms.sinew: an extensor over a 5 mm pulley at a hinge (r = -5 mm),
+    # a straight flexor (r = 13.574 mm); the supports balance the strands' torque.
+    text = (root / "test/golden/cli/moment_arms.sinew").read_text()
+    r = sinew.compile(text=text, name="moment_arms.sinew").solve()
+    assert r.converged
+    arms = {a["element"]: a for a in r.moment_arms}
+    assert set(arms) == {"EX", "FL"}
+    assert arms["EX"]["joint"] == "J" and arms["EX"]["axis_name"] == "flexion"
+    assert arms["EX"]["axis"] == pytest.approx((0, 0, -1))
+    assert arms["EX"]["moment_arm_mm"] == pytest.approx(-5, rel=1e-6)
+    assert arms["FL"]["moment_arm_mm"] == pytest.approx(13.5737, rel=1e-4)
+    (t,) = r.joint_torques
+    assert t["torque_Nmm"] == pytest.approx(20 * -5 + 10 * 13.5737, rel=1e-4)
+    assert t["torque_Nmm"] + t["other_torque_Nmm"] == pytest.approx(0, abs=1e-6)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "runtime/excursion.hpp"
 #include "test/runtime/build.hpp"
 
 namespace sinew::test {
@@ -95,6 +96,26 @@ TEST_CASE("the excursion of a tendon over a cylinder joint is r times the change
   for (double from : {10.0, 40.0})
     for (double to : {50.0, 90.0, 135.0})
       CHECK(length_at(to) - length_at(from) == Approx(R * (to - from) * kPi / 180).epsilon(1e-12));
+}
+
+TEST_CASE("a posture sweep over a cylinder joint: excursion R (theta - theta0), arm -R",
+          "[runtime][arms][closed-form]") {
+  const double R = 6;
+  Pulley p(R, 4, 30 * kPi / 180);
+  const auto x = start_positions(p.h.b.m);
+  const runtime::Joint j = only_joint(runtime::find_joints(p.h.b.m, x));
+  CHECK(runtime::flexion_angle(p.h.b.m, x, j) == Approx(30 * kPi / 180));
+  std::vector<double> angles;
+  for (double deg = 10; deg <= 150; deg += 20) angles.push_back(deg * kPi / 180);
+  const auto rows = runtime::excursion_sweep(p.h.b.m, x, j, angles);
+  REQUIRE(rows.size() == angles.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    CHECK(rows[k].element == p.e);
+    CHECK(rows[k].flexion == angles[k]);
+    CHECK(rows[k].length == Approx(8 + R * angles[k]).epsilon(1e-12));
+    CHECK(rows[k].excursion == Approx(R * (angles[k] - angles[0])).epsilon(1e-12));
+    CHECK(rows[k].moment_arm == Approx(-R).epsilon(1e-12));
+  }
 }
 
 TEST_CASE("a straight strand inserted at distance d, at angle phi to the bone, has arm d sin phi",

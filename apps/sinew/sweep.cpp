@@ -1,0 +1,156 @@
+// `sinew sweep FILE --joint NAME=FROM..TO:STEP`: solve one case for its posture, then turn
+// that joint's distal side rigidly through the flexion angles FROM, FROM + STEP, ..., TO (deg)
+// and tabulate every strand that crosses it: length, excursion and moment arm at each angle
+// (kinematic: the network is not re-solved; docs/physics.md, "Excursions").
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+
+#include "apps/sinew/commands.hpp"
+#include "engine/pipeline.hpp"
+#include "report/output.hpp"
+#include "report/table.hpp"
+#include "runtime/excursion.hpp"
+#include "support/json_writer.hpp"
+
+namespace sinew::cli {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+struct JointRange {
+  std::string joint;
+  std::vector<double> flexions;  ///< rad
+};
+
+/// A number, optionally followed by "deg".
+std::optional<double> degrees(std::string_view s) {
+  if (s.ends_with("deg")) s.remove_suffix(3);
+  double v = 0;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+/// NAME=FROM..TO:STEP (deg; STEP > 0, at most 10 000 angles); nullopt when malformed.
+std::optional<JointRange> parse_range(const std::string& text) {
+  const size_t eq = text.find('='), dots = text.find(".."), colon = text.rfind(':');
+  if (eq == std::string::npos || dots == std::string::npos || colon == std::string::npos ||
+      !(eq < dots && dots < colon) || eq == 0)
+    return std::nullopt;
+  const auto from = degrees(std::string_view(text).substr(eq + 1, dots - eq - 1));
+  const auto to = degrees(std::string_view(text).substr(dots + 2, colon - dots - 2));
+  const auto step = degrees(std::string_view(text).substr(colon + 1));
+  if (!from || !to || !step || *step <= 0 || *to < *from || (*to - *from) / *step > 1e4)
+    return std::nullopt;
+  JointRange r{text.substr(0, eq), {}};
+  const auto n = static_cast<int>(std::floor((*to - *from) / *step + 1e-9));
+  for (int k = 0; k <= n; ++k) r.flexions.push_back((*from + k * *step) * kDeg);
+  return r;
+}
+
+std::string render(const SweepArgs& args, const ir::Model& m, const std::string& joint,
+                   const std::vector<runtime::ExcursionRow>& rows) {
+  if (args.format == "json") {
+    support::JsonWriter w;
+    w.begin_object().field("sinew_sweep_version", 1).field("model", m.source);
+    w.field("joint", joint).key("rows").begin_array();
+    for (const auto& r : rows)
+      w.begin_object()
+          .field("flexion_deg", r.flexion / kDeg)
+          .field("element", m.element(r.element).name)
+          .field("length_mm", r.length)
+          .field("excursion_mm", r.excursion)
+          .field("moment_arm_mm", r.moment_arm)
+          .end_object();
+    w.end_array().end_object();
+    return w.take() + '\n';
+  }
+  if (args.format == "csv") {
+    std::string out = "joint,flexion_deg,element,length_mm,excursion_mm,moment_arm_mm\n";
+    for (const auto& r : rows)
+      out += fmt::format("{},{},{},{},{},{}\n", csv_text(joint), csv_num(r.flexion / kDeg),
+                         csv_text(m.element(r.element).name), csv_num(r.length),
+                         csv_num(r.excursion), csv_num(r.moment_arm));
+    return out;
+  }
+  Table t({"flexion (deg)", "element", "length (mm)", "excursion (mm)", "moment arm (mm)"},
+          {true, false, true, true, true});
+  for (const auto& r : rows)
+    t.add({fixed(r.flexion / kDeg), m.element(r.element).name, fixed(r.length), fixed(r.excursion),
+           fixed(r.moment_arm)});
+  return fmt::format(
+             "joint `{}` turned about its flexion axis (kinematic: the network is not "
+             "re-solved)\n\n",
+             joint) +
+         t.str();
+}
+
+int sweep(const SweepArgs& args, const ir::Model& m, Session& session) {
+  const auto range = parse_range(args.joint);
+  const auto usage = [&](const std::string& message) {
+    session.diags().emit_global(support::Code::bad_option_value, message);
+    return kUsage;
+  };
+  if (!range)
+    return usage(
+        fmt::format("`--joint {}`: expected NAME=FROM..TO:STEP in degrees "
+                    "(e.g. PIP=0..90deg:5deg)",
+                    args.joint));
+  std::optional<ir::CaseId> which;
+  if (!args.case_name.empty()) {
+    for (size_t i = 0; i < m.cases.size(); ++i)
+      if (m.cases[i].name == args.case_name) which = ir::CaseId(static_cast<int32_t>(i));
+    if (!which) return usage(fmt::format("`{}` has no case `{}`", m.source, args.case_name));
+  } else if (!m.cases.empty()) {
+    which = ir::CaseId(0);
+  }
+  const runtime::CaseResult c =
+      solve_and_report(m, which, solver_options(args.common, "newton"), session.diags());
+  if (!c.report.converged()) return kNotConverged;
+  std::vector<ir::Vec3> x;
+  for (const auto& n : c.nodes) x.push_back(n.position);
+  const auto joints = runtime::find_joints(m, x);
+  const auto j = std::find_if(joints.begin(), joints.end(), [&](const runtime::Joint& jt) {
+    return m.node(jt.node).name == range->joint;
+  });
+  if (j == joints.end())
+    return usage(fmt::format("`{}` has no joint `{}` (a node where exactly two bones end)",
+                             m.source, range->joint));
+  const auto rows = runtime::excursion_sweep(m, x, *j, range->flexions);
+  if (!write_output(render(args, m, range->joint, rows), args.output, session)) return kUsage;
+  return kOk;
+}
+
+}  // namespace
+
+CLI::App* add_sweep(CLI::App& app, SweepArgs& args) {
+  CLI::App* sub = app.add_subcommand(
+      "sweep", "turn one joint through a range of angles: strand lengths, excursions, moment arms");
+  sub->add_option("FILE", args.file, "the model (.sinew)")->required();
+  sub->add_option("--joint", args.joint, "NAME=FROM..TO:STEP, flexion angles in deg")->required();
+  sub->add_option("--case", args.case_name, "the case whose posture is swept (default: first)");
+  sub->add_option("--format", args.format, "table (default), csv or json")
+      ->check(CLI::IsMember({"table", "csv", "json"}));
+  sub->add_option("-o,--output", args.output, "write results here (whole or not at all)");
+  add_common_options(*sub, args.common);
+  return sub;
+}
+
+int run_sweep(const SweepArgs& args) {
+  Session session;
+  int code = kOk;
+  if (auto options = command_options(args.common, session)) {
+    if (auto model = compile_and_verify(args.file, *options, session))
+      code = sweep(args, *model, session);
+  }
+  session.render(args.common);
+  const int from_diagnostics = session.exit_code();
+  if (from_diagnostics == kUsage || code == kOk) return from_diagnostics;
+  return code;
+}
+
+}  // namespace sinew::cli
