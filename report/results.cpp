@@ -162,8 +162,15 @@ void json_joints(support::JsonWriter& w, const ir::Model& m, const runtime::Case
     w.end_array()
         .field("flexion_deg", j.angle_deg)
         .field("start_flexion_deg", j.start_deg)
-        .field("change_deg", j.angle_deg - j.start_deg)
-        .end_object();
+        .field("change_deg", j.angle_deg - j.start_deg);
+    // The joint's reaction: the support force at its node (held in forces mode), or null.
+    const auto& reaction = j.node.index() < c.nodes.size() ? c.nodes[j.node.index()].reaction
+                                                           : std::optional<ir::Vec3>();
+    if (reaction)
+      json_vec(w, "reaction_N", *reaction);
+    else
+      w.key("reaction_N").null();
+    w.end_object();
   }
   w.end_array();
 }
