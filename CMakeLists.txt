@@ -37,6 +37,8 @@ add_subdirectory(engine)
 add_subdirectory(report)
 add_subdirectory(batch)
 add_subdirectory(lsp)
+add_subdirectory(studio)
+add_subdirectory(web)  # the studio's page: npm + esbuild (skipped with a message without node)
 add_subdirectory(apps/sinew)
 include(cmake/SinewInstall.cmake)  # cmake --install: the package (docs/install.md)
 

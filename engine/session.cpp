@@ -52,7 +52,7 @@ bool is_usage_code(support::Code code) {
   return code == Code::file_not_found || code == Code::file_is_directory ||
          code == Code::file_unreadable || code == Code::file_too_large ||
          code == Code::bad_option_value || code == Code::output_unwritable ||
-         code == Code::unknown_warning_flag;
+         code == Code::unknown_warning_flag || code == Code::studio_port_unavailable;
 }
 
 int Session::exit_code() const {

@@ -70,6 +70,8 @@ const char* source_folder(Resource kind) {
       return "docs/diagnostics";
     case Resource::guides:
       return "docs";
+    case Resource::web:
+      return "web/dist";  // never built there: the bundle goes to the build tree's share/
   }
   return "";
 }
@@ -84,6 +86,8 @@ const char* resource_name(Resource kind) {
       return "diagnostics";
     case Resource::guides:
       return "guides";
+    case Resource::web:
+      return "web";
   }
   return "";
 }

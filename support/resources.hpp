@@ -11,9 +11,10 @@ enum class Resource {
   stdlib,       ///< `import NAME` reads NAME.sinew here
   diagnostics,  ///< `sinew explain CODE` reads CODE.md here
   guides,       ///< `sinew help TOPIC` reads TOPIC.md here
+  web,          ///< `sinew studio` serves its page (index.html, studio.js) from here
 };
 
-/// The folder name of `kind` inside a resource root ("stdlib", "diagnostics", "guides").
+/// The folder name of `kind` inside a resource root ("stdlib", "diagnostics", "guides", "web").
 const char* resource_name(Resource kind);
 
 /// The folders that may hold `kind`, in the order they are tried:
@@ -22,7 +23,8 @@ const char* resource_name(Resource kind);
 ///    (libsinew.so, or the executable it is linked into: `bin/sinew` and `lib/libsinew.so` of
 ///    one prefix agree), then, for an object in lib/<multiarch>/, the parent of lib/;
 /// 3. only when that object lies inside the build tree it was built in: the source tree's
-///    folder (stdlib/, docs/diagnostics/, docs/), so builds work without installing.
+///    folder (stdlib/, docs/diagnostics/, docs/), so builds work without installing. (The
+///    page's bundle is built into BUILD/share/sinew/web, which step 2 finds from BUILD/bin.)
 std::vector<std::string> resource_candidates(Resource kind);
 
 /// The first of resource_candidates(kind) that is a folder; empty when none is.

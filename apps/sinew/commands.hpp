@@ -67,4 +67,12 @@ struct LspArgs {
 CLI::App* add_lsp(CLI::App& app, LspArgs& args);
 int run_lsp(const LspArgs& args);
 
+struct StudioArgs {
+  std::vector<std::string> files;
+  int port = 8470;  ///< the default port of 127.0.0.1
+  bool no_open = false;
+};
+CLI::App* add_studio(CLI::App& app, StudioArgs& args);
+int run_studio(const StudioArgs& args);
+
 }  // namespace sinew::cli

@@ -53,6 +53,8 @@ int dispatch(int argc, char** argv) {
   CompletionArgs completion;
   LspArgs lsp;
   CLI::App* lsp_cmd = add_lsp(app, lsp);
+  StudioArgs studio;
+  CLI::App* studio_cmd = add_studio(app, studio);
   BatchArgs batch;
   MergeArgs merge;
   CLI::App* batch_cmd = add_batch(app, batch);
@@ -71,6 +73,7 @@ int dispatch(int argc, char** argv) {
   if (help_cmd->parsed()) return run_help(app, help);
   if (completion_cmd->parsed()) return run_completion(app, completion);
   if (lsp_cmd->parsed()) return run_lsp(lsp);
+  if (studio_cmd->parsed()) return run_studio(studio);
   if (batch_cmd->parsed()) return run_batch(batch);
   if (merge_cmd->parsed()) return run_merge(merge);
   if (extensor.parsed()) return extensor.run();

@@ -12,7 +12,7 @@ import sys
 ROOT = pathlib.Path(sys.argv[1])
 LINE = re.compile(r'^SINEW_CODE\((\w+),\s*"(\w+)",\s*"([\w-]+)",\s*(\w+),\s*"(.*)"\)\s*$')
 SOURCE_DIRS = ["support", "grammar", "frontend", "ir", "lint", "runtime", "engine", "report",
-               "batch", "apps", "python"]
+               "batch", "lsp", "studio", "apps", "python"]
 GOLDEN_SIDECARS = (".stderr", ".json", ".sarif", ".runerr", ".out")
 TEST_SUFFIXES = (".cpp", ".hpp", ".py", ".cmake", ".sh", ".sinew", ".json")
 

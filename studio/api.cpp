@@ -1,0 +1,164 @@
+#include "studio/api.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/documents.hpp"
+#include "engine/pipeline.hpp"
+#include "frontend/units.hpp"
+#include "ir/json.hpp"
+#include "report/output.hpp"
+#include "report/results.hpp"
+#include "support/render.hpp"
+
+namespace sinew::studio {
+namespace {
+
+using engine::CommonOptions;
+using engine::Session;
+using nlohmann::json;
+
+std::optional<json> parse(const std::string& body) {
+  json j = json::parse(body, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return std::nullopt;
+  return j;
+}
+
+std::string text_of(const json& j, const char* key) {
+  auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+// The params as the page shows them: each value in its declared unit.
+std::string params_json(const std::optional<ir::Model>& model) {
+  json out = json::array();
+  if (!model) return out.dump();
+  for (const auto& p : model->params) {
+    auto unit = frontend::find_unit(p.unit);
+    const double shown = unit && !p.unit.empty() ? p.value / unit->to_internal : p.value;
+    out.push_back({{"name", p.name}, {"value", shown}, {"unit", p.unit}, {"used", p.used}});
+  }
+  return out.dump();
+}
+
+std::string ir_json(const std::optional<ir::Model>& model, const support::SourceManager& sm) {
+  return model ? ir::to_json(*model, &sm) : std::string("null");
+}
+
+// `NAME=VALUE` options from a JSON object of strings (or numbers), as the CLI's --set takes.
+std::vector<std::string> assignments(const json& request, const char* key) {
+  std::vector<std::string> out;
+  auto it = request.find(key);
+  if (it == request.end() || !it->is_object()) return out;
+  for (const auto& [name, value] : it->items())
+    out.push_back(name + "=" + (value.is_string() ? value.get<std::string>() : value.dump()));
+  return out;
+}
+
+// The case named `name` (empty: the first one); nullopt inside when the model has none.
+std::optional<std::optional<ir::CaseId>> find_case(const ir::Model& m, const std::string& name) {
+  if (m.cases.empty()) {
+    if (name.empty() || name == "default") return std::optional<ir::CaseId>();
+    return std::nullopt;
+  }
+  if (name.empty()) return std::optional<ir::CaseId>(ir::CaseId(0));
+  auto it = std::find_if(m.cases.begin(), m.cases.end(), [&](auto& c) { return c.name == name; });
+  if (it == m.cases.end()) return std::nullopt;
+  return std::optional<ir::CaseId>(ir::CaseId(static_cast<int32_t>(it - m.cases.begin())));
+}
+
+std::string solve_result(const ir::Model& model, const json& request, const CommonOptions& common,
+                         Session& session) {
+  const std::string name = text_of(request, "case");
+  auto which = find_case(model, name);
+  if (!which) {
+    session.diags().emit_global(support::Code::bad_option_value,
+                                "`" + model.source + "` has no case `" + name + "`");
+    return "null";
+  }
+  std::string solver = text_of(request, "solver");
+  if (solver != "relax") solver = "newton";
+  const runtime::SolverOptions options = engine::solver_options(common, solver);
+  std::vector<runtime::CaseResult> results;
+  results.push_back(engine::solve_and_report(model, *which, options, session.diags()));
+  return cli::render_json(model, results);
+}
+
+}  // namespace
+
+Reply error_reply(int status, const std::string& message) {
+  return Reply{status, json{{"error", message}}.dump()};
+}
+
+Reply Api::list_files() const {
+  json files = json::array();
+  for (const auto& path : files_.given()) files.push_back({{"path", path}, {"writable", true}});
+  return Reply{200, json{{"files", files}}.dump()};
+}
+
+Reply Api::file(const std::string& path) const {
+  auto key = files_.allowed(path, Access::read);
+  if (!key) return error_reply(403, "refused: `" + path + "` is not a file given to the studio");
+  std::ifstream in(*key, std::ios::binary);
+  if (!in) return error_reply(404, "cannot read `" + *key + "`");
+  std::ostringstream text;
+  text << in.rdbuf();
+  json out{
+      {"path", *key}, {"text", text.str()}, {"writable", files_.access(*key) == Access::write}};
+  return Reply{200, out.dump(-1, ' ', false, json::error_handler_t::replace)};
+}
+
+Reply Api::check(const std::string& body) const {
+  auto request = parse(body);
+  if (!request) return error_reply(400, "the body is not a JSON object");
+  auto key = files_.allowed(text_of(*request, "path"), Access::write);
+  if (!key) return error_reply(403, "refused: the path is not a file given to the studio");
+  engine::DocumentStore store;
+  store.open(*key, text_of(*request, "text"), 0);
+  engine::CheckedDocument doc = engine::check_document(store, *key);
+  const support::SourceManager& sm = doc.session->sources();
+  files_.note_imports(sm);
+  return Reply{200, "{\"diagnostics\":" + support::render_json(doc.diagnostics, sm) + ",\"ir\":" +
+                        ir_json(doc.model, sm) + ",\"params\":" + params_json(doc.model) + "}"};
+}
+
+Reply Api::solve(const std::string& body) const {
+  auto request = parse(body);
+  if (!request) return error_reply(400, "the body is not a JSON object");
+  auto key = files_.allowed(text_of(*request, "path"), Access::write);
+  if (!key) return error_reply(403, "refused: the path is not a file given to the studio");
+  Session session;
+  const support::FileId file = session.sources().add(*key, text_of(*request, "text"));
+  CommonOptions common;
+  common.sets = assignments(*request, "sets");
+  common.variants = assignments(*request, "variants");
+  std::optional<ir::Model> model;
+  std::string result = "null";
+  if (auto options = engine::command_options(common, session)) {
+    model = engine::compile_and_verify(file, *options, session);
+    if (model) result = solve_result(*model, *request, common, session);
+  }
+  files_.note_imports(session.sources());
+  const auto diagnostics = session.diags().sorted();
+  return Reply{200, "{\"result\":" + result +
+                        ",\"diagnostics\":" + support::render_json(diagnostics, session.sources()) +
+                        ",\"ir\":" + ir_json(model, session.sources()) +
+                        ",\"params\":" + params_json(model) + "}"};
+}
+
+Reply Api::save(const std::string& body) const {
+  auto request = parse(body);
+  if (!request) return error_reply(400, "the body is not a JSON object");
+  const std::string path = text_of(*request, "path");
+  auto key = files_.allowed(path, Access::write);
+  if (!key) return error_reply(403, "refused: `" + path + "` is not a file given to the studio");
+  Session session;
+  if (!cli::write_output(text_of(*request, "text"), *key, session))
+    return Reply{500, "{\"diagnostics\":" +
+                          support::render_json(session.diags().sorted(), session.sources()) + "}"};
+  return Reply{200, json{{"saved", *key}}.dump()};
+}
+
+}  // namespace sinew::studio

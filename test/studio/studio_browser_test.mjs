@@ -1,0 +1,178 @@
+// The studio in a real browser (Debian's chromium, headless, driven by puppeteer-core from
+// web/node_modules): open a copy of examples/extensor/finger.sinew, wait for `solved`, and
+// hold every number and diagnostic on the page to what the CLI says of the same text.
+// Screenshots of each step go to WORKDIR/*.png (docs/studio.md uses copies of them).
+// usage: node studio_browser_test.mjs SINEW SOURCE_ROOT WORKDIR   (exit 77: skipped)
+import { execFileSync, spawn } from "node:child_process";
+import { copyFileSync, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { createRequire } from "node:module";
+import { join } from "node:path";
+
+const [sinew, root, work] = process.argv.slice(2);
+const CHROMIUM = process.env.SINEW_CHROMIUM || "/usr/bin/chromium";
+const skip = (why) => { console.log(`SKIPPED: ${why}`); process.exit(77); };
+if (!existsSync(CHROMIUM)) skip(`no ${CHROMIUM} (scripts/install-deps installs chromium)`);
+if (!existsSync(join(root, "web/node_modules/puppeteer-core"))) skip("web/node_modules has no puppeteer-core (run npm ci in web/)");
+const puppeteer = createRequire(join(root, "web/package.json"))("puppeteer-core");
+
+rmSync(work, { recursive: true, force: true });
+mkdirSync(work, { recursive: true });
+const model = join(work, "finger.sinew");
+copyFileSync(join(root, "examples/extensor/finger.sinew"), model);
+let failures = 0;
+const expect = (what, ok, detail = "") => {
+  console.log(`${ok ? "ok  " : "FAIL"} ${what}${ok || !detail ? "" : `: ${detail}`}`);
+  if (!ok) failures += 1;
+};
+
+// `sinew run --format json` of the file, case first (or the one named), with extra options.
+function cliTensions(file, args) {
+  let out;
+  try {
+    out = execFileSync(sinew, ["run", file, "--format", "json", ...args], { encoding: "utf8", stdio: ["ignore", "pipe", "ignore"] });
+  } catch (e) {
+    out = e.stdout;
+  }
+  const c = JSON.parse(out).cases[0];
+  return new Map(c.elements.map((e) => [e.name, e.tension_N]));
+}
+
+function cliDiagnostics(text) {
+  const file = join(work, "typo.sinew");
+  writeFileSync(file, text);
+  let out;
+  try {
+    out = execFileSync(sinew, ["check", file, "--diagnostics-format", "json"], { encoding: "utf8", stdio: ["ignore", "ignore", "pipe"] });
+  } catch (e) {
+    out = e.stderr;
+  }
+  return JSON.parse(out).diagnostics.filter((d) => d.level === "error");
+}
+
+async function pageTensions(page) {
+  const rows = await page.$$eval("#elements tbody tr", (trs) => trs.map((tr) => [tr.dataset.element, tr.dataset.tensionN]));
+  return new Map(rows.map(([name, t]) => [name, Number(t)]));
+}
+
+function compare(what, shown, expected) {
+  let worst = 0;
+  let missing = [];
+  for (const [name, t] of expected) {
+    if (!shown.has(name)) missing.push(name);
+    else worst = Math.max(worst, Math.abs(shown.get(name) - t));
+  }
+  const ok = missing.length === 0 && shown.size === expected.size && worst <= 1e-9;
+  expect(`${what}: ${shown.size} tensions match sinew run (worst |diff| ${worst.toExponential(1)} N)`, ok,
+    `missing ${missing.join(",")}, rows ${shown.size} vs ${expected.size}`);
+}
+
+// The next solve (or failed check) after `action`, in state `want`.
+async function settle(page, action, want = "solved") {
+  const before = await page.evaluate(() => window.studio.solves);
+  await action();
+  await page.waitForFunction((n) => window.studio.solves > n && document.body.dataset.state !== "busy", { timeout: 60000 }, before);
+  const state = await page.evaluate(() => document.body.dataset.state);
+  expect(`state is ${want}`, state === want, `it is ${state}`);
+}
+
+function startStudio() {
+  const proc = spawn(sinew, ["studio", model, "--port", "0", "--no-open"], { stdio: ["ignore", "pipe", "inherit"] });
+  return new Promise((resolve, reject) => {
+    let out = "";
+    proc.stdout.on("data", (d) => {
+      out += d;
+      const m = /http:\/\/127\.0\.0\.1:\d+\/\?token=[0-9a-f]+/.exec(out);
+      if (m) resolve({ proc, url: m[0] });
+    });
+    proc.on("exit", (code) => reject(new Error(`sinew studio exited ${code}: ${out}`)));
+  });
+}
+
+async function run(page, url) {
+  const shot = (name) => page.screenshot({ path: join(work, `${name}.png`) });
+  await page.goto(url);
+  await page.waitForFunction(() => document.body.dataset.state === "solved", { timeout: 60000 });
+  compare("open, case I", await pageTensions(page), cliTensions(model, ["--case", "I"]));
+  await shot("1-solved");
+
+  // A misspelled name: the diagnostic the CLI gives for the same text, at its line.
+  const text = readFileSync(model, "utf8");
+  const line = text.split("\n").findIndex((l) => l.trim() === "force EC 25 N") + 1;
+  const typo = text.split("\n").map((l, i) => (i + 1 === line ? l.replace("force EC", "force ECX") : l)).join("\n");
+  const want = cliDiagnostics(typo)[0];
+  await page.evaluate((ln) => {
+    const view = window.studio.editor;
+    const l = view.state.doc.line(ln);
+    view.dispatch({ selection: { anchor: l.from + l.text.indexOf("EC") + 2 } });
+    view.focus();
+  }, line);
+  const typed = Date.now();
+  await page.keyboard.type("X");
+  const selector = `#diagnostics li[data-code="${want.code}"][data-line="${want.spans[0].line_start}"]`;
+  await page.waitForSelector(selector, { timeout: 30000 });
+  const latency = Date.now() - typed;
+  expect(`typo: ${want.code} at line ${want.spans[0].line_start} shown (${latency} ms after the keystroke)`, want.spans[0].line_start === line);
+  console.log(`measured: keystroke-to-diagnostic ${latency} ms (150 ms of it the debounce)`);
+  await page.waitForFunction(() => document.body.dataset.state === "failed", { timeout: 30000 });
+  await shot("2-diagnostic");
+  await settle(page, () => page.keyboard.press("Backspace"));
+  compare("typo undone, case I", await pageTensions(page), cliTensions(model, ["--case", "I"]));
+
+  await settle(page, () => page.select("#case", "II"));
+  compare("case II", await pageTensions(page), cliTensions(model, ["--case", "II"]));
+  await shot("3-case-II");
+
+  await settle(page, () => page.select("#variant-topology", "garcia_elias"));
+  compare("variant topology=garcia_elias, case II", await pageTensions(page),
+    cliTensions(model, ["--case", "II", "--variant", "topology=garcia_elias"]));
+  await shot("4-variant");
+  await settle(page, () => page.select("#variant-topology", "winslow"));
+
+  await page.click("#param-shift_F", { clickCount: 3 });
+  await settle(page, async () => { await page.keyboard.type("1.5"); await page.keyboard.press("Tab"); });
+  compare("param shift_F = 1.5 mm, case II", await pageTensions(page),
+    cliTensions(model, ["--case", "II", "--variant", "topology=winslow", "--set", "shift_F=1.5 mm"]));
+  await shot("5-param");
+
+  // Save: the text on disk is the editor's, and a reload gets the same model back.
+  await settle(page, async () => {
+    await page.evaluate(() => {
+      const view = window.studio.editor;
+      view.dispatch({ selection: { anchor: view.state.doc.length } });
+      view.focus();
+    });
+    await page.keyboard.type("\n% saved by the studio test\n");
+  });
+  const editorText = await page.evaluate(() => window.studio.editor.state.doc.toString());
+  await page.click("#save");
+  await page.waitForFunction(() => /^saved /.test(document.getElementById("status").textContent), { timeout: 30000 });
+  const onDisk = readFileSync(model, "utf8");
+  expect("save wrote the editor's text to the file", onDisk === editorText && onDisk.includes("% saved by the studio test"));
+  await page.goto(url.replace(/\?token=.*/, ""));  // the cookie is enough now
+  await page.waitForFunction(() => document.body.dataset.state === "solved", { timeout: 60000 });
+  const reloaded = await page.evaluate(() => window.studio.editor.state.doc.toString());
+  expect("reload shows the saved text", reloaded === onDisk);
+  compare("reloaded, case I", await pageTensions(page), cliTensions(model, ["--case", "I"]));
+  await page.click("#view-dorsal");
+  await shot("6-reloaded-dorsal");
+}
+
+const { proc, url } = await startStudio();
+const browser = await puppeteer.launch({
+  executablePath: CHROMIUM,
+  headless: true,
+  args: ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--window-size=1400,900"],
+  defaultViewport: { width: 1400, height: 900 },
+});
+try {
+  const page = await browser.newPage();
+  page.on("pageerror", (e) => expect(`no error on the page (${e.message})`, false));
+  await run(page, url);
+} catch (e) {
+  expect(`the test ran to its end (${e.message})`, false);
+} finally {
+  await browser.close();
+  proc.kill("SIGINT");
+}
+console.log(`${failures} failures`);
+process.exit(failures ? 1 : 0);

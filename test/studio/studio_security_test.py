@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""`sinew studio` refuses what it must (docs/studio.md, "Security"): a foreign Host (DNS
+rebinding), a foreign Origin, a missing or wrong token, a path outside the given files and
+their imports; a second studio on the same port says so (E0040); SIGINT stops it cleanly.
+
+usage: studio_security_test.py SINEW SOURCE_ROOT WORKDIR
+"""
+import http.client
+import json
+import os
+import pathlib
+import re
+import shutil
+import signal
+import subprocess
+import sys
+
+SINEW, ROOT, WORK = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+FAILURES = []
+
+
+def expect(what, ok, detail=""):
+    print(("ok   " if ok else "FAIL ") + what + ("" if ok or not detail else f" ({detail})"))
+    if not ok:
+        FAILURES.append(what)
+
+
+def start(model, port="0"):
+    proc = subprocess.Popen([SINEW, "studio", str(model), "--port", port, "--no-open"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    line = proc.stdout.readline()
+    m = re.search(r"http://127\.0\.0\.1:(\d+)/\?token=([0-9a-f]+)", line)
+    if not m:
+        proc.kill()
+        raise SystemExit(f"no URL printed: {line!r} {proc.stderr.read()}")
+    return proc, int(m.group(1)), m.group(2)
+
+
+def request(port, method, path, headers=None, body=None):
+    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
+    conn.putrequest(method, path, skip_host=True, skip_accept_encoding=True)
+    headers = dict(headers or {})
+    headers.setdefault("Host", f"127.0.0.1:{port}")
+    if body is not None:
+        body = json.dumps(body).encode()
+        headers["Content-Type"] = "application/json"
+        headers["Content-Length"] = str(len(body))
+    for k, v in headers.items():
+        conn.putheader(k, v)
+    conn.endheaders(body)
+    res = conn.getresponse()
+    data = res.read().decode(errors="replace")
+    conn.close()
+    return res.status, res.getheader("Set-Cookie") or "", data
+
+
+def main():
+    shutil.rmtree(WORK, ignore_errors=True)
+    WORK.mkdir(parents=True)
+    model = WORK / "finger.sinew"
+    shutil.copy(ROOT / "examples/extensor/finger.sinew", model)
+    other = WORK / "other.sinew"
+    other.write_text("% not given to the studio\n")
+    proc, port, token = start(model)
+    tok = {"X-Sinew-Token": token}
+    try:
+        status, cookie, _ = request(port, "GET", f"/?token={token}")
+        expect("the printed URL loads the page (200) and sets the cookie",
+               status == 200 and f"sinew_studio_{port}={token}" in cookie)
+        status, _, _ = request(port, "GET", "/api/files",
+                               {"Cookie": f"sinew_studio_{port}={token}"})
+        expect("the cookie lets the API in", status == 200)
+        expect("no token: 403", request(port, "GET", "/api/files")[0] == 403)
+        expect("no token for the page: 403", request(port, "GET", "/")[0] == 403)
+        expect("a wrong token: 403",
+               request(port, "GET", "/api/files", {"X-Sinew-Token": "0" * 32})[0] == 403)
+        expect("a foreign Host (DNS rebinding): 403",
+               request(port, "GET", f"/?token={token}", {"Host": f"evil.example:{port}"})[0] == 403)
+        expect("a foreign Host with the token header: 403",
+               request(port, "GET", "/api/files", {**tok, "Host": "evil.example"})[0] == 403)
+        expect("a foreign Origin: 403",
+               request(port, "POST", "/api/check", {**tok, "Origin": "http://evil.example"},
+                       {"path": str(model), "text": ""})[0] == 403)
+        expect("the studio's own Origin: 200",
+               request(port, "POST", "/api/check", {**tok, "Origin": f"http://127.0.0.1:{port}"},
+                       {"path": str(model), "text": model.read_text()})[0] == 200)
+        for bad in ["/etc/passwd", str(other), str(WORK / ".." / "x.sinew"), ""]:
+            expect(f"read of {bad!r}: 403",
+                   request(port, "GET", f"/api/file?path={bad}", tok)[0] == 403)
+        expect("read of the given file by another spelling: 200",
+               request(port, "GET", f"/api/file?path={WORK}/../{WORK.name}/finger.sinew", tok)[0] == 200)
+        expect("save to a file not given: 403",
+               request(port, "POST", "/api/save", tok, {"path": str(other), "text": "x"})[0] == 403)
+        expect("check of a file not given: 403",
+               request(port, "POST", "/api/check", tok, {"path": str(other), "text": "x"})[0] == 403)
+        expect("solve of a file not given: 403",
+               request(port, "POST", "/api/solve", tok, {"path": "/etc/passwd", "text": "x"})[0] == 403)
+        expect("a page file outside web/: 404",
+               request(port, "GET", "/..%2F..%2Fetc%2Fpasswd", tok)[0] in (400, 404))
+        expect("other.sinew is untouched", other.read_text() == "% not given to the studio\n")
+        second = subprocess.run([SINEW, "studio", str(model), "--port", str(port), "--no-open"],
+                                capture_output=True, text=True, timeout=30)
+        expect("a second studio on the same port: exit 2 with E0040",
+               second.returncode == 2 and "E0040" in second.stderr)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            code = proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            code = None
+    err = proc.stderr.read()
+    expect("SIGINT stops it cleanly (exit 0, `stopped`)", code == 0 and "stopped" in err,
+           f"exit {code}, stderr {err!r}")
+    missing = subprocess.run([SINEW, "studio", str(WORK / "nope.sinew"), "--no-open"],
+                             capture_output=True, text=True, timeout=30)
+    expect("a missing file: exit 2, E0001", missing.returncode == 2 and "E0001" in missing.stderr)
+    print(f"{len(FAILURES)} failures")
+    return 1 if FAILURES else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,68 @@
+// The model's text: a CodeMirror 6 editor with sinew highlighting and the engine's
+// diagnostics as underlines (pushed with setDiagnostics, not computed here).
+import { EditorView, basicSetup } from "codemirror";
+import { setDiagnostics } from "@codemirror/lint";
+import { sinewLanguage } from "./language.js";
+
+// 1-based line and column in code points (docs/cli.md) -> a document offset (UTF-16).
+export function offsetOf(doc, line, column) {
+  if (line < 1 || line > doc.lines) return doc.length;
+  const l = doc.line(line);
+  let offset = l.from;
+  for (let c = 1; c < column && offset < l.to; ++c) {
+    const code = doc.sliceString(offset, offset + 2).codePointAt(0);
+    offset += code > 0xffff ? 2 : 1;
+  }
+  return offset;
+}
+
+export function createEditor(parent, text, onChange) {
+  return new EditorView({
+    doc: text,
+    parent,
+    extensions: [
+      basicSetup,
+      sinewLanguage,
+      EditorView.updateListener.of((u) => { if (u.docChanged) onChange(); }),
+    ],
+  });
+}
+
+// A quick fix when the help says `did you mean `X`?`: replace the primary span by X.
+function fixesOf(d, from, to) {
+  const actions = [];
+  for (const c of d.children || []) {
+    const m = /did you mean `([^`]+)`\?/.exec(c.message);
+    if (m) actions.push({ name: `use ${m[1]}`, apply: (view) => view.dispatch({ changes: { from, to, insert: m[1] } }) });
+  }
+  return actions;
+}
+
+// Underlines for the diagnostics whose primary span is in `path`.
+export function showDiagnostics(view, path, diagnostics) {
+  const doc = view.state.doc;
+  const marks = [];
+  for (const d of diagnostics) {
+    const span = (d.spans || []).find((s) => s.is_primary && s.file === path);
+    if (!span) continue;
+    const from = offsetOf(doc, span.line_start, span.column_start);
+    let to = offsetOf(doc, span.line_end, span.column_end);
+    if (to <= from) to = Math.min(doc.length, from + 1);
+    const help = (d.children || []).map((c) => `${c.level}: ${c.message}`).join("\n");
+    marks.push({
+      from, to,
+      severity: d.level === "error" ? "error" : d.level === "warning" ? "warning" : "info",
+      source: d.code,
+      message: d.message + (help ? "\n" + help : ""),
+      actions: fixesOf(d, from, to),
+    });
+  }
+  view.dispatch(setDiagnostics(view.state, marks));
+}
+
+export function goToLine(view, line) {
+  if (line < 1 || line > view.state.doc.lines) return;
+  const pos = view.state.doc.line(line).from;
+  view.dispatch({ selection: { anchor: pos }, scrollIntoView: true });
+  view.focus();
+}

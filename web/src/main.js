@@ -1,0 +1,140 @@
+// The studio's page: the editor's text is the one source of truth. Every change is checked
+// (debounced 150 ms) and, when it compiles, solved with the chosen case, variants, params
+// and solver; the view, the table and the report show that one solve.
+import * as api from "./api.js";
+import { createEditor, showDiagnostics, goToLine } from "./editor.js";
+import * as panels from "./panels.js";
+import { View } from "./view3d.js";
+
+const $ = (id) => document.getElementById(id);
+const state = { path: "", case: "", variants: {}, sets: {}, solver: "newton", checkIr: null, solveIr: null };
+let editor = null;
+let view = null;
+let checkSeq = 0;
+let solveSeq = 0;
+let timer = 0;
+let checkDiagnostics = [];
+
+function setState(s, message = "") {
+  document.body.dataset.state = s;
+  $("status").textContent = message || s;
+}
+
+const text = () => editor.state.doc.toString();
+
+// The source line of element `name`'s statement (its provenance span, when in this file).
+function elementLine(ir, name) {
+  const e = ir && ir.elements.find((x) => x.name === name);
+  const p = e && ir.provenance[e.prov];
+  return p && p.span && p.span.file === state.path ? p.span.line : 0;
+}
+
+function pick(name) {
+  panels.selectRow(name);
+  const line = elementLine(state.solveIr, name);
+  if (line) goToLine(editor, line);
+}
+
+function showAllDiagnostics(extra = []) {
+  const all = [...checkDiagnostics, ...extra];
+  showDiagnostics(editor, state.path, all);
+  panels.showDiagnosticList(all, state.path, (line) => goToLine(editor, line));
+}
+
+async function solveNow() {
+  const seq = ++solveSeq;
+  setState("busy", "solving");
+  const request = { path: state.path, text: text(), case: state.case, solver: state.solver, variants: state.variants, sets: state.sets };
+  let reply;
+  try {
+    reply = await api.solve(request);
+  } catch (e) {
+    if (seq === solveSeq) setState("failed", e.message);
+    return;
+  }
+  if (seq !== solveSeq) return;
+  window.studio.solves += 1;  // tests wait for the next finished solve
+  state.solveIr = reply.ir;
+  const runtime = reply.diagnostics.diagnostics.filter((d) => !checkDiagnostics.some((c) => c.rendered === d.rendered));
+  showAllDiagnostics(runtime);
+  const c = reply.result && reply.result.cases[0];
+  panels.showReport(reply.result);
+  panels.showElements(c && c.converged ? reply.result : null, pick);
+  if (view) view.show(reply.ir, reply.result);
+  setState(c && c.converged ? "solved" : "failed", c ? `${c.name}: ${c.status}` : "no result: see the diagnostics");
+}
+
+async function checkNow() {
+  const seq = ++checkSeq;
+  ++solveSeq;  // a solve under way is for an older text
+  setState("busy", "checking");
+  const started = performance.now();
+  let reply;
+  try {
+    reply = await api.check(state.path, text());
+  } catch (e) {
+    if (seq === checkSeq) setState("failed", e.message);
+    return;
+  }
+  if (seq !== checkSeq) return;
+  window.studioTimings.check_ms = performance.now() - started;
+  checkDiagnostics = reply.diagnostics.diagnostics;
+  showAllDiagnostics();
+  if (!reply.ir) {
+    window.studio.solves += 1;  // no solve will come: this check is the last word
+    setState("failed", "the model does not compile: see the diagnostics");
+    return;
+  }
+  state.checkIr = reply.ir;
+  panels.showModelControls(reply.ir, state, solveNow);
+  panels.showParams(reply.params, state, solveNow);
+  await solveNow();
+}
+
+function changed() {
+  setState("busy", "editing");
+  clearTimeout(timer);
+  timer = setTimeout(checkNow, 150);
+}
+
+async function open(path) {
+  const file = await api.readFile(path);
+  state.path = file.path;
+  state.sets = {};
+  state.variants = {};
+  if (editor) editor.destroy();
+  editor = createEditor($("editor"), file.text, changed);
+  window.studio.editor = editor;
+  await checkNow();
+}
+
+async function saveNow() {
+  try {
+    const reply = await api.save(state.path, text());
+    $("status").textContent = `saved ${reply.saved}`;
+  } catch (e) {
+    $("status").textContent = `not saved: ${e.message}`;
+  }
+}
+
+function wire() {
+  $("case").addEventListener("change", () => { state.case = $("case").value; solveNow(); });
+  $("solver").addEventListener("change", () => { state.solver = $("solver").value; solveNow(); });
+  $("save").addEventListener("click", saveNow);
+  $("file").addEventListener("change", () => open($("file").value));
+  $("view-dorsal").addEventListener("click", () => view && view.look("dorsal"));
+  $("view-lateral").addEventListener("click", () => view && view.look("lateral"));
+}
+
+async function main() {
+  window.studio = { state, solves: 0 };
+  window.studioTimings = {};
+  wire();
+  view = new View($("view"), pick);
+  const { files } = await api.listFiles();
+  $("file").replaceChildren(...files.map((f) => Object.assign(document.createElement("option"), { value: f.path, textContent: f.path })));
+  if (!files.length) return setState("failed", "no file given: run `sinew studio FILE`");
+  await open(files[0].path);
+}
+
+main().catch((e) => setState("failed", e.message));
