@@ -112,7 +112,12 @@ async function run(page, url) {
   await page.waitForSelector(selector, { timeout: 30000 });
   const latency = Date.now() - typed;
   expect(`typo: ${want.code} at line ${want.spans[0].line_start} shown (${latency} ms after the keystroke)`, want.spans[0].line_start === line);
-  console.log(`measured: keystroke-to-diagnostic ${latency} ms (150 ms of it the debounce)`);
+  const t = await page.evaluate(() => window.studio.timings[window.studio.timings.length - 1]);
+  console.log(`measured: keystroke-to-diagnostic ${latency} ms seen by the test; in the page: ` +
+    `debounce ${(t.check_sent_ms - t.changed_ms).toFixed(0)} ms, check request ` +
+    `${(t.check_replied_ms - t.check_sent_ms).toFixed(0)} ms, showing ` +
+    `${(t.diagnostics_shown_ms - t.check_replied_ms).toFixed(0)} ms, keystroke to shown ` +
+    `${(t.diagnostics_shown_ms - t.changed_ms).toFixed(0)} ms`);
   await page.waitForFunction(() => document.body.dataset.state === "failed", { timeout: 30000 });
   await shot("2-diagnostic");
   await settle(page, () => page.keyboard.press("Backspace"));

@@ -31,6 +31,7 @@ function elementLine(ir, name) {
 
 function pick(name) {
   panels.selectRow(name);
+  if (view) view.select(name);
   const line = elementLine(state.solveIr, name);
   if (line) goToLine(editor, line);
 }
@@ -68,7 +69,7 @@ async function checkNow() {
   const seq = ++checkSeq;
   ++solveSeq;  // a solve under way is for an older text
   setState("busy", "checking");
-  const started = performance.now();
+  const timing = { changed_ms: lastChange, check_sent_ms: performance.now() };
   let reply;
   try {
     reply = await api.check(state.path, text());
@@ -77,9 +78,11 @@ async function checkNow() {
     return;
   }
   if (seq !== checkSeq) return;
-  window.studioTimings.check_ms = performance.now() - started;
+  timing.check_replied_ms = performance.now();
   checkDiagnostics = reply.diagnostics.diagnostics;
   showAllDiagnostics();
+  timing.diagnostics_shown_ms = performance.now();
+  window.studio.timings.push(timing);  // read by the browser test (docs/studio.md, latency)
   if (!reply.ir) {
     window.studio.solves += 1;  // no solve will come: this check is the last word
     setState("failed", "the model does not compile: see the diagnostics");
@@ -91,7 +94,9 @@ async function checkNow() {
   await solveNow();
 }
 
+let lastChange = 0;
 function changed() {
+  lastChange = performance.now();
   setState("busy", "editing");
   clearTimeout(timer);
   timer = setTimeout(checkNow, 150);
@@ -127,8 +132,7 @@ function wire() {
 }
 
 async function main() {
-  window.studio = { state, solves: 0 };
-  window.studioTimings = {};
+  window.studio = { state, solves: 0, timings: [] };
   wire();
   view = new View($("view"), pick);
   const { files } = await api.listFiles();

@@ -64,7 +64,8 @@ export function showParams(params, state, onChange) {
   for (const name of Object.keys(state.sets)) if (!known.has(name)) delete state.sets[name];
   box.replaceChildren();
   for (const p of params) {
-    const current = state.sets[p.name] !== undefined ? Number(state.sets[p.name].split(" ")[0]) : p.value;
+    // 12 digits: a value that went through a unit (60 deg as radians and back) shows as written.
+    const current = state.sets[p.name] !== undefined ? Number(state.sets[p.name].split(" ")[0]) : Number(p.value.toPrecision(12));
     const field = element("input", { type: "number", id: `param-${p.name}`, "data-param": p.name, step: "any" });
     field.value = String(current);
     const [lo, hi, step] = sliderRange(p.value);
@@ -82,7 +83,7 @@ export function showParams(params, state, onChange) {
   }
 }
 
-const fmt = (x) => (typeof x === "number" ? x.toPrecision(6).replace(/\.?0+$/, "") : "");
+const fmt = (x) => (typeof x === "number" ? String(Number(x.toPrecision(6))) : "");
 
 export function showReport(result) {
   const c = result && result.cases[0];
@@ -92,15 +93,39 @@ export function showReport(result) {
     : "not solved";
 }
 
+// The total angle (deg) over which element `name` wraps its surfaces, or "" when none.
+function wrapDegrees(c, name) {
+  const rad = c.wraps.filter((w) => w.element === name && w.in_contact).reduce((a, w) => a + w.wrap_angle_rad, 0);
+  return rad ? fmt((rad * 180) / Math.PI) : "";
+}
+
+function fillTable(id, rows) {
+  const body = document.querySelector(`#${id} tbody`);
+  body.replaceChildren(...rows);
+}
+
+function row(attrs, values) {
+  const tr = element("tr", attrs);
+  for (const v of values) tr.append(element("td", {}, String(v)));
+  return tr;
+}
+
+// The joints (flexion and its change) and nodes (solved position, reaction) of the case.
+function showNodesAndJoints(c) {
+  fillTable("joints", c ? c.joints.map((j) => row({ "data-joint": j.name }, [j.name, fmt(j.flexion_deg), fmt(j.change_deg)])) : []);
+  fillTable("nodes", c ? c.nodes.map((n) => row({ "data-node": n.name },
+    [n.name, n.kind, ...n.position_mm.map(fmt), n.reaction_N ? fmt(Math.hypot(...n.reaction_N)) : ""])) : []);
+}
+
 export function showElements(result, onPick) {
   const body = document.querySelector("#elements tbody");
   body.replaceChildren();
   const c = result && result.cases[0];
+  showNodesAndJoints(c);
   if (!c) return;
   for (const e of c.elements) {
-    const tr = element("tr", { "data-element": e.name, "data-tension-n": String(e.tension_N) });
-    for (const v of [e.name, e.kind, fmt(e.tension_N), fmt(e.length_mm), fmt(e.rest_length_mm), e.slack ? "slack" : ""])
-      tr.append(element("td", {}, String(v)));
+    const tr = row({ "data-element": e.name, "data-tension-n": String(e.tension_N) },
+      [e.name, e.kind, fmt(e.tension_N), fmt(e.length_mm), fmt(e.rest_length_mm), e.slack ? "slack" : "", wrapDegrees(c, e.name)]);
     tr.addEventListener("click", () => onPick(e.name));
     body.append(tr);
   }

@@ -89,7 +89,7 @@ export class View {
   // Along -z (from the dorsal side) or along -y (from the radial side).
   look(which) {
     if (!this.renderer) return;
-    const d = this.radius * 2.8;
+    const d = this.radius * 1.9;
     const offset = which === "dorsal" ? new THREE.Vector3(0.001, 0, d) : new THREE.Vector3(0, d, 0);
     this.camera.position.copy(this.center).add(offset);
     this.controls.target.copy(this.center);
@@ -211,6 +211,16 @@ export class View {
     box.getCenter(this.center);
     this.radius = Math.max(10, box.getSize(new THREE.Vector3()).length() / 2);
     if (!this.framed) { this.controls.target.copy(this.center); this.framed = true; }
+  }
+
+  // The selected element drawn bright (others as they were).
+  select(name) {
+    if (!this.renderer) return;
+    this.group.traverse((o) => {
+      if (!o.userData.element || !o.material || !o.material.emissive) return;
+      o.material.emissive.setHex(o.userData.element === name ? 0x886600 : 0x000000);
+    });
+    this.render();
   }
 
   pick(ev) {
