@@ -139,6 +139,20 @@ async function run(page, url) {
     cliTensions(model, ["--case", "II", "--variant", "topology=winslow", "--set", "shift_F=1.5 mm"]));
   await shot("5-param");
 
+  // The toolbar: + strand, then two nodes picked in the node table, is a TENDON statement in
+  // the text, solved as the CLI solves that text.
+  await page.click("#add-strand");
+  await page.click('#nodes tr[data-node="A"]');
+  await settle(page, () => page.click('#nodes tr[data-node="radial.F"]'));
+  const added = await page.evaluate(() => window.studio.editor.state.doc.toString());
+  expect("+ strand added `S1 = TENDON A radial.F ...` before the cases",
+    /\nS1 = TENDON A radial\.F [0-9.]+ mm 1 GPa 0\.5 mm.*\ncase I \{/.test(added));
+  const addedFile = join(work, "added.sinew");
+  writeFileSync(addedFile, added);
+  compare("with S1, case II", await pageTensions(page),
+    cliTensions(addedFile, ["--case", "II", "--variant", "topology=winslow", "--set", "shift_F=1.5 mm"]));
+  await shot("5b-added-strand");
+
   // Save: the text on disk is the editor's, and a reload gets the same model back.
   await settle(page, async () => {
     await page.evaluate(() => {

@@ -36,6 +36,50 @@ function pick(name) {
   if (line) goToLine(editor, line);
 }
 
+// The toolbar's `+ strand`: two picked nodes become a TENDON statement in the text, before
+// the first top-level `case` (or at the end), its rest length their start distance (mm), the
+// finger model's string (1 GPa, r 0.5 mm). The edit is an ordinary one: undo takes it back.
+let picking = null;
+
+function startAddStrand() {
+  picking = [];
+  $("status").textContent = "+ strand: pick two nodes (in the view or the node table)";
+}
+
+function insertStrand(a, b) {
+  const ir = state.solveIr || state.checkIr;
+  const at = (name) => ir.nodes.find((n) => n.name === name).position_mm;
+  const length = Math.hypot(...at(a).map((x, i) => x - at(b)[i]));
+  const names = new Set(ir.elements.map((e) => e.name));
+  let k = 1;
+  while (names.has(`S${k}`)) ++k;
+  const statement = `S${k} = TENDON ${a} ${b} ${length.toFixed(3)} mm 1 GPa 0.5 mm  % added in the studio`;
+  const doc = editor.state.doc;
+  let from = doc.length;
+  let insert = `\n${statement}\n`;
+  for (let i = 1; i <= doc.lines; ++i) {
+    if (/^case\s/.test(doc.line(i).text)) {
+      from = doc.line(i).from;
+      insert = `${statement}\n`;
+      break;
+    }
+  }
+  editor.dispatch({ changes: { from, insert }, selection: { anchor: from }, scrollIntoView: true });
+}
+
+function pickNode(name) {
+  if (!picking) return;
+  if (picking.length === 1 && picking[0] === name) return;
+  picking.push(name);
+  if (picking.length === 1) {
+    $("status").textContent = `+ strand from ${name}: pick the second node`;
+    return;
+  }
+  const [a, b] = picking;
+  picking = null;
+  insertStrand(a, b);
+}
+
 function showAllDiagnostics(extra = []) {
   const all = [...checkDiagnostics, ...extra];
   showDiagnostics(editor, state.path, all);
@@ -60,7 +104,7 @@ async function solveNow() {
   showAllDiagnostics(runtime);
   const c = reply.result && reply.result.cases[0];
   panels.showReport(reply.result);
-  panels.showElements(c && c.converged ? reply.result : null, pick);
+  panels.showElements(c && c.converged ? reply.result : null, pick, pickNode);
   if (view) view.show(reply.ir, reply.result);
   setState(c && c.converged ? "solved" : "failed", c ? `${c.name}: ${c.status}` : "no result: see the diagnostics");
 }
@@ -126,6 +170,7 @@ function wire() {
   $("case").addEventListener("change", () => { state.case = $("case").value; solveNow(); });
   $("solver").addEventListener("change", () => { state.solver = $("solver").value; solveNow(); });
   $("save").addEventListener("click", saveNow);
+  $("add-strand").addEventListener("click", startAddStrand);
   $("file").addEventListener("change", () => open($("file").value));
   $("view-dorsal").addEventListener("click", () => view && view.look("dorsal"));
   $("view-lateral").addEventListener("click", () => view && view.look("lateral"));
@@ -134,7 +179,7 @@ function wire() {
 async function main() {
   window.studio = { state, solves: 0, timings: [] };
   wire();
-  view = new View($("view"), pick);
+  view = new View($("view"), pick, pickNode);
   const { files } = await api.listFiles();
   $("file").replaceChildren(...files.map((f) => Object.assign(document.createElement("option"), { value: f.path, textContent: f.path })));
   if (!files.length) return setState("failed", "no file given: run `sinew studio FILE`");

@@ -111,17 +111,19 @@ function row(attrs, values) {
 }
 
 // The joints (flexion and its change) and nodes (solved position, reaction) of the case.
-function showNodesAndJoints(c) {
+function showNodesAndJoints(c, onPickNode) {
   fillTable("joints", c ? c.joints.map((j) => row({ "data-joint": j.name }, [j.name, fmt(j.flexion_deg), fmt(j.change_deg)])) : []);
   fillTable("nodes", c ? c.nodes.map((n) => row({ "data-node": n.name },
     [n.name, n.kind, ...n.position_mm.map(fmt), n.reaction_N ? fmt(Math.hypot(...n.reaction_N)) : ""])) : []);
+  for (const tr of document.querySelectorAll("#nodes tbody tr"))
+    tr.addEventListener("click", () => onPickNode(tr.dataset.node));
 }
 
-export function showElements(result, onPick) {
+export function showElements(result, onPick, onPickNode) {
   const body = document.querySelector("#elements tbody");
   body.replaceChildren();
   const c = result && result.cases[0];
-  showNodesAndJoints(c);
+  showNodesAndJoints(c, onPickNode);
   if (!c) return;
   for (const e of c.elements) {
     const tr = row({ "data-element": e.name, "data-tension-n": String(e.tension_N) },

@@ -37,9 +37,10 @@ function arcPoints(p, q, center) {
 }
 
 export class View {
-  constructor(parent, onPick) {
+  constructor(parent, onPick, onPickNode) {
     this.parent = parent;
     this.onPick = onPick;
+    this.onPickNode = onPickNode;
     try {
       this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     } catch (e) {
@@ -143,6 +144,7 @@ export class View {
       const n = ir.nodes[i];
       const m = new THREE.Mesh(new THREE.SphereGeometry(0.9, 10, 8), n.kind === "grounded" ? grounded : material);
       m.position.copy(at(i));
+      m.userData.node = n.name;
       const label = document.createElement("div");
       label.className = "label";
       label.textContent = n.name;
@@ -228,7 +230,8 @@ export class View {
     const mouse = new THREE.Vector2(((ev.clientX - rect.left) / rect.width) * 2 - 1, -((ev.clientY - rect.top) / rect.height) * 2 + 1);
     const ray = new THREE.Raycaster();
     ray.setFromCamera(mouse, this.camera);
-    const hit = ray.intersectObjects(this.group.children, false).find((h) => h.object.userData.element);
-    if (hit) this.onPick(hit.object.userData.element);
+    const hit = ray.intersectObjects(this.group.children, false).find((h) => h.object.userData.element || h.object.userData.node);
+    if (hit && hit.object.userData.node) this.onPickNode(hit.object.userData.node);
+    else if (hit) this.onPick(hit.object.userData.element);
   }
 }
