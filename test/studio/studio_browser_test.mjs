@@ -177,21 +177,22 @@ async function run(page, url) {
 }
 
 const { proc, url } = await startStudio();
-const browser = await puppeteer.launch({
-  executablePath: CHROMIUM,
-  headless: true,
-  args: ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--window-size=1400,900"],
-  defaultViewport: { width: 1400, height: 900 },
-});
+let browser = null;
 try {
+  browser = await puppeteer.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--window-size=1400,900"],
+    defaultViewport: { width: 1400, height: 900 },
+  });
   const page = await browser.newPage();
   page.on("pageerror", (e) => expect(`no error on the page (${e.message})`, false));
   await run(page, url);
 } catch (e) {
   expect(`the test ran to its end (${e.message})`, false);
 } finally {
-  await browser.close();
-  proc.kill("SIGINT");
+  if (browser) await browser.close();
+  proc.kill("SIGINT");  // the studio never outlives the test
 }
 console.log(`${failures} failures`);
 process.exit(failures ? 1 : 0);
