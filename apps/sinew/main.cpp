@@ -57,6 +57,8 @@ int dispatch(int argc, char** argv) {
   CLI::App* lsp_cmd = add_lsp(app, lsp);
   FmtArgs fmt_args;
   CLI::App* fmt_cmd = add_fmt(app, fmt_args);
+  StudioArgs studio;
+  CLI::App* studio_cmd = add_studio(app, studio);
   BatchArgs batch;
   MergeArgs merge;
   CLI::App* batch_cmd = add_batch(app, batch);
@@ -77,6 +79,7 @@ int dispatch(int argc, char** argv) {
   if (completion_cmd->parsed()) return run_completion(app, completion);
   if (lsp_cmd->parsed()) return run_lsp(lsp);
   if (fmt_cmd->parsed()) return run_fmt(fmt_args);
+  if (studio_cmd->parsed()) return run_studio(studio);
   if (batch_cmd->parsed()) return run_batch(batch);
   if (merge_cmd->parsed()) return run_merge(merge);
   if (extensor.parsed()) return extensor.run();

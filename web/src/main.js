@@ -1,0 +1,189 @@
+// The studio's page: the editor's text is the one source of truth. Every change is checked
+// (debounced 150 ms) and, when it compiles, solved with the chosen case, variants, params
+// and solver; the view, the table and the report show that one solve.
+import * as api from "./api.js";
+import { createEditor, showDiagnostics, goToLine } from "./editor.js";
+import * as panels from "./panels.js";
+import { View } from "./view3d.js";
+
+const $ = (id) => document.getElementById(id);
+const state = { path: "", case: "", variants: {}, sets: {}, solver: "newton", checkIr: null, solveIr: null };
+let editor = null;
+let view = null;
+let checkSeq = 0;
+let solveSeq = 0;
+let timer = 0;
+let checkDiagnostics = [];
+
+function setState(s, message = "") {
+  document.body.dataset.state = s;
+  $("status").textContent = message || s;
+}
+
+const text = () => editor.state.doc.toString();
+
+// The source line of element `name`'s statement (its provenance span, when in this file).
+function elementLine(ir, name) {
+  const e = ir && ir.elements.find((x) => x.name === name);
+  const p = e && ir.provenance[e.prov];
+  return p && p.span && p.span.file === state.path ? p.span.line : 0;
+}
+
+function pick(name) {
+  panels.selectRow(name);
+  if (view) view.select(name);
+  const line = elementLine(state.solveIr, name);
+  if (line) goToLine(editor, line);
+}
+
+// The toolbar's `+ strand`: two picked nodes become a TENDON statement in the text, before
+// the first top-level `case` (or at the end), its rest length their start distance (mm), the
+// finger model's string (1 GPa, r 0.5 mm). The edit is an ordinary one: undo takes it back.
+let picking = null;
+
+function startAddStrand() {
+  picking = [];
+  $("status").textContent = "+ strand: pick two nodes (in the view or the node table)";
+}
+
+function insertStrand(a, b) {
+  const ir = state.solveIr || state.checkIr;
+  const at = (name) => ir.nodes.find((n) => n.name === name).position_mm;
+  const length = Math.hypot(...at(a).map((x, i) => x - at(b)[i]));
+  const names = new Set(ir.elements.map((e) => e.name));
+  let k = 1;
+  while (names.has(`S${k}`)) ++k;
+  const statement = `S${k} = TENDON ${a} ${b} ${length.toFixed(3)} mm 1 GPa 0.5 mm  % added in the studio`;
+  const doc = editor.state.doc;
+  let from = doc.length;
+  let insert = `\n${statement}\n`;
+  for (let i = 1; i <= doc.lines; ++i) {
+    if (/^case\s/.test(doc.line(i).text)) {
+      from = doc.line(i).from;
+      insert = `${statement}\n`;
+      break;
+    }
+  }
+  editor.dispatch({ changes: { from, insert }, selection: { anchor: from }, scrollIntoView: true });
+}
+
+function pickNode(name) {
+  if (!picking) return;
+  if (picking.length === 1 && picking[0] === name) return;
+  picking.push(name);
+  if (picking.length === 1) {
+    $("status").textContent = `+ strand from ${name}: pick the second node`;
+    return;
+  }
+  const [a, b] = picking;
+  picking = null;
+  insertStrand(a, b);
+}
+
+function showAllDiagnostics(extra = []) {
+  const all = [...checkDiagnostics, ...extra];
+  showDiagnostics(editor, state.path, all);
+  panels.showDiagnosticList(all, state.path, (line) => goToLine(editor, line));
+}
+
+async function solveNow() {
+  const seq = ++solveSeq;
+  setState("busy", "solving");
+  const request = { path: state.path, text: text(), case: state.case, solver: state.solver, variants: state.variants, sets: state.sets };
+  let reply;
+  try {
+    reply = await api.solve(request);
+  } catch (e) {
+    if (seq === solveSeq) setState("failed", e.message);
+    return;
+  }
+  if (seq !== solveSeq) return;
+  window.studio.solves += 1;  // tests wait for the next finished solve
+  state.solveIr = reply.ir;
+  const runtime = reply.diagnostics.diagnostics.filter((d) => !checkDiagnostics.some((c) => c.rendered === d.rendered));
+  showAllDiagnostics(runtime);
+  const c = reply.result && reply.result.cases[0];
+  panels.showReport(reply.result);
+  panels.showElements(c && c.converged ? reply.result : null, pick, pickNode);
+  if (view) view.show(reply.ir, reply.result);
+  setState(c && c.converged ? "solved" : "failed", c ? `${c.name}: ${c.status}` : "no result: see the diagnostics");
+}
+
+async function checkNow() {
+  const seq = ++checkSeq;
+  ++solveSeq;  // a solve under way is for an older text
+  setState("busy", "checking");
+  const timing = { changed_ms: lastChange, check_sent_ms: performance.now() };
+  let reply;
+  try {
+    reply = await api.check(state.path, text());
+  } catch (e) {
+    if (seq === checkSeq) setState("failed", e.message);
+    return;
+  }
+  if (seq !== checkSeq) return;
+  timing.check_replied_ms = performance.now();
+  checkDiagnostics = reply.diagnostics.diagnostics;
+  showAllDiagnostics();
+  timing.diagnostics_shown_ms = performance.now();
+  window.studio.timings.push(timing);  // read by the browser test (docs/studio.md, latency)
+  if (!reply.ir) {
+    window.studio.solves += 1;  // no solve will come: this check is the last word
+    setState("failed", "the model does not compile: see the diagnostics");
+    return;
+  }
+  state.checkIr = reply.ir;
+  panels.showModelControls(reply.ir, state, solveNow);
+  panels.showParams(reply.params, state, solveNow);
+  await solveNow();
+}
+
+let lastChange = 0;
+function changed() {
+  lastChange = performance.now();
+  setState("busy", "editing");
+  clearTimeout(timer);
+  timer = setTimeout(checkNow, 150);
+}
+
+async function open(path) {
+  const file = await api.readFile(path);
+  state.path = file.path;
+  state.sets = {};
+  state.variants = {};
+  if (editor) editor.destroy();
+  editor = createEditor($("editor"), file.text, changed);
+  window.studio.editor = editor;
+  await checkNow();
+}
+
+async function saveNow() {
+  try {
+    const reply = await api.save(state.path, text());
+    $("status").textContent = `saved ${reply.saved}`;
+  } catch (e) {
+    $("status").textContent = `not saved: ${e.message}`;
+  }
+}
+
+function wire() {
+  $("case").addEventListener("change", () => { state.case = $("case").value; solveNow(); });
+  $("solver").addEventListener("change", () => { state.solver = $("solver").value; solveNow(); });
+  $("save").addEventListener("click", saveNow);
+  $("add-strand").addEventListener("click", startAddStrand);
+  $("file").addEventListener("change", () => open($("file").value));
+  $("view-dorsal").addEventListener("click", () => view && view.look("dorsal"));
+  $("view-lateral").addEventListener("click", () => view && view.look("lateral"));
+}
+
+async function main() {
+  window.studio = { state, solves: 0, timings: [] };
+  wire();
+  view = new View($("view"), pick, pickNode);
+  const { files } = await api.listFiles();
+  $("file").replaceChildren(...files.map((f) => Object.assign(document.createElement("option"), { value: f.path, textContent: f.path })));
+  if (!files.length) return setState("failed", "no file given: run `sinew studio FILE`");
+  await open(files[0].path);
+}
+
+main().catch((e) => setState("failed", e.message));
