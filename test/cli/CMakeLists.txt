@@ -42,10 +42,16 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
 endif()
 
 # sinew fmt: one layout, idempotent, the IR unchanged, over every model file and messy layouts.
+# Under ASan: one messy layout of every 4th file (each sanitized run is ~10x slower).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+  set(sinew_fmt_test_args 1 4)
+endif()
 if(TARGET sinew AND Python3_Interpreter_FOUND)
   add_test(NAME cli_fmt
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fmt_test.py
-                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fmt)
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fmt
+                   ${sinew_fmt_test_args})
+  set_tests_properties(cli_fmt PROPERTIES TIMEOUT 900)
 endif()
 
 # sinew completion: bash/zsh/fish scripts parse and name every option; the man page renders.

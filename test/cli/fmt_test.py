@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """`sinew fmt`: one canonical layout, idempotent, and meaning-preserving on every model file.
 
-  fmt_test.py SINEW ROOT WORK
+  fmt_test.py SINEW ROOT WORK [SEEDS [STRIDE]]
+
+SEEDS messy layouts per file (3); every STRIDE-th file only (1: all; the ASan build uses a
+subset, each sanitized process being ~10x slower).
 
 Every .sinew under examples/, stdlib/ and test/ is copied to WORK (so relative imports still
 resolve) and, for each of several seeded messy layouts of it (extra blanks and tabs, blanks
@@ -24,7 +27,8 @@ import subprocess
 import sys
 
 SINEW, ROOT, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
-SEEDS = 3
+SEEDS = int(sys.argv[4]) if len(sys.argv) > 4 else 3
+STRIDE = int(sys.argv[5]) if len(sys.argv) > 5 else 1
 failures = []
 
 
@@ -216,6 +220,7 @@ def main():
                 (WORK / f.relative_to(ROOT)).parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy(f, WORK / f.relative_to(ROOT))
     check(len(files) > 100, f"only {len(files)} model files found")
+    files = files[::STRIDE]
     changed = test_family(files)
     test_check_stdin_and_refusal()
     print(f"{len(files)} files x {SEEDS} messy layouts; {changed} originals not in the layout")
