@@ -55,23 +55,28 @@ void report_unloaded(const ir::Model& model, const runtime::CaseResult& result,
   add_frames(d, model, first);
 }
 
-// S7005: converged within the rounding floor, above the requested tolerance.
+// S7005: converged within the rounding floor, above the requested tolerance (newton) or
+// threshold (relax).
 void report_floor(const ir::Model& model, const runtime::CaseResult& result,
                   const runtime::SolverOptions& options, support::DiagnosticEngine& diags) {
   const runtime::SolveReport& r = result.report;
   if (r.floor <= 0) return;
-  auto d = diags.emit(support::Code::rounding_floor, node_span(model, r.worst_node),
-                      fmt::format("case `{}`: the tolerance {} N is below the rounding floor at {}",
-                                  result.name, options.tolerance, node_label(model, r.worst_node)),
-                      fmt::format("floor {:.3g} N here", r.floor));
-  d.note(fmt::format(
-      "newton stopped at a largest residual of {:.3g} N, within the rounding of the forces "
-      "that meet at every node: no step can lower it",
-      r.residual));
-  d.help(fmt::format(
-      "the results are as balanced as doubles allow; a tolerance at or above the floor "
-      "(`--tolerance {:.1e}` on the command line) accepts them without this warning",
-      std::max(r.floor, r.residual) * 1.5));
+  const bool relax = r.solver == runtime::SolverKind::relax;
+  auto d = diags.emit(
+      support::Code::rounding_floor, node_span(model, r.worst_node),
+      fmt::format("case `{}`: the {} {} N is below the rounding floor at {}", result.name,
+                  relax ? "threshold" : "tolerance", relax ? options.threshold : options.tolerance,
+                  node_label(model, r.worst_node)),
+      fmt::format("floor {:.3g} N here", r.floor));
+  d.note(
+      fmt::format("{} stopped at a largest residual of {:.3g} N, within the rounding of the forces "
+                  "that meet at every node: no step can lower it",
+                  relax ? "relax" : "newton", r.residual));
+  d.help(
+      fmt::format("the results are as balanced as doubles allow; a {} at or above the floor "
+                  "(`--{} {:.1e}` on the command line) accepts them without this warning",
+                  relax ? "threshold" : "tolerance", relax ? "threshold" : "tolerance",
+                  std::max(r.floor, r.residual) * 1.5));
   add_frames(d, model, r.worst_node);
 }
 

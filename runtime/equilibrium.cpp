@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/floor.hpp"
@@ -12,15 +13,6 @@ namespace {
 using Eigen::Index;
 
 Index col(int32_t i) { return static_cast<Index>(i); }
-
-/// mm: the rounding of element e's path length at positions x (as the floor counts it).
-double length_rounding(const Model& model, const Workspace& ws, size_t e) {
-  double dl = 0;
-  for (uint32_t p = model.path_begin[e]; p + 1 < model.path_begin[e + 1]; ++p)
-    dl += ws.x.col(col(model.path_nodes[p])).norm() +
-          ws.x.col(col(model.path_nodes[p + 1])).norm() + ws.seg[p].length;
-  return kFloorUlps * dl;
-}
 
 /// 2. Every reported tension is its law's at the reported length, within what positions
 /// resolve. `fresh` holds the laws' tensions at the final positions.
@@ -58,6 +50,14 @@ bool contacts_outside(const Model& model, const Workspace& fresh, EquilibriumChe
   return true;
 }
 
+/// N: the largest tension, load or force source in the model (at the state ws).
+double force_scale(const Model& model, const Workspace& ws) {
+  double scale = model.load.size() ? model.load.colwise().norm().maxCoeff() : 0.0;
+  for (size_t e = 0; e < model.elements(); ++e)
+    scale = std::max({scale, std::abs(ws.tension[e]), std::abs(model.laws[e].force)});
+  return scale;
+}
+
 }  // namespace
 
 EquilibriumCheck check_equilibrium(const Model& model, const Workspace& solved, double tolerance,
@@ -90,6 +90,21 @@ EquilibriumCheck check_equilibrium(const Model& model, const Workspace& solved, 
     out.ok = true;
     out.floor = at.at_node;
     out.node = at.node;
+    return out;
+  }
+  // The reported tensions are their laws' at positions that round: each is uncertain by
+  // |dT/dl| times its length's rounding (check 2 allowed that much), and their statics by
+  // the same through the sums. Within that floor, and where it is far below the forces (a
+  // near-rigid bone's floor is not: then stiff-limit must resolve its tension), the result is
+  // as balanced as doubles can say: accepted, with the floor reported (S7005).
+  compute_floor(model, fresh, floor, /*with_stiffness=*/true);
+  const FloorCheck through_laws = check_floor(model, fresh, floor);
+  if (through_laws.ratio <= 1 &&
+      through_laws.at_node <= kLawFloorRelative * force_scale(model, fresh)) {
+    out.ok = true;
+    out.through_laws = true;
+    out.floor = through_laws.at_node;
+    out.node = through_laws.node;
     return out;
   }
   out.failure = EquilibriumCheck::Failure::statics;

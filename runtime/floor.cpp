@@ -36,11 +36,7 @@ void add_end(const Model& model, size_t j, const Vector3d& u, double tau, double
 void add_element(const Model& model, const Workspace& ws, size_t e, bool with_stiffness,
                  RoundingFloor& floor) {
   const uint32_t begin = model.path_begin[e], end = model.path_begin[e + 1];
-  double dl = 0;  // mm: rounding of the path length
-  for (uint32_t p = begin; p + 1 < end; ++p)
-    dl += ws.x.col(col(model.path_nodes[p])).norm() +
-          ws.x.col(col(model.path_nodes[p + 1])).norm() + ws.seg[p].length;
-  dl *= kFloorUlps;
+  const double dl = length_rounding(model, ws, e);
   const double t = std::abs(ws.tension[e]);
   const double tau = kFloorUlps * t + (with_stiffness ? std::abs(ws.tangent[e]) * dl : 0.0);
   for (uint32_t p = begin; p + 1 < end; ++p) {
@@ -57,6 +53,14 @@ void add_element(const Model& model, const Workspace& ws, size_t e, bool with_st
 }
 
 }  // namespace
+
+double length_rounding(const Model& model, const Workspace& ws, size_t e) {
+  double dl = 0;
+  for (uint32_t p = model.path_begin[e]; p + 1 < model.path_begin[e + 1]; ++p)
+    dl += ws.x.col(col(model.path_nodes[p])).norm() +
+          ws.x.col(col(model.path_nodes[p + 1])).norm() + ws.seg[p].length;
+  return kFloorUlps * dl;
+}
 
 void init_floor(const Model& model, RoundingFloor& floor) {
   floor.along.assign(model.nodes(), Matrix3d::Zero());

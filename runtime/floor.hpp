@@ -41,6 +41,10 @@ struct FloorCheck {
 };
 FloorCheck check_floor(const Model& model, const Workspace& ws, const RoundingFloor& floor);
 
+/// mm: the rounding of element e's path length at the positions of ws (each segment's ends
+/// and length carry a relative rounding kFloorUlps).
+double length_rounding(const Model& model, const Workspace& ws, size_t e);
+
 /// Relative rounding of one double (2^-52) times the safety factor of the sums involved.
 inline constexpr double kFloorUlps = 4 * 2.220446049250313e-16;
 

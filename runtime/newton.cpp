@@ -67,9 +67,10 @@ struct NewtonSolver::Impl {
   RoundingFloor rounding;             ///< the rounding floor of the residual (floor.hpp)
   FloorCheck at_floor;                ///< set when the solve stopped at the floor above tolerance
   bool corrected = false;             ///< the tensions were corrected below position resolution
-  std::vector<double> saved_tension;  ///< m: tensions before a correction, N
-  Eigen::Matrix3Xd move;              ///< 3 x n: node moves of a correction step, mm
-  std::vector<uint8_t> unloaded;      ///< per node: 1 when it carries no force (set at the end)
+  std::vector<double> saved_tension;  ///< m: tensions before a correction pass, N
+  std::vector<double> original_tension;  ///< m: tensions before the first pass, N
+  Eigen::Matrix3Xd move;                 ///< 3 x n: node moves of a correction step, mm
+  std::vector<uint8_t> unloaded;         ///< per node: 1 when it carries no force (set at the end)
 
   Impl(const Model& m, const SolverOptions& o) : model(m), options(o) {
     if (o.max_iterations > 0) cap = o.max_iterations;
@@ -83,6 +84,7 @@ struct NewtonSolver::Impl {
     unloaded.assign(model.nodes(), 0);
     init_floor(model, rounding);
     saved_tension.assign(model.elements(), 0.0);
+    original_tension.assign(model.elements(), 0.0);
     move = Eigen::Matrix3Xd::Zero(3, col(model.nodes()));
     build_pattern();
     project_contacts(model, ws.q, ws.x);  // a start inside a surface begins on it
@@ -430,30 +432,33 @@ struct NewtonSolver::Impl {
     }
   }
 
-  /// Where a Newton step is below what the positions can represent (every node moves by less
-  /// than the rounding of its coordinates), the tension change it implies, k_e g_e . J dq, is
-  /// not: applies it at the fixed geometry and keeps it while the residual falls (up to 3
-  /// refinements). This is how stiff strands (a 1e30 Pa modulus: strains of 1e-23) reach the
-  /// tensions of statics. Does nothing when a node would really move or a tension-only law
-  /// would go negative.
+  /// Where a Newton step changes the strands' lengths by less than their rounding, the
+  /// tension change it implies, k_e g_e . J dq, is not below what tensions resolve: applies
+  /// it at the fixed geometry and keeps it while the residual falls (up to 3 refinements).
+  /// This is how stiff strands (a 1e30 Pa modulus: strains of 1e-23; a near-inextensible
+  /// hanging chain) reach the tensions of statics. Each tension stays within what its law
+  /// gives at the rounded length (the independent check's allowance); nothing changes when a
+  /// length would really change or a tension-only law would go negative.
   void correct_tensions() {
+    original_tension = ws.tension;
     for (int pass = 0; pass < 3; ++pass) {
       assemble();
       if (!factorize_damped()) return;
       solve_step();
       node_moves();
-      for (size_t i = 0; i < model.nodes(); ++i)
-        if (move.col(col(i)).norm() > kFloorUlps * ws.x.col(col(i)).norm()) return;
       const double before = residual.value;
+      saved_tension = ws.tension;
       for (size_t e = 0; e < model.elements(); ++e) {
-        saved_tension[e] = ws.tension[e];
         const uint32_t begin = model.path_begin[e], end = model.path_begin[e + 1];
         double dl = 0;  // mm: g_e . J dq
         for (uint32_t p = begin; p + 1 < end; ++p)
           dl -= ws.seg[p].dir_a.dot(move.col(col(model.path_nodes[p]))) +
                 ws.seg[p].dir_b.dot(move.col(col(model.path_nodes[p + 1])));
-        const double t = ws.tension[e] + std::max(ws.tangent[e], 0.0) * dl;
-        if (t < 0 && !model.compresses[e]) return restore_tensions();
+        const double k = std::max(ws.tangent[e], 0.0);
+        const double t = ws.tension[e] + k * dl;
+        const double allowed = k * length_rounding(model, ws, e) + kFloorUlps * std::abs(t);
+        if ((t < 0 && !model.compresses[e]) || std::abs(t - original_tension[e]) > allowed)
+          return restore_tensions();
         ws.tension[e] = t;
       }
       forces_from_tensions(model, ws);
@@ -463,7 +468,7 @@ struct NewtonSolver::Impl {
   }
 
   void restore_tensions() {
-    for (size_t e = 0; e < model.elements(); ++e) ws.tension[e] = saved_tension[e];
+    ws.tension = saved_tension;
     forces_from_tensions(model, ws);
     residual = max_residual(model, ws);
   }

@@ -20,7 +20,9 @@ bool constant_ea(const PackedLaw& law) {
 struct Outcome {
   SolveReport report;
   Workspace state;
+  bool at_law_floor = false;  ///< passed only within the floor with the laws' rounding
   bool ok() const { return report.converged(); }
+  bool clean() const { return ok() && !at_law_floor; }
 };
 
 Attempt attempt_of(std::string strategy, const SolveReport& r, int relax_iterations = 0) {
@@ -32,7 +34,7 @@ Attempt attempt_of(std::string strategy, const SolveReport& r, int relax_iterati
 Outcome finish(NewtonSolver& solver, SolveReport report, const Model& model, double tol,
                bool reuse = false) {
   Outcome out{std::move(report), reuse ? solver.workspace() : std::move(solver.workspace())};
-  check_report(model, out.state, tol, out.report, &solver.scratch());
+  check_report(model, out.state, tol, out.report, &solver.scratch(), &out.at_law_floor);
   return out;
 }
 
@@ -280,11 +282,19 @@ void name_result(SolveReport& report, std::string strategy, std::vector<Attempt>
 }  // namespace
 
 bool check_report(const Model& model, const Workspace& ws, double tolerance, SolveReport& report,
-                  Workspace* scratch) {
+                  Workspace* scratch, bool* through_laws) {
+  if (through_laws) *through_laws = false;
   if (!report.converged()) return false;
   const EquilibriumCheck check = check_equilibrium(model, ws, tolerance, scratch);
   report.checked_residual = check.residual;
   report.checked = check.ok;
+  if (check.ok && check.through_laws) {
+    if (through_laws) *through_laws = true;
+    if (check.floor > report.floor) {
+      report.floor = check.floor;
+      report.worst_node = ir::NodeId(check.node);
+    }
+  }
   if (check.ok) return true;
   report.status = Status::unverified;
   if (check.node >= 0) report.worst_node = ir::NodeId(check.node);
@@ -297,40 +307,46 @@ SolveReport solve_newton(const Model& model, const SolverOptions& options, Works
   std::vector<Attempt> attempts;
   Outcome first = direct(model, options);
   attempts.push_back(attempt_of("newton", first.report));
-  if (first.ok() || model.dof == 0) {
-    out = std::move(first.state);
-    name_result(first.report, "newton", std::move(attempts));
-    return first.report;
-  }
-  Outcome next;
-  next.report.status = Status::max_iterations;
+  auto give = [&](Outcome& chosen, std::string strategy) {
+    out = std::move(chosen.state);
+    name_result(chosen.report, std::move(strategy), std::move(attempts));
+    return chosen.report;
+  };
+  if (first.clean() || model.dof == 0) return give(first, "newton");
+  // A result passed only at the floor of the laws' rounding is kept while the next
+  // strategies look for one that meets the tolerance; it is given when none does.
+  Outcome kept;
+  std::string kept_strategy;
+  if (first.ok()) kept = std::move(first), kept_strategy = "newton";
+  auto tried = [&](const char* name, Outcome next) {
+    attempts.push_back(attempt_of(name, next.report));
+    if (next.ok() && kept_strategy.empty()) {
+      kept_strategy = name;
+      kept = std::move(next);
+      return kept.clean();
+    }
+    if (!next.clean()) return false;
+    kept = std::move(next);
+    kept_strategy = name;
+    return true;
+  };
   const double soft = soft_scale(model);
   const std::vector<size_t> stiff = stiff_elements(model, soft);
-  if (!stiff.empty()) {
-    next = stiff_limit(model, options, stiff, soft);
-    attempts.push_back(attempt_of("stiff-limit", next.report));
-  }
-  if (!next.ok()) {
-    next = continuation(model, options);
-    attempts.push_back(attempt_of("continuation", next.report));
-  }
-  if (!next.ok()) {
+  bool done = !stiff.empty() && tried("stiff-limit", stiff_limit(model, options, stiff, soft));
+  done = done || tried("continuation", continuation(model, options));
+  if (!done) {
     const auto slack = slack_at_start(model);
-    if (!slack.empty()) {
-      next = slack_continuation(model, options, slack);
-      attempts.push_back(attempt_of("slack-continuation", next.report));
-    }
+    done = !slack.empty() && tried("slack-continuation", slack_continuation(model, options, slack));
   }
-  if (!next.ok()) {
+  if (!done) {
     int relax_iterations = 0;
-    next = relaxed(model, options, relax_iterations);
+    Outcome next = relaxed(model, options, relax_iterations);
     attempts.push_back(attempt_of("relax+newton", next.report, relax_iterations));
+    if (next.clean() || (next.ok() && kept_strategy.empty()))
+      kept = std::move(next), kept_strategy = "relax+newton";
   }
-  Outcome& chosen = next.ok() ? next : first;
-  out = std::move(chosen.state);
-  std::string strategy = next.ok() ? attempts.back().strategy : std::string("newton");
-  name_result(chosen.report, std::move(strategy), std::move(attempts));
-  return chosen.report;
+  if (!kept_strategy.empty()) return give(kept, kept_strategy);
+  return give(first, "newton");
 }
 
 }  // namespace sinew::runtime

@@ -14,9 +14,11 @@ namespace sinew::runtime {
 SolveReport solve_newton(const Model& model, const SolverOptions& options, Workspace& out);
 
 /// The independent check applied to a report that says converged: on failure the status
-/// becomes `unverified` and the detail says why. Returns whether it passed.
+/// becomes `unverified` and the detail says why; passed within a rounding floor above the
+/// tolerance, the report's `floor` and `worst_node` say where. Returns whether it passed;
+/// `through_laws` (when given) whether only within the floor with the laws' rounding.
 /// `scratch`: as check_equilibrium's.
 bool check_report(const Model& model, const Workspace& ws, double tolerance, SolveReport& report,
-                  Workspace* scratch = nullptr);
+                  Workspace* scratch = nullptr, bool* through_laws = nullptr);
 
 }  // namespace sinew::runtime

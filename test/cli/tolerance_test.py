@@ -3,7 +3,7 @@
 
   tolerance_test.py SINEW ROOT WORK
 
-tolerance/floor_chain.sinew carries ~6e4 N tensions: 1e-9 N (the default) is below the
+tolerance/floor_chain.sinew carries ~6e4 N tensions 10 m from the origin: 1e-9 N (the default) is below the
 rounding floor of its forces, so it ends with S7005, whose help names a tolerance at or above
 the floor; that tolerance runs clean with the same tensions. Non-positive or non-finite
 tolerances are usage errors (exit 2); a batch spec's `tolerance_N` is checked the same way.

@@ -77,20 +77,34 @@ TEST_CASE("slack chains: newton's slack continuation reaches the discrete catena
   }
 }
 
-// Known gap, stated rather than hidden: with EA 1e5 N (E 127 GPa) the 200-strand chain is
-// let out to its full slack and stiffness, but the last stage stops 4.3e-9 N out of balance
-// (tolerance 1e-9 N): the result is reported `unverified`, never as converged.
-TEST_CASE("slack chains: a very stiff one is told unverified, not passed off",
+// A near-inextensible chain (EA 1e5 N, E 127 GPa, 200 strands, x up to 2000 mm): positions
+// that round at ~2e-13 mm move its tensions by ~2e-9 N through the laws, so no solver can
+// balance it to the default 1e-9 N. It is accepted at that floor (S7005, the floor stated),
+// not told unverified (it was), and it is the catenary; at a tolerance above the floor it is
+// an ordinary convergence.
+TEST_CASE("slack chains: a near-inextensible one converges at its rounding floor",
           "[runtime][strategy]") {
   if (kSanitized) return;
-  const runtime::CaseResult r = solve(chain(200, 1e5), runtime::SolverKind::newton);
-  if (r.report.converged()) {
-    CHECK(r.report.checked);  // fixed: then it must be the catenary too
-    const std::vector<double> y = catenary(200, 1e5);
-    CHECK(std::abs(r.nodes[100].position[1] - y[100]) < 1e-6);
-  } else {
-    CHECK(r.report.status != runtime::Status::converged);
-    CHECK_FALSE(r.report.detail.empty());
+  const std::vector<double> y = catenary(200, 1e5);
+  for (const double tolerance : {1e-9, 3e-8}) {
+    CAPTURE(tolerance);
+    runtime::SolverOptions options;
+    options.tolerance = tolerance;
+    const runtime::CaseResult r = solve(chain(200, 1e5), runtime::SolverKind::newton, options);
+    INFO(r.report.detail);
+    REQUIRE(r.report.converged());
+    CHECK(r.report.checked);
+    CHECK(r.report.strategy == "slack-continuation");
+    if (tolerance < 1e-8) {
+      CHECK(r.report.floor > tolerance);  // stated: S7005
+      CHECK(r.report.floor < 1e-7);       // and far below the 2 N tensions
+    } else {
+      CHECK(r.report.checked_residual < tolerance);
+    }
+    double worst = 0;
+    for (size_t i = 0; i <= 200; ++i)
+      worst = std::max(worst, std::abs(r.nodes[i].position[1] - y[i]));
+    CHECK(worst < 1e-6);  // mm
   }
 }
 
