@@ -3,8 +3,10 @@
 // alone — at each free node the load, the contact force and each strand's reported tension
 // along its reported direction (towards the next path point, or the tangent point where its
 // wrap meets the surface) sum to zero — and no contact node is inside its surface. Wraps make
-// the energy non-convex, so tensions are not compared with relax; the solve must still
-// succeed on nearly every network. Fewer networks under the sanitizers (same seeds).
+// the energy non-convex: where relax (1e-7 N) converges, newton's tensions equal relax's to
+// 1e-6 N, or newton found another equilibrium that is stable (relax started 1e-3 mm beside
+// it stays there); the solve must succeed on nearly every network. Fewer networks under the
+// sanitizers (same seeds).
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -151,12 +153,35 @@ double imbalance(const ir::Model& m, const runtime::CaseResult& r, double& scale
   return worst;
 }
 
+/// N: the largest difference of two results' tensions.
+double largest_difference(const runtime::CaseResult& a, const runtime::CaseResult& b) {
+  double d = 0;
+  for (size_t e = 0; e < a.elements.size(); ++e)
+    d = std::max(d, std::abs(a.elements[e].tension - b.elements[e].tension));
+  return d;
+}
+
+/// `m` starting from the free nodes of `r`, each moved by up to 1e-3 mm (seeded).
+ir::Model nudged(const ir::Model& m, const runtime::CaseResult& r, uint32_t seed) {
+  ir::Model out = m;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-1e-3, 1e-3);
+  for (size_t i = 0; i < m.nodes.size(); ++i)
+    if (m.nodes[i].kind == ir::NodeKind::free)
+      for (size_t k = 0; k < 3; ++k)
+        out.nodes[i].position[k] = r.nodes[i].position[k] + jitter(rng);
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("random networks with wraps, contact and bones: every converged result balances",
           "[runtime][property]") {
-  int converged = 0, wrapped = 0, pressed = 0;
-  std::vector<uint32_t> failed;
+  int converged = 0, wrapped = 0, pressed = 0, agreed = 0, relax_failed = 0;
+  std::vector<uint32_t> failed, other_minimum;
+  double worst_agreed = 0;
+  runtime::SolverOptions tight;
+  tight.threshold = 1e-7;
   for (uint32_t seed = 1; seed <= kNetworks; ++seed) {
     CAPTURE(seed);
     const ir::Model m = Generator(seed).build();
@@ -166,6 +191,23 @@ TEST_CASE("random networks with wraps, contact and bones: every converged result
       continue;
     }
     ++converged;
+    // relax on every 4th network only: most of the others run to its 2e5-iteration cap.
+    const auto relaxed = seed % 4 == 0 ? solve(m, runtime::SolverKind::relax, tight) : r;
+    if (seed % 4 != 0) {
+    } else if (!relaxed.report.converged()) {
+      ++relax_failed;
+    } else if (const double d = largest_difference(r, relaxed); d <= 1e-6) {
+      ++agreed;
+      worst_agreed = std::max(worst_agreed, d);
+    } else {
+      // Another equilibrium (contact and wraps make the energy non-convex): newton's must
+      // be a stable one, not a saddle or a stray point — relax started beside it stays.
+      other_minimum.push_back(seed);
+      const auto beside = solve(nudged(m, r, seed), runtime::SolverKind::relax, tight);
+      INFO("relax from beside newton's equilibrium moves its tensions by "
+           << largest_difference(r, beside) << " N; the two equilibria differ by " << d << " N");
+      REQUIRE(largest_difference(r, beside) <= 1e-5);
+    }
     double scale = 1;
     REQUIRE(imbalance(m, r, scale) <= 1e-6 * scale);
     for (const runtime::WrapResult& w : r.wraps) wrapped += w.in_contact;
@@ -179,12 +221,21 @@ TEST_CASE("random networks with wraps, contact and bones: every converged result
   }
   INFO("converged " << converged << " of " << kNetworks << "; wraps in contact " << wrapped
                     << "; nodes pressed on the sphere " << pressed << "; not converged: seeds "
-                    << Catch::Detail::stringify(failed));
+                    << Catch::Detail::stringify(failed) << "; relax (1e-7 N) agrees within "
+                    << worst_agreed << " N on " << agreed
+                    << ", found another stable equilibrium on "
+                    << Catch::Detail::stringify(other_minimum) << ", did not converge on "
+                    << relax_failed);
   // Measured: 596 of 600 converge. On the other four (seeds 443, 461, 508, 578) relax fails
   // too (residuals of 58-272 N at 1e-6 N): whether they have an equilibrium is not known.
   CHECK(converged >= kNetworks * 98 / 100);
   CHECK(wrapped > kNetworks);       // the family does exercise wrapping...
   CHECK(pressed > kNetworks / 20);  // ...and contact
+  // Measured on all 600: relax reaches 1e-7 N on 92 within its cap; on 87 the tensions
+  // agree to 8e-7 N, on 5 (seeds 76, 122, 252, 296, 577) relax ends in another equilibrium
+  // and newton's is a stable one. On every 4th (as run here): 20 agree, 3 others (76, 252,
+  // 296), 126 relax runs reach the cap.
+  CHECK(agreed >= 4 * static_cast<int>(other_minimum.size()));
 }
 
 }  // namespace sinew::test
