@@ -66,6 +66,7 @@ struct NewtonSolver::Impl {
   Incidence incidence;                ///< for the unloaded-node test at equilibrium
   RoundingFloor rounding;             ///< the rounding floor of the residual (floor.hpp)
   FloorCheck at_floor;                ///< set when the solve stopped at the floor above tolerance
+  double contact_penalty = 0;         ///< N/mm: the normal spring of active contacts (assemble)
   bool corrected = false;             ///< the tensions were corrected below position resolution
   std::vector<double> saved_tension;  ///< m: tensions before a correction pass, N
   std::vector<double> original_tension;  ///< m: tensions before the first pass, N
@@ -128,6 +129,14 @@ struct NewtonSolver::Impl {
             for_each_dof_of_node(static_cast<size_t>(model.path_nodes[b]),
                                  [&](int c) { pairs.emplace_back(r, c, 1.0); });
           });
+    // A contact's normal spring couples its node's coordinates even where no element meets
+    // the node (coeffRef would insert and move the values that `diag` points into).
+    for (const auto& contact : model.contacts) {
+      const auto node = static_cast<size_t>(contact.node);
+      for_each_dof_of_node(node, [&](int r) {
+        for_each_dof_of_node(node, [&](int c) { pairs.emplace_back(r, c, 1.0); });
+      });
+    }
     Sparse full(n, n);
     full.setFromTriplets(pairs.begin(), pairs.end());
     perm = factor.ordering(full, options.factorization);
@@ -307,7 +316,8 @@ struct NewtonSolver::Impl {
     for (size_t e = 0; e < model.elements(); ++e) assemble_element(e);
     double max_diag = 0;
     for (double* d : diag) max_diag = std::max(max_diag, *d);
-    assemble_contacts(1e4 * (max_diag + 1));
+    contact_penalty = 1e4 * (max_diag + 1);
+    assemble_contacts(contact_penalty);
     for (size_t i = 0; i < diag.size(); ++i) diag0[col(i)] = *diag[i];
   }
 
@@ -523,7 +533,33 @@ struct NewtonSolver::Impl {
         along += twice * h * z[r] * z[c];
         scale += twice * std::abs(h * z[r] * z[c]);
       }
-    return along > 1e-9 * scale;
+    // The penalties' share taken out of the scale, its rounding (~1e-16 of it) is not.
+    return along > 1e-9 * (scale - contact_scale_excess(z)) + 1e-12 * scale;
+  }
+
+  /// What the contact penalties K n n^T add to the entrywise scale above beyond their own
+  /// stiffness along z, K (n . z)^2. Entrywise, a penalty counts K (sum |n_i z_i|)^2, which
+  /// for a node sliding along its surface (n . z = 0) is as large as the penalty itself and
+  /// would drown the real stiffness of the sliding (T / l of its strands) — a false mechanism.
+  double contact_scale_excess(const Eigen::VectorXd& z) const {
+    double excess = 0;
+    for (size_t c = 0; c < model.contacts.size(); ++c) {
+      if (!ws.contact_active[c]) continue;
+      const size_t node = static_cast<size_t>(model.contacts[c].node);
+      const Vector3d& n = ws.contact_normal[c];
+      double own = 0, entrywise = 0;
+      for_each_generalized(node, node, contact_penalty * n * n.transpose(),
+                           [&](int r, int c2, double v) {
+                             const int pr = perm[static_cast<size_t>(r)];
+                             const int pc = perm[static_cast<size_t>(c2)];
+                             if (pr > pc) return;
+                             const double twice = pr == pc ? 1 : 2;
+                             own += twice * v * z[pr] * z[pc];
+                             entrywise += twice * std::abs(v * z[pr] * z[pc]);
+                           });
+      excess += entrywise - std::abs(own);
+    }
+    return excess;
   }
 
   /// Marks the unloaded nodes (|T| <= tolerance in all their elements), lists them in the

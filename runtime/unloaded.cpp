@@ -50,8 +50,10 @@ int find_unloaded(const Model& model, const Incidence& inc, const Workspace& ws,
                   double zero_tension, std::vector<uint8_t>& out) {
   const size_t n = model.nodes();
   for (size_t i = 0; i < n; ++i) out[i] = model.dof_count[i] > 0 && !inc.loaded[i] ? 1 : 0;
+  // A node on its surface pressed by no more than zero_tension is as unloaded as a free one
+  // (a touching contact with no force holds nothing along the surface).
   for (size_t c = 0; c < model.contacts.size(); ++c)
-    if (ws.contact_active[c]) {
+    if (ws.contact_active[c] && std::abs(ws.contact_force[c]) > zero_tension) {
       const size_t node = static_cast<size_t>(model.contacts[c].node);
       for (size_t k = 0; k < 2; ++k)
         if (model.weight[node][k] != 0) out[static_cast<size_t>(model.source[node][k])] = 0;

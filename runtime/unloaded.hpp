@@ -1,6 +1,6 @@
 // Nodes that carry no force at equilibrium (docs/physics.md, "Unloaded nodes"): every element
 // that reaches them (directly or through an insertion on their bone) is slack or at zero
-// tension, and no load, active contact or loaded anchored surface acts on them. Their position
+// tension, and no load, pressed contact or loaded anchored surface acts on them. Their position
 // is undetermined (any nearby position is an equilibrium too) while every tension is exact, so
 // newton holds them where they are in its mechanism check and reports them, instead of a
 // mechanism. Internal to runtime/.
@@ -27,7 +27,7 @@ Incidence node_incidence(const Model& model);
 
 /// Sets out[i] = 1 for every primary node with coordinates that carries no force at ws:
 /// every element at it carries |T| <= `zero_tension` (N: slack, or unstressed at its rest
-/// length), and no load, no active contact, no anchored surface with a reaction above it.
+/// length), and no load, no contact pressed beyond it, no anchored surface with a reaction above it.
 /// Returns how many. `out` must have model.nodes() entries (no allocation).
 int find_unloaded(const Model& model, const Incidence& inc, const Workspace& ws,
                   double zero_tension, std::vector<uint8_t>& out);

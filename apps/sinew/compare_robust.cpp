@@ -106,10 +106,10 @@ int run_robustness(const CompareArgs& args, const std::vector<compare::Reference
     failed += ok ? 0 : 1;
     std::string reason = ok ? std::string() : failure_reason(args, runs, quiet);
     if (!ok) {  // as it happens, not only as a 0 in the table
-      std::string at;
-      for (size_t i = 0; i < values.size(); ++i)
-        at += fmt::format("{}{}={:.3f}mm", i ? ", " : "", args.perturb[i], values[i]);
-      std::fprintf(stderr, "compare: sample %d (%s) failed: %s\n", s, at.c_str(), reason.c_str());
+      std::string at;  // the values the sample ran with, to re-run it by `--set`
+      for (const std::string& set : sets) at += " --set " + set;
+      std::fprintf(stderr, "compare: sample %d (%s) failed: %s\n", s, at.c_str() + 1,
+                   reason.c_str());
       std::fflush(stderr);
     }
     tally[0].add(f.m1_case2_ac_slack);
@@ -119,7 +119,7 @@ int run_robustness(const CompareArgs& args, const std::vector<compare::Reference
     rows += fmt::format(
         "{},{},{},{},{},{}", s, ok ? 1 : 0, b(f.m1_case2_ac_slack), b(f.case1_bc_over_ac),
         f.bc_ac_ratio ? fmt::format("{:.3f}", *f.bc_ac_ratio) : "", b(f.effect_order));
-    for (double v : values) rows += fmt::format(",{:.3f}", v);
+    for (double v : values) rows += fmt::format(",{:.6f}", v);  // as run: `--set` them again
     rows += "," + csv_field(reason) + "\n";
   }
   std::string text;

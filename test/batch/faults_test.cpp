@@ -213,7 +213,7 @@ TEST_CASE("a failed compare sample says why, in its row and on stderr", "[compar
   CHECK(first.rfind("0,0,", 0) == 0);
   CHECK(has(first, "case "));
   CHECK(has(first, " S700"));  // the solver's diagnostic code
-  CHECK(has(r.err, "compare: sample 0 (shift_F="));
-  CHECK(has(r.err, "compare: sample 1 (shift_F="));
+  CHECK(has(r.err, "compare: sample 0 (--set shift_F="));
+  CHECK(has(r.err, "compare: sample 1 (--set shift_F="));
   CHECK(has(r.err, "failed: model `"));
 }

@@ -112,3 +112,21 @@ TEST_CASE("a 400-run batch at +-2 mm: newton solves every run, as relax at 1e-6 
   CHECK(compared >= 40 * 3 * 20);
   CHECK(worst < 1e-4);
 }
+
+// Placements far outside +-2 mm that newton once called mechanisms while relax solved them:
+// a slack node only touching the phalanx (ulnar.F, +-6 mm, Case II) and a node sliding along
+// it between two 0.157 N strands (ulnar.G, +-10 mm, Case II). Both solve, as relax does.
+TEST_CASE("extensor Model 2 at wide offsets: no false mechanism at a contact node",
+          "[extensor][sweep]") {
+  for (const std::string sets :
+       {"--set shift_F=-1.504019mm --set shift_G=-5.959680mm --set shift_B=4.157970mm --set "
+        "shift_I=5.308359mm",
+        "--set shift_F=-1.383345mm --set shift_G=8.731199mm --set shift_B=-9.801840mm --set "
+        "shift_I=-6.742525mm"}) {
+    CAPTURE(sets);
+    const auto r = run("run '" + kModel + "' --variant topology=garcia_elias --case II " + sets);
+    INFO(r.err);
+    CHECK(r.exit == 0);
+    CHECK(r.err.find("S7002") == std::string::npos);
+  }
+}

@@ -267,6 +267,42 @@ TEST_CASE("contact: a node pressed on a sphere, the sphere pushes back", "[runti
   }
 }
 
+// The mechanism check beside a contact: the contact's normal spring (10^4 times the largest
+// stiffness) must not hide the real but small stiffness of a node sliding along its surface
+// (the T / l of its strands: here 0.1 N/mm against a 5e9 N/mm spring), as it did in the
+// extensor's Model 2 at +-10 mm (node G between two 0.157 N strands: a false S7002). A node
+// that nothing holds along its surface stays a mechanism (and a contact node that no element
+// reaches no longer corrupts the heap: its normal spring was outside the Hessian's pattern).
+TEST_CASE("contact: a node sliding on its sphere is held by its strands, not a mechanism",
+          "[runtime][mechanics]") {
+  for (const bool strands : {true, false}) {
+    CAPTURE(strands);
+    Builder b;
+    auto n = b.node("N", {0, 0, -1});
+    auto sph = b.surface(ir::SurfaceKind::sphere, {0, 0, -10}, 9);  // top at z = -1
+    b.m.nodes[n.index()].contacts.push_back(sph);
+    if (strands) {
+      b.tendon("l", {b.ground("A", {-20, 0, 0}), n}, 785, 20);
+      b.tendon("r", {n, b.ground("B", {20, 0, 0})}, 785, 20);
+    }
+    auto m = b.node("M", {0, 50, 0});  // a stiff part elsewhere: it sets the spring's scale
+    b.tendon("s1", {b.ground("C", {-20, 50, 0}), m}, 1e7, 19.99);
+    b.tendon("s2", {m, b.ground("D", {20, 50, 0})}, 1e7, 19.99);
+    b.load(m, {0, 0, -1});
+    b.load(n, {0, 0, -10});
+    const auto r = test::solve(b.m, SolverKind::newton);
+    if (strands) {
+      INFO(r.report.detail);
+      REQUIRE(r.report.converged());
+      const double l = std::hypot(20.0, 1.0);
+      CHECK(r.elements[0].tension == Approx(785 * (l - 20) / 20).margin(1e-6));
+    } else {
+      CHECK(r.report.status == runtime::Status::mechanism);
+      CHECK(r.report.worst_node == n);
+    }
+  }
+}
+
 TEST_CASE("contact released when the load pulls away", "[runtime][mechanics]") {
   Builder b;
   auto a = b.ground("A", {-20, 0, 0});
