@@ -322,15 +322,34 @@ struct NewtonSolver::Impl {
   }
 
   // ---- one iteration ----------------------------------------------------------------------
-  bool factorize_damped() {
+  /// The exact Hessian when it is positive definite at the current damping; else the PSD
+  /// model (curvature terms of wraps and contacts left out), damped as needed. Raising one
+  /// damping for all coordinates until an indefinite part (a node pressed on a convex surface
+  /// with nothing holding it along it) turns definite would damp every other part of the
+  /// model as much: the rest of it would crawl (or stall) instead of converging.
+  bool factorize_step() {
+    if (exact && factorize_at(mu)) return true;
+    if (exact) {
+      exact = false;
+      assemble();
+      exact = true;
+    }
+    return factorize_damped();
+  }
+
+  /// Factorizes H + mu D (D = max(diag, floor)); whether it is numerically positive definite.
+  bool factorize_at(double damping) {
     const double max_diag = diag0.size() > 0 ? diag0.maxCoeff() : 0;
     const double floor = max_diag > 0 ? 1e-6 * max_diag : 1.0;
+    for (size_t i = 0; i < diag.size(); ++i)
+      *diag[i] = diag0[col(i)] + damping * std::max(diag0[col(i)], floor);
+    return factor.factorize(hessian) &&
+           (diag.empty() || factor.min_pivot() > 1e-12 * std::max(factor.max_abs_pivot(), 1e-300));
+  }
+
+  bool factorize_damped() {
     for (int attempt = 0; attempt < 40; ++attempt) {
-      for (size_t i = 0; i < diag.size(); ++i)
-        *diag[i] = diag0[col(i)] + mu * std::max(diag0[col(i)], floor);
-      if (factor.factorize(hessian) &&
-          (diag.empty() || factor.min_pivot() > 1e-12 * std::max(factor.max_abs_pivot(), 1e-300)))
-        return true;
+      if (factorize_at(mu)) return true;
       mu = std::max(mu * 10, 1e-6);
     }
     return false;
@@ -395,7 +414,7 @@ struct NewtonSolver::Impl {
     }
     ++iterations;
     assemble();
-    if (!factorize_damped()) return finish(Status::diverged);
+    if (!factorize_step()) return finish(Status::diverged);
     solve_step();
     const double alpha = line_search();
     if (alpha == 0) {

@@ -275,8 +275,12 @@ TEST_CASE("contact: a node pressed on a sphere, the sphere pushes back", "[runti
 // reaches no longer corrupts the heap: its normal spring was outside the Hessian's pattern).
 TEST_CASE("contact: a node sliding on its sphere is held by its strands, not a mechanism",
           "[runtime][mechanics]") {
-  for (const bool strands : {true, false}) {
-    CAPTURE(strands);
+  // ea_m 31.4 N: a soft, sagging part elsewhere. The pressed node's exact stiffness along
+  // the sphere is negative (-N / R); damping every coordinate until it turned definite made
+  // the soft part crawl to the iteration cap (S7001 at M) instead of S7002 at N.
+  for (const auto& [strands, ea_m] : {std::pair{true, 1e7}, std::pair{false, 1e7},
+                                      std::pair{true, 31.4}, std::pair{false, 31.4}}) {
+    CAPTURE(strands, ea_m);
     Builder b;
     auto n = b.node("N", {0, 0, -1});
     auto sph = b.surface(ir::SurfaceKind::sphere, {0, 0, -10}, 9);  // top at z = -1
@@ -286,8 +290,8 @@ TEST_CASE("contact: a node sliding on its sphere is held by its strands, not a m
       b.tendon("r", {n, b.ground("B", {20, 0, 0})}, 785, 20);
     }
     auto m = b.node("M", {0, 50, 0});  // a stiff part elsewhere: it sets the spring's scale
-    b.tendon("s1", {b.ground("C", {-20, 50, 0}), m}, 1e7, 19.99);
-    b.tendon("s2", {m, b.ground("D", {20, 50, 0})}, 1e7, 19.99);
+    b.tendon("s1", {b.ground("C", {-20, 50, 0}), m}, ea_m, 19.99);
+    b.tendon("s2", {m, b.ground("D", {20, 50, 0})}, ea_m, 19.99);
     b.load(m, {0, 0, -1});
     b.load(n, {0, 0, -10});
     const auto r = test::solve(b.m, SolverKind::newton);
