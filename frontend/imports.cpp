@@ -69,7 +69,7 @@ std::optional<std::string> resolve_import(bool quoted, const std::string& text,
   return std::nullopt;
 }
 
-std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Expr& what) {
+std::optional<std::string> Lowerer::find_import(const syntax::Expr& what) {
   const bool quoted = what.kind == syntax::ExprKind::string;
   if (!quoted && what.kind != syntax::ExprKind::name) {
     diags_.emit(Code::wrong_type, what.span,
@@ -98,7 +98,6 @@ std::optional<std::string> Lowerer::find_import(const Stmt& s, const syntax::Exp
   } else {
     for (const auto& c : candidates) b.note("looked for `" + c + "`");
   }
-  (void)s;
   return std::nullopt;
 }
 
@@ -109,7 +108,7 @@ void Lowerer::import(const Stmt& s) {
     return;
   }
   if (!check_args(s, 1, 1, {}, "import \"file.sinew\" | import module")) return;
-  auto path = find_import(s, *positional(s)[0]->value);
+  auto path = find_import(*positional(s)[0]->value);
   if (!path) return;
   for (size_t i = 0; i < file_stack_.size(); ++i) {
     if (canonical_path(sm_.file(file_stack_[i]).path()) != *path) continue;

@@ -116,7 +116,7 @@ class Lowerer {
   int swap_partner(const MirrorRequest& r, const std::string& key) const;
   void record_swaps(const MirrorRequest& r, const std::vector<bool>& used, ir::Mirror& record);
   void import(const syntax::Stmt& s);
-  std::optional<std::string> find_import(const syntax::Stmt& s, const syntax::Expr& what);
+  std::optional<std::string> find_import(const syntax::Expr& what);
   void lower_stmts_of(const syntax::File& file);
   // links.cpp: the parts of a link statement beyond `Ja Jb L K R`
   /// `x` or `(x, y, ...)`: names of nodes (resolved later), each described as `what`.

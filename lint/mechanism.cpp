@@ -92,12 +92,10 @@ class MechanismCheck {
       node_modes_[i].push_back(basis[j]);
     }
     if (free_dirs.empty()) return;
-    const ir::Node& n = m_.nodes[i];
     std::string how = free_dirs.size() == 1   ? "along " + format_dir(free_dirs[0])
                       : free_dirs.size() == 2 ? "in the plane of " + format_dir(free_dirs[0]) +
                                                     " and " + format_dir(free_dirs[1])
                                               : "in any direction";
-    (void)n;
     alone_[{parts_.part_of[i], how}].push_back(i);
   }
 

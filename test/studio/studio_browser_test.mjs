@@ -120,8 +120,21 @@ async function run(page, url) {
     `${(t.diagnostics_shown_ms - t.changed_ms).toFixed(0)} ms`);
   await page.waitForFunction(() => document.body.dataset.state === "failed", { timeout: 30000 });
   await shot("2-diagnostic");
-  await settle(page, () => page.keyboard.press("Backspace"));
-  compare("typo undone, case I", await pageTensions(page), cliTensions(model, ["--case", "I"]));
+  // The engine's fix (the diagnostic's `fixes`), applied from the editor's lint panel as a
+  // user would: it puts `EC` back, and the model solves as before.
+  const fix = want.fixes && want.fixes[0];
+  expect(`typo: the CLI's diagnostic carries a fix (${fix && fix.replacement})`, fix && fix.replacement === "EC");
+  await page.evaluate(() => window.studio.editor.focus());
+  await page.keyboard.down("Control");
+  await page.keyboard.down("Shift");
+  await page.keyboard.press("KeyM");
+  await page.keyboard.up("Shift");
+  await page.keyboard.up("Control");
+  await page.waitForSelector(".cm-panel.cm-panel-lint .cm-diagnosticAction", { timeout: 10000 });
+  await settle(page, () => page.click(".cm-panel.cm-panel-lint .cm-diagnosticAction"));
+  const fixedLine = await page.evaluate((ln) => window.studio.editor.state.doc.line(ln).text, line);
+  expect(`typo: the fix restored the line (${fixedLine.trim()})`, fixedLine.trim() === "force EC 25 N");
+  compare("typo fixed, case I", await pageTensions(page), cliTensions(model, ["--case", "I"]));
 
   await settle(page, () => page.select("#case", "II"));
   compare("case II", await pageTensions(page), cliTensions(model, ["--case", "II"]));

@@ -28,12 +28,19 @@ export function createEditor(parent, text, onChange) {
   });
 }
 
-// A quick fix when the help says `did you mean `X`?`: replace the primary span by X.
-function fixesOf(d, from, to) {
+// The engine's machine-applicable fixes (the diagnostic's `fixes`, docs/cli.md) in this file,
+// each a replacement of its own span. A did-you-mean without a fix (a name reached through
+// `J[i]`, which the span does not spell) offers none rather than a guess.
+function fixesOf(d, path, doc) {
   const actions = [];
-  for (const c of d.children || []) {
-    const m = /did you mean `([^`]+)`\?/.exec(c.message);
-    if (m) actions.push({ name: `use ${m[1]}`, apply: (view) => view.dispatch({ changes: { from, to, insert: m[1] } }) });
+  for (const f of d.fixes || []) {
+    if (f.span.file !== path) continue;
+    const from = offsetOf(doc, f.span.line_start, f.span.column_start);
+    const to = offsetOf(doc, f.span.line_end, f.span.column_end);
+    actions.push({
+      name: `use ${f.replacement}`,
+      apply: (view) => view.dispatch({ changes: { from, to, insert: f.replacement } }),
+    });
   }
   return actions;
 }
@@ -54,7 +61,7 @@ export function showDiagnostics(view, path, diagnostics) {
       severity: d.level === "error" ? "error" : d.level === "warning" ? "warning" : "info",
       source: d.code,
       message: d.message + (help ? "\n" + help : ""),
-      actions: fixesOf(d, from, to),
+      actions: fixesOf(d, path, doc),
     });
   }
   view.dispatch(setDiagnostics(view.state, marks));
