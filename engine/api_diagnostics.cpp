@@ -46,6 +46,8 @@ Diagnostic value_of(const support::Diagnostic& d, const support::SourceManager& 
     if (c.span) note.location = location_of(sm, *c.span);
     out.notes.push_back(std::move(note));
   }
+  for (const support::Fix& f : d.fixes)
+    if (auto at = location_of(sm, f.span)) out.fixes.push_back({f.message, *at, f.replacement});
   return out;
 }
 

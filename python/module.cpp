@@ -19,13 +19,12 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <type_traits>
 #include <set>
+#include <sinew/sinew.hpp>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <sinew/sinew.hpp>
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -195,10 +194,10 @@ struct PyBuilder {
 /// written back as `value * (1 N) * (1 mm)^2`.
 std::string compiled_text(const sinew::ParamInfo& p) {
   static const std::map<std::string, std::string> internal{
-      {"", ""},        {"mm", "mm"},   {"cm", "mm"},     {"m", "mm"},      {"N", "N"},
-      {"kN", "N"},     {"Pa", "MPa"},  {"kPa", "MPa"},   {"MPa", "MPa"},   {"GPa", "MPa"},
-      {"N/mm^2", "MPa"}, {"N/mm\xC2\xB2", "MPa"}, {"N/mm2", "MPa"}, {"N/mm", "N/mm"},
-      {"deg", "rad"},  {"rad", "rad"}};
+      {"", ""},         {"mm", "mm"},     {"cm", "mm"},      {"m", "mm"},
+      {"N", "N"},       {"kN", "N"},      {"Pa", "MPa"},     {"kPa", "MPa"},
+      {"MPa", "MPa"},   {"GPa", "MPa"},   {"N/mm^2", "MPa"}, {"N/mm\xC2\xB2", "MPa"},
+      {"N/mm2", "MPa"}, {"N/mm", "N/mm"}, {"deg", "rad"},    {"rad", "rad"}};
   char buffer[64];
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, p.value);  // round-trip
   std::string text(buffer, ec == std::errc() ? end : buffer);
@@ -236,10 +235,10 @@ struct Changes {
       try {
         out.emplace_back(name, value.template cast<T>());
       } catch (const py::cast_error&) {
-        throw py::type_error(std::string(what) + " `" + name + "`: expected " +
-                             (std::is_same_v<T, sinew::Vec3> ? "(x, y, z), three numbers"
-                                                              : "a number") +
-                             ", got " + std::string(py::repr(value)));
+        throw py::type_error(
+            std::string(what) + " `" + name + "`: expected " +
+            (std::is_same_v<T, sinew::Vec3> ? "(x, y, z), three numbers" : "a number") + ", got " +
+            std::string(py::repr(value)));
       }
     }
     return out;
@@ -341,6 +340,26 @@ PYBIND11_MODULE(_sinew, m) {
         return "<sinew.Note " + std::string(level_name(n.level)) + ": " + n.message + ">";
       });
 
+  py::class_<sinew::DiagnosticFix>(
+      m, "Fix",
+      "A machine-applicable edit: replace `length` code points at (file, line, column) by "
+      "`replacement`. Its message is also one of the diagnostic's help notes.")
+      .def_readonly("message", &sinew::DiagnosticFix::message, "e.g. \"did you mean `EC`?\"")
+      .def_readonly("replacement", &sinew::DiagnosticFix::replacement, "The text to put there.")
+      .def_property_readonly(
+          "file", [](const sinew::DiagnosticFix& f) { return f.location.file; },
+          "The file to edit.")
+      .def_property_readonly(
+          "line", [](const sinew::DiagnosticFix& f) { return f.location.line; }, "1-based line.")
+      .def_property_readonly(
+          "column", [](const sinew::DiagnosticFix& f) { return f.location.column; },
+          "1-based column in code points.")
+      .def_property_readonly(
+          "length", [](const sinew::DiagnosticFix& f) { return f.location.length; },
+          "How many code points to replace.")
+      .def("__repr__",
+           [](const sinew::DiagnosticFix& f) { return "<sinew.Fix " + f.message + ">"; });
+
   py::class_<sinew::Diagnostic>(
       m, "Diagnostic",
       "One diagnostic: code (\"E0201\"), name (\"unknown-joint\"), level, message, the primary "
@@ -378,6 +397,7 @@ PYBIND11_MODULE(_sinew, m) {
           },
           "The primary span's length in code points, or None.")
       .def_readonly("notes", &sinew::Diagnostic::notes, "list of Note.")
+      .def_readonly("fixes", &sinew::Diagnostic::fixes, "list of Fix (machine-applicable edits).")
       .def("__repr__", [](const sinew::Diagnostic& d) {
         std::string where;
         if (d.location)
@@ -451,7 +471,8 @@ PYBIND11_MODULE(_sinew, m) {
       .def_readonly("solver", &sinew::SolveReport::solver, "\"newton\" or \"relax\".")
       .def_readonly("strategy", &sinew::SolveReport::strategy,
                     "newton: the strategy that produced the result.")
-      .def_readonly("iterations", &sinew::SolveReport::iterations, "Iterations of the strategy that produced the result.")
+      .def_readonly("iterations", &sinew::SolveReport::iterations,
+                    "Iterations of the strategy that produced the result.")
       .def_readonly("residual", &sinew::SolveReport::residual,
                     "N, the largest residual force on a free coordinate.")
       .def_readonly("checked_residual", &sinew::SolveReport::checked_residual,
@@ -500,8 +521,8 @@ PYBIND11_MODULE(_sinew, m) {
           "reactions",
           [](PyResult& r) {
             if (!r.reactions)
-              r.reactions = PyResult::node_matrix(
-                  r.r, [](const sinew::NodeResult& n) { return n.reaction; });
+              r.reactions =
+                  PyResult::node_matrix(r.r, [](const sinew::NodeResult& n) { return n.reaction; });
             return r.reactions;
           },
           "numpy float64 array (nodes x 3): support forces, N; NaN rows for nodes without "
@@ -510,8 +531,8 @@ PYBIND11_MODULE(_sinew, m) {
           "contacts",
           [](PyResult& r) {
             if (!r.contacts)
-              r.contacts = PyResult::node_matrix(
-                  r.r, [](const sinew::NodeResult& n) { return n.contact; });
+              r.contacts =
+                  PyResult::node_matrix(r.r, [](const sinew::NodeResult& n) { return n.contact; });
             return r.contacts;
           },
           "numpy float64 array (nodes x 3): forces surfaces apply to nodes, N; NaN rows for "
@@ -631,7 +652,8 @@ PYBIND11_MODULE(_sinew, m) {
         return "<sinew.NodeInfo " + n.name + " (" + n.kind + ")>";
       });
   py::class_<sinew::ElementInfo>(m, "ElementInfo", "An element of the compiled model.")
-      .def_readonly("name", &sinew::ElementInfo::name, "The element's name (submodel instances prefixed: \"radial.LB\").")
+      .def_readonly("name", &sinew::ElementInfo::name,
+                    "The element's name (submodel instances prefixed: \"radial.LB\").")
       .def_readonly("kind", &sinew::ElementInfo::kind, "bone, muscle, tendon, pulley, ligament.")
       .def_readonly("law", &sinew::ElementInfo::law,
                     "linear, tension_linear, toe_linear, ..., force_source, hill.")
@@ -651,8 +673,9 @@ PYBIND11_MODULE(_sinew, m) {
                     "number given for it is read in this unit.")
       .def("__float__", [](const sinew::ParamInfo& p) { return p.value; })
       .def("__repr__", [](const sinew::ParamInfo& p) {
-        return "<sinew.Param " + p.name + " = " + py::repr(py::float_(p.value)).cast<std::string>() +
-               " (internal units; written in " + (p.unit.empty() ? "no unit" : p.unit) + ")>";
+        return "<sinew.Param " + p.name + " = " +
+               py::repr(py::float_(p.value)).cast<std::string>() + " (internal units; written in " +
+               (p.unit.empty() ? "no unit" : p.unit) + ")>";
       });
 
   py::class_<PyModel>(m, "Model",
@@ -661,8 +684,7 @@ PYBIND11_MODULE(_sinew, m) {
       .def_property_readonly(
           "nodes", [](const PyModel& p) { return p.model->nodes(); }, "list of NodeInfo.")
       .def_property_readonly(
-          "elements", [](const PyModel& p) { return p.model->elements(); },
-          "list of ElementInfo.")
+          "elements", [](const PyModel& p) { return p.model->elements(); }, "list of ElementInfo.")
       .def_property_readonly(
           "node_names",
           [](const PyModel& p) {
@@ -714,8 +736,8 @@ PYBIND11_MODULE(_sinew, m) {
             }
             return wrap_result(std::move(r));
           },
-          "case"_a = py::none(), "solver"_a = "newton", "tolerance"_a = 1e-9,
-          "threshold"_a = 0.25, "max_iterations"_a = 0,
+          "case"_a = py::none(), "solver"_a = "newton", "tolerance"_a = 1e-9, "threshold"_a = 0.25,
+          "max_iterations"_a = 0,
           "Solves one case (None: the first, or the model as written) and returns a Result.\n\n"
           "solver: \"newton\" or \"relax\"; tolerance: newton's stopping residual, N; "
           "threshold: relax's stopping residual, N; max_iterations: 0 for the solver's default "
@@ -736,21 +758,20 @@ PYBIND11_MODULE(_sinew, m) {
             for (sinew::Result& r : all) out.append(wrap_result(std::move(r)));
             return out;
           },
-          "solver"_a = "newton", "tolerance"_a = 1e-9, "threshold"_a = 0.25,
-          "max_iterations"_a = 0,
+          "solver"_a = "newton", "tolerance"_a = 1e-9, "threshold"_a = 0.25, "max_iterations"_a = 0,
           "Solves every case in order (the model as written when it has none): list of Result. "
           "Options as solve(). Releases the GIL.")
       .def(
           "solver",
           [](const PyModel& p, const py::object& case_name, const std::string& solver,
              double tolerance, double threshold, int max_iterations, bool warm_start) {
-            const sinew::SolveOptions options = solve_options(case_name, solver, tolerance,
-                                                              threshold, max_iterations, warm_start);
+            const sinew::SolveOptions options =
+                solve_options(case_name, solver, tolerance, threshold, max_iterations, warm_start);
             py::gil_scoped_release nogil;
             return std::make_unique<PySolver>(p.model, options);
           },
-          "case"_a = py::none(), "solver"_a = "newton", "tolerance"_a = 1e-9,
-          "threshold"_a = 0.25, "max_iterations"_a = 0, "warm_start"_a = true,
+          "case"_a = py::none(), "solver"_a = "newton", "tolerance"_a = 1e-9, "threshold"_a = 0.25,
+          "max_iterations"_a = 0, "warm_start"_a = true,
           "A kept Solver for one case: set up once (packed model, pattern, ordering, symbolic "
           "factorisation), then solved again and again with changed inputs, each solve "
           "warm-started from the last equilibrium (warm_start=False: from the start geometry, "
@@ -773,8 +794,8 @@ PYBIND11_MODULE(_sinew, m) {
           "solve",
           [](PySolver& s, const py::object& loads, const py::object& forces,
              const py::object& lengths, const py::object& params, const py::object& activations,
-             const py::object& rest_lengths, const py::object& moduli,
-             const py::object& positions, bool keep) {
+             const py::object& rest_lengths, const py::object& moduli, const py::object& positions,
+             bool keep) {
             Changes c;
             c.loads = Changes::items<sinew::Vec3>(loads, "loads");
             c.forces = Changes::items<double>(forces, "forces");
@@ -1031,8 +1052,7 @@ PYBIND11_MODULE(_sinew, m) {
       .def(
           "load",
           [](py::object self, const std::string& node, const sinew::Vec3& force) {
-            with_builder(self.cast<PyBuilder&>(),
-                         [&](sinew::Builder& b) { b.load(node, force); });
+            with_builder(self.cast<PyBuilder&>(), [&](sinew::Builder& b) { b.load(node, force); });
             return self;
           },
           "node"_a, "force"_a,

@@ -59,6 +59,14 @@ struct DiagnosticNote {
   std::optional<Location> location;
 };
 
+/// A machine-applicable edit (docs/cli.md, `fixes`): replace the text at `location` by
+/// `replacement`. Its message is also one of the diagnostic's help notes.
+struct DiagnosticFix {
+  std::string message;      ///< e.g. "did you mean `EC`?"
+  Location location;        ///< the text to replace (length in code points)
+  std::string replacement;  ///< what to put there
+};
+
 struct Diagnostic {
   std::string code;  ///< stable, e.g. "E0201"
   std::string name;  ///< kebab-case, e.g. "unknown-joint"
@@ -67,6 +75,7 @@ struct Diagnostic {
   std::optional<Location> location;   ///< the primary span; none for e.g. a missing file
   std::string label;                  ///< the primary span's label
   std::vector<DiagnosticNote> notes;  ///< notes and help lines ("did you mean ...")
+  std::vector<DiagnosticFix> fixes;   ///< machine-applicable edits, in the order given
 };
 
 /// The diagnostics of one compile or solve, in source order, with the CLI's renderers.

@@ -65,6 +65,26 @@ TEST_CASE("api: a mistake is a diagnostic value with code, place and rendering")
   CHECK(c.diagnostics.sarif().find("\"version\": \"2.1.0\"") != std::string::npos);
 }
 
+TEST_CASE("api: a did-you-mean carries its machine-applicable fix") {
+  const std::string text =
+      "A = JOINT 0 0 0 1 /GROUNDED\nBODY = JOINT 10 0 0 1\nT = TENDON A BODX 10 1e9 0.5\n";
+  sinew::Compilation c = sinew::compile_string(text, "fix.sinew");
+  REQUIRE_FALSE(c);
+  const sinew::Diagnostic& d = c.diagnostics.all().front();
+  REQUIRE(d.fixes.size() == 1);
+  const sinew::DiagnosticFix& f = d.fixes.front();
+  CHECK(f.replacement == "BODY");
+  CHECK(f.message == "did you mean `BODY`?");
+  CHECK(f.location.file == "fix.sinew");
+  CHECK(f.location.line == 3);
+  CHECK(f.location.column == 14);
+  CHECK(f.location.length == 4);
+  // Applied, the model compiles.
+  std::string fixed = text;
+  fixed.replace(text.find("BODX"), 4, f.replacement);
+  CHECK(sinew::compile_string(fixed, "fix.sinew"));
+}
+
 TEST_CASE("api: a missing file is a diagnostic without a location") {
   sinew::Compilation c = sinew::compile_file("/nonexistent/model.sinew");
   REQUIRE_FALSE(c);

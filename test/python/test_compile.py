@@ -57,6 +57,9 @@ def test_did_you_mean_is_a_note():
     assert d.file == "<string>"
     assert [(n.level, n.message) for n in d.notes] == [("help", "did you mean `BODY`?")]
     assert all(n.level in ("note", "help") for n in d.notes)
+    assert [(f.replacement, f.file, f.line, f.column, f.length) for f in d.fixes] == [
+        ("BODY", "<string>", 3, 14, 4)]
+    assert d.fixes[0].message == "did you mean `BODY`?"
 
 
 def test_missing_file_has_no_place():
