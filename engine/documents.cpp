@@ -82,4 +82,29 @@ CheckedDocument check_document(const DocumentStore& store, const std::string& pa
   return out;
 }
 
+size_t solve_document(CheckedDocument& doc, const runtime::SolverOptions& options) {
+  if (!doc.model) return 0;
+  for (const auto& d : doc.diagnostics)
+    if (d.severity == support::Severity::error) return 0;
+  support::DiagnosticEngine& diags = doc.session->diags();
+  const size_t before = diags.diagnostics().size();
+  size_t solved = 0;
+  try {
+    if (doc.model->cases.empty()) {
+      solve_and_report(*doc.model, std::nullopt, options, diags);
+      ++solved;
+    }
+    for (size_t c = 0; c < doc.model->cases.size(); ++c, ++solved)
+      solve_and_report(*doc.model, ir::CaseId(static_cast<int32_t>(c)), options, diags);
+  } catch (const std::exception& e) {
+    diags.emit_global(support::Code::internal_error,
+                      std::string("internal error while solving: ") + e.what());
+  }
+  if (diags.diagnostics().size() == before) return solved;
+  doc.diagnostics.clear();
+  for (auto& d : diags.sorted())
+    if (!d.suppressed) doc.diagnostics.push_back(std::move(d));
+  return solved;
+}
+
 }  // namespace sinew::engine

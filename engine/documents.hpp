@@ -12,6 +12,7 @@
 #include "engine/session.hpp"
 #include "frontend/compile.hpp"
 #include "ir/model.hpp"
+#include "runtime/solve.hpp"
 
 namespace sinew::engine {
 
@@ -53,5 +54,11 @@ struct CheckedDocument {
 /// error is E0009 among the diagnostics, never an exception.
 CheckedDocument check_document(const DocumentStore& store, const std::string& path,
                                const frontend::CompileOptions& options = {});
+
+/// Solves every case of a checked document that compiled without errors (the model as
+/// written when it has no cases) as `sinew run` does, and adds what the solves report at the
+/// source (S7001-S7004 at the worst node, S7010/S7011, S7005) to its diagnostics, in source
+/// order. Returns how many cases were solved (0 when it did not compile or has errors).
+size_t solve_document(CheckedDocument& doc, const runtime::SolverOptions& options = {});
 
 }  // namespace sinew::engine

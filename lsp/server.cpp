@@ -109,13 +109,33 @@ void Server::notification(const std::string& method, const Json& params) {
   if (method == "textDocument/didOpen") return did_open(params);
   if (method == "textDocument/didChange") return did_change(params);
   if (method == "textDocument/didClose") return did_close(params);
-  // initialized, $/cancelRequest, $/setTrace, didSave, workspace/...: nothing to do.
+  if (method == "workspace/didChangeConfiguration") return did_change_configuration(params);
+  // initialized, $/cancelRequest, $/setTrace, didSave, other workspace/...: nothing to do.
+}
+
+// Options, from initializationOptions or settings.sinew: {"solve": true} adds the solve of
+// every case (S7xxx) to the diagnostics of each check (docs/lsp.md). Other keys are ignored.
+void Server::set_options(const Json& options) {
+  if (!options.is_object()) return;
+  const auto it = options.find("solve");
+  if (it != options.end() && it->is_boolean()) solve_ = it->get<bool>();
+}
+
+void Server::did_change_configuration(const Json& params) {
+  const Json settings = params.value("settings", Json::object());
+  if (!settings.is_object()) return;
+  const bool before = solve_;
+  set_options(settings.value("sinew", Json::object()));
+  if (solve_ == before) return;
+  std::vector<std::string> open;
+  for (const auto& [uri, a] : analyses_) open.push_back(uri);
+  for (const auto& uri : open) check_one(uri);
 }
 
 Json Server::initialize(const Json& params) {
   if (initialized_) throw RpcError{kInvalidRequest, "`initialize` was already received"};
-  (void)params;
   initialized_ = true;
+  set_options(params.value("initializationOptions", Json::object()));
   Json caps = {
       {"positionEncoding", "utf-16"},
       {"textDocumentSync", {{"openClose", true}, {"change", 1}}},  // full text

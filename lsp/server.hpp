@@ -58,6 +58,8 @@ class Server {
   void did_open(const Json& params);
   void did_change(const Json& params);
   void did_close(const Json& params);
+  void did_change_configuration(const Json& params);
+  void set_options(const Json& options);
   /// Checks `uri` and re-checks the open documents that import it.
   void check(const std::string& uri);
   void check_one(const std::string& uri);
@@ -91,6 +93,7 @@ class Server {
   std::map<std::string, Analysis> analyses_;       ///< by URI
   std::map<std::string, std::string> uri_by_key_;  ///< canonical path -> the client's URI
   bool initialized_ = false, shutdown_ = false;
+  bool solve_ = false;  ///< also solve each checked document's cases (option "solve")
 };
 
 /// Reads messages from `in` until `exit` or the end of the input; the exit code.

@@ -105,6 +105,7 @@ void Server::check(const std::string& uri) {
 void Server::check_one(const std::string& uri) {
   Analysis fresh;
   fresh.checked = engine::check_document(store_, path_for_uri(uri));
+  if (solve_) engine::solve_document(fresh.checked);
   auto it = analyses_.find(uri);
   if (it != analyses_.end()) fresh.published = std::move(it->second.published);
   Analysis& a = analyses_[uri] = std::move(fresh);

@@ -76,9 +76,11 @@ class Client:
         return self.wait(lambda m: m.get("method") == "textDocument/publishDiagnostics"
                          and m["params"]["uri"] == uri, timeout)["params"]
 
-    def initialize(self, root_uri=None):
-        result = self.request("initialize", {"processId": None, "rootUri": root_uri,
-                                             "capabilities": {}})
+    def initialize(self, root_uri=None, options=None):
+        params = {"processId": None, "rootUri": root_uri, "capabilities": {}}
+        if options is not None:
+            params["initializationOptions"] = options
+        result = self.request("initialize", params)
         self.notify("initialized")
         return result
 

@@ -285,5 +285,57 @@ def main():
     print("lsp session: ok")
 
 
+FLOATING = """% nothing is grounded: the solve fails at C
+A = JOINT 0 0 0 1
+B = JOINT 60 0 0 1
+C = JOINT 30 -20 0 1
+AC = TENDON A C 35 mm 1 GPa 0.5 mm
+BC = TENDON B C 35 mm 1 GPa 0.5 mm
+case I {
+  load C (0, -10, 0) N
+}
+"""
+
+
+def solve_codes(params):
+    return [(d["code"], d["range"]["start"]["line"]) for d in params["diagnostics"]
+            if d["code"].startswith("S7")]
+
+
+def solve_option(binary, work):
+    """initializationOptions {"solve": true}: each check also solves the cases (S7xxx at the
+    worst node); workspace/didChangeConfiguration settings.sinew.solve turns it off and on."""
+    (work / "floating.sinew").write_text(FLOATING, encoding="utf-8")
+    uri = (work / "floating.sinew").resolve().as_uri()
+    c = Client(binary, cwd=str(work))
+    c.initialize(work.resolve().as_uri(), {"solve": True})
+    c.notify("textDocument/didOpen", {"textDocument": {
+        "uri": uri, "languageId": "sinew", "version": 1, "text": FLOATING}})
+    solved = c.diagnostics(uri)
+    check(("S7001", 3) in solve_codes(solved), f"S7001 at C with solve on: {solved}")
+    s7001 = next(d for d in solved["diagnostics"] if d["code"] == "S7001")
+    check(s7001["severity"] == 1 and "newton tried" in s7001["message"]
+          and any("W1002" in r["message"] for r in s7001.get("relatedInformation", [])),
+          f"S7001 as an error, its notes, the lint that explains it as related: {s7001}")
+    c.notify("workspace/didChangeConfiguration", {"settings": {"sinew": {"solve": False}}})
+    off = c.diagnostics(uri)
+    check(solve_codes(off) == [], f"no S7xxx with solve off: {off}")
+    check(any(d["code"] == "W1002" for d in off["diagnostics"]), f"the lint stays: {off}")
+    c.notify("workspace/didChangeConfiguration", {"settings": {"sinew": {"solve": True}}})
+    check(("S7001", 3) in solve_codes(c.diagnostics(uri)), "S7001 again with solve on")
+    # A model with an error is not solved.
+    broken = FLOATING.replace("load C", "load Q")
+    c.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 2},
+                                        "contentChanges": [{"text": broken}]})
+    bad = c.diagnostics(uri)
+    check(solve_codes(bad) == [] and any(d["code"] == "E0201" for d in bad["diagnostics"]),
+          f"an error, no solve: {bad}")
+    check(c.request("shutdown")["result"] is None, "shutdown (solve)")
+    c.notify("exit")
+    check(c.proc.wait(timeout=30) == 0, "exit (solve)")
+    print("lsp solve option: ok")
+
+
 if __name__ == "__main__":
     main()
+    solve_option(sys.argv[1], pathlib.Path(sys.argv[2]))
