@@ -12,7 +12,12 @@ function activate(context) {
     "sinew",
     "sinew",
     { run: server, debug: server },
-    { documentSelector: [{ scheme: "file", language: "sinew" }] }
+    {
+      documentSelector: [{ scheme: "file", language: "sinew" }],
+      // `sinew.solve` at start, and settings.sinew on every change of the `sinew` section.
+      initializationOptions: { solve: vscode.workspace.getConfiguration("sinew").get("solve") },
+      synchronize: { configurationSection: "sinew" },
+    }
   );
   context.subscriptions.push(client);
   return client.start();
