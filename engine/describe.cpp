@@ -100,6 +100,22 @@ std::string generated(const ir::Model& m, const std::string& prefix, bool suffix
   return out + (names.size() > 8 ? ", ..." : "");
 }
 
+// An element's tension and length in the first solved case (the server's `solve` option).
+std::string solved_text(const ir::Model& m, const std::vector<runtime::CaseResult>& solved,
+                        const NameDef& def, std::string_view written_at_use) {
+  if (solved.empty()) return {};
+  auto id = m.find_element(std::string(written_at_use.empty() ? def.written : written_at_use));
+  if (!id) id = m.find_element(def.written);
+  if (!id) return {};
+  const runtime::CaseResult& first = solved.front();
+  if (!first.report.converged() || id->index() >= first.elements.size())
+    return fmt::format("\n\ncase `{}`: not solved ({})", first.name,
+                       runtime::to_string(first.report.status));
+  const runtime::ElementResult& r = first.elements[id->index()];
+  return fmt::format("\n\ncase `{}`: tension {:.6g} N, length {:.6g} mm{}", first.name, r.tension,
+                     r.length, r.slack ? " (slack)" : "");
+}
+
 }  // namespace
 
 std::string DocumentIndex::describe(const NameDef& def, std::string_view written_at_use) const {
@@ -118,6 +134,8 @@ std::string DocumentIndex::describe(const NameDef& def, std::string_view written
     if (facts.empty() && def.kind <= NameKind::surface)
       facts = generated(*checked_.model, "." + def.written, true);
     if (!facts.empty()) out += "\n\n" + facts;
+    if (def.kind == NameKind::element)
+      out += solved_text(*checked_.model, checked_.solved, def, written_at_use);
   }
   const support::LineCol at = file.line_col(def.stmt_span.begin);
   std::string_view line = file.line_text(at.line);

@@ -90,12 +90,13 @@ size_t solve_document(CheckedDocument& doc, const runtime::SolverOptions& option
   const size_t before = diags.diagnostics().size();
   size_t solved = 0;
   try {
-    if (doc.model->cases.empty()) {
-      solve_and_report(*doc.model, std::nullopt, options, diags);
-      ++solved;
-    }
-    for (size_t c = 0; c < doc.model->cases.size(); ++c, ++solved)
-      solve_and_report(*doc.model, ir::CaseId(static_cast<int32_t>(c)), options, diags);
+    doc.solved.clear();
+    if (doc.model->cases.empty())
+      doc.solved.push_back(solve_and_report(*doc.model, std::nullopt, options, diags));
+    for (size_t c = 0; c < doc.model->cases.size(); ++c)
+      doc.solved.push_back(
+          solve_and_report(*doc.model, ir::CaseId(static_cast<int32_t>(c)), options, diags));
+    solved = doc.solved.size();
   } catch (const std::exception& e) {
     diags.emit_global(support::Code::internal_error,
                       std::string("internal error while solving: ") + e.what());

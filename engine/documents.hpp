@@ -47,6 +47,7 @@ struct CheckedDocument {
   support::FileId file;              ///< the document; invalid when it could not be read
   std::optional<ir::Model> model;    ///< the verified IR, when it compiled
   std::vector<support::Diagnostic> diagnostics;  ///< in source order, suppressed ones left out
+  std::vector<runtime::CaseResult> solved;       ///< solve_document's results, in case order
 };
 
 /// Compiles, verifies and lints `path` as `sinew check` does (under the nearest

@@ -2,7 +2,9 @@
 after non-ASCII text on its line, one in an imported file), a change that fixes one, hover,
 definition into an imported file, references, documentSymbol, completion, rename, shutdown,
 exit. Usage: lsp_session_test.py SINEW WORKDIR"""
+import json
 import os
+import subprocess
 import pathlib
 import sys
 
@@ -323,9 +325,25 @@ def solve_option(binary, work):
     check(any(d["code"] == "W1002" for d in off["diagnostics"]), f"the lint stays: {off}")
     c.notify("workspace/didChangeConfiguration", {"settings": {"sinew": {"solve": True}}})
     check(("S7001", 3) in solve_codes(c.diagnostics(uri)), "S7001 again with solve on")
+    # Grounded, it solves: the hover of an element gives its tension and length in case I,
+    # as `sinew run` has them.
+    grounded = FLOATING.replace("A = JOINT 0 0 0 1", "A = JOINT 0 0 0 1 /GROUNDED").replace(
+        "B = JOINT 60 0 0 1", "B = JOINT 60 0 0 1 /GROUNDED")
+    c.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 2},
+                                        "contentChanges": [{"text": grounded}]})
+    check(solve_codes(c.diagnostics(uri)) == [], "the grounded model solves")
+    (work / "grounded.sinew").write_text(grounded, encoding="utf-8")
+    run = subprocess.run([binary, "run", str(work / "grounded.sinew"), "--format", "json"],
+                         capture_output=True, text=True, check=True)
+    ac = next(e for e in json.loads(run.stdout)["cases"][0]["elements"] if e["name"] == "AC")
+    hover = c.request("textDocument/hover", {"textDocument": {"uri": uri},
+                                             "position": pos(grounded, "AC =")})["result"]
+    shown = hover["contents"]["value"]
+    want = f"case `I`: tension {ac['tension_N']:.6g} N, length {ac['length_mm']:.6g} mm"
+    check(want in shown, f"hover of AC: {want!r} in {shown!r}")
     # A model with an error is not solved.
     broken = FLOATING.replace("load C", "load Q")
-    c.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 2},
+    c.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 3},
                                         "contentChanges": [{"text": broken}]})
     bad = c.diagnostics(uri)
     check(solve_codes(bad) == [] and any(d["code"] == "E0201" for d in bad["diagnostics"]),
