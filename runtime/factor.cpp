@@ -178,7 +178,7 @@ std::vector<int> SparseFactor::ordering(const Sparse& full, Factorization mode) 
 
 void SparseFactor::analyze(const Sparse& upper) {
   if (backend_ == Backend::simplicial) {
-    ldlt_.analyzePattern(upper);
+    ldlt_.analyze_in_place(upper);
     return;
   }
   cholmod_common& c = cholmod_->common;
@@ -238,7 +238,7 @@ bool SparseFactor::factorize(const Sparse& upper) {
 void SparseFactor::fall_back_to_simplicial(const Sparse& upper) {
   backend_ = Backend::simplicial;
   cholmod_.reset();
-  ldlt_.analyzePattern(upper);
+  ldlt_.analyze_in_place(upper);
 }
 
 #else  // no CHOLMOD: the simplicial backend only
@@ -248,7 +248,7 @@ struct SparseFactor::Cholmod {};
 std::vector<int> SparseFactor::ordering(const Sparse& full, Factorization) {
   return eigen_amd(full);
 }
-void SparseFactor::analyze(const Sparse& upper) { ldlt_.analyzePattern(upper); }
+void SparseFactor::analyze(const Sparse& upper) { ldlt_.analyze_in_place(upper); }
 bool SparseFactor::factorize(const Sparse& upper) {
   ldlt_.factorize_in_place(upper);
   return ldlt_.info() == Eigen::Success;
@@ -261,7 +261,7 @@ SparseFactor::SparseFactor() = default;
 SparseFactor::~SparseFactor() = default;
 
 double SparseFactor::min_pivot(Index* at) const {
-  const Eigen::VectorXd& d = backend_ == Backend::simplicial ? ldlt_.vectorD() : pivots_;
+  const Eigen::VectorXd& d = backend_ == Backend::simplicial ? ldlt_.diagonal() : pivots_;
   if (d.size() == 0) return 0;
   Index k = 0;
   const double v = d.minCoeff(&k);
@@ -270,7 +270,7 @@ double SparseFactor::min_pivot(Index* at) const {
 }
 
 double SparseFactor::max_abs_pivot() const {
-  const Eigen::VectorXd& d = backend_ == Backend::simplicial ? ldlt_.vectorD() : pivots_;
+  const Eigen::VectorXd& d = backend_ == Backend::simplicial ? ldlt_.diagonal() : pivots_;
   return d.size() == 0 ? 0 : d.cwiseAbs().maxCoeff();
 }
 
@@ -282,7 +282,7 @@ void SparseFactor::solve_in_place(Eigen::VectorXd& rhs) {
   }
 #endif
   ldlt_.matrixL().solveInPlace(rhs);
-  rhs = rhs.cwiseQuotient(ldlt_.vectorD());
+  rhs.array() /= ldlt_.diagonal().array();
   ldlt_.matrixU().solveInPlace(rhs);
 }
 

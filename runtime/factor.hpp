@@ -56,6 +56,15 @@ class SparseFactor {
   class Ldlt : public Eigen::SimplicialLDLT<Sparse, Eigen::Upper, Eigen::NaturalOrdering<int>> {
    public:
     void factorize_in_place(const Sparse& a) { this->template factorize_preordered<true>(a); }
+    /// D by reference: Eigen's vectorD() returns a copy (an aligned malloc per call, which
+    /// counting operator new does not see).
+    const Eigen::VectorXd& diagonal() const { return this->m_diag; }
+    /// Sizes D with the pattern: the first factorisation would allocate it (inside an
+    /// iteration) otherwise.
+    void analyze_in_place(const Sparse& a) {
+      this->analyzePattern(a);
+      this->m_diag.resize(a.rows());
+    }
   };
   struct Cholmod;
   std::vector<int> eigen_amd(const Sparse& full);  ///< sets the simplicial backend

@@ -1,4 +1,7 @@
-// No heap allocation inside a Newton iteration after set-up: operator new is counted.
+// No heap allocation inside a Newton iteration after set-up: operator new is counted, and
+// (outside the sanitizers, which own malloc) every malloc, calloc, realloc and aligned
+// allocation of the process too — Eigen's temporaries and C libraries allocate there.
+#include <Eigen/Core>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -17,6 +20,47 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SINEW_COUNT_MALLOC 0
+#else
+#define SINEW_COUNT_MALLOC 1
+// glibc's own entry points, under the interposed names below.
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+
+void* malloc(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+void* aligned_alloc(std::size_t align, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(align, n);
+}
+void* memalign(std::size_t align, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(align, n);
+}
+int posix_memalign(void** out, std::size_t align, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  *out = __libc_memalign(align, n);
+  return *out ? 0 : 12;  // ENOMEM
+}
+void free(void* p) { __libc_free(p); }
+}
+#endif
+
 // The replacements below pair malloc with free; GCC, seeing an inlined `operator delete` call
 // free() on memory from `operator new`, warns of a mismatch that is not there.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -26,12 +70,13 @@ std::atomic<long> g_allocations{0};
 // Every replaceable form, so that each allocation and its release go through one pair
 // (malloc / free), also under AddressSanitizer.
 namespace {
+// Counted once: by malloc itself where it is interposed.
 void* counted(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (!SINEW_COUNT_MALLOC) g_allocations.fetch_add(1, std::memory_order_relaxed);
   return std::malloc(n == 0 ? 1 : n);
 }
 void* counted_aligned(std::size_t n, std::align_val_t a) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (!SINEW_COUNT_MALLOC) g_allocations.fetch_add(1, std::memory_order_relaxed);
   const auto align = static_cast<std::size_t>(a);
   return std::aligned_alloc(align, (n + align - 1) / align * align);
 }
@@ -102,25 +147,36 @@ long sum(const std::vector<long>& v) {
 }  // namespace
 
 TEST_CASE("a Newton iteration allocates nothing", "[runtime][newton][alloc]") {
-  CHECK(sum(allocations_per_iteration(runtime::Factorization::simplicial, 6)) == 0);
-  CHECK(sum(allocations_per_iteration(runtime::Factorization::simplicial, 12)) == 0);
+  for (int side : {6, 12}) {
+    const std::vector<long> counts =
+        allocations_per_iteration(runtime::Factorization::simplicial, side);
+    INFO("side " << side << ": " << Catch::Detail::stringify(counts));
+    CHECK(sum(counts) == 0);
+  }
   // The counter works: the report's detail string and the like do allocate.
   const long before = g_allocations.load();
   // A direct call: a new-expression's allocation may be elided by the optimiser.
   void* probe = ::operator new(16);
   ::operator delete(probe);
   CHECK(g_allocations.load() == before + 1);
+  if (SINEW_COUNT_MALLOC) {  // and malloc's are seen (an Eigen temporary goes there)
+    void* volatile raw = std::malloc(24);
+    std::free(raw);
+    CHECK(g_allocations.load() == before + 2);
+    Eigen::VectorXd copy = Eigen::VectorXd::Ones(8);
+    CHECK(g_allocations.load() == before + 3);
+  }
 }
 
 #ifdef SINEW_HAVE_CHOLMOD
 namespace {
 // CHOLMOD allocates through SuiteSparse_config (malloc, not operator new): count those too.
 void* counted_calloc(std::size_t n, std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (!SINEW_COUNT_MALLOC) g_allocations.fetch_add(1, std::memory_order_relaxed);
   return std::calloc(n, size);
 }
 void* counted_realloc(void* p, std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (!SINEW_COUNT_MALLOC) g_allocations.fetch_add(1, std::memory_order_relaxed);
   return std::realloc(p, n);
 }
 }  // namespace
