@@ -58,8 +58,7 @@ DiagnosticBuilder& DiagnosticBuilder::help(std::string message, std::optional<Sp
   d_.children.push_back({Severity::help, std::move(message), span});
   return *this;
 }
-DiagnosticBuilder& DiagnosticBuilder::fix(Span span, std::string replacement,
-                                          std::string message) {
+DiagnosticBuilder& DiagnosticBuilder::fix(Span span, std::string replacement, std::string message) {
   d_.children.push_back({Severity::help, message, std::nullopt});
   d_.fixes.push_back({std::move(message), span, std::move(replacement)});
   return *this;
@@ -198,10 +197,46 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 
 namespace {
 
-std::string lowered(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
+bool equal_ignoring_case(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
+      return false;
+  return true;
+}
+
+// edit_distance(a, b) when it is at most `limit`, else limit + 1: only the band |i - j| <=
+// limit is computed, and a row whose every entry exceeds the limit ends it. Candidates are
+// scanned by the hundred thousand (every node of a generated model), so no allocation either.
+size_t edit_distance_within(std::string_view a, std::string_view b, size_t limit) {
+  const size_t far = limit + 1, n = b.size();
+  if ((a.size() > n ? a.size() - n : n - a.size()) > limit) return far;
+  thread_local std::vector<size_t> before, prev, cur;  // rows i - 2, i - 1, i
+  before.resize(n + 1);
+  prev.resize(n + 1);
+  cur.resize(n + 1);
+  for (size_t j = 0; j <= std::min(n, limit); ++j) prev[j] = j;
+  if (limit + 1 <= n) prev[limit + 1] = far;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    // Row i holds [lo, hi] and a `far` just outside it: all that row i + 1 and i + 2 read.
+    const size_t lo = i > limit ? i - limit : 1, hi = std::min(n, i + limit);
+    cur[lo - 1] = lo == 1 && i <= limit ? i : far;
+    size_t row_min = cur[lo - 1];
+    for (size_t j = lo; j <= hi; ++j) {
+      size_t v =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        v = std::min(v, before[j - 2] + 1);
+      cur[j] = std::min(v, far);
+      row_min = std::min(row_min, cur[j]);
+    }
+    if (hi + 1 <= n) cur[hi + 1] = far;
+    if (row_min > limit) return far;
+    std::swap(before, prev);
+    std::swap(prev, cur);
+  }
+  return std::min(prev[n], far);
 }
 
 std::string sorted_letters(std::string_view s) {
@@ -240,8 +275,8 @@ std::optional<std::string> closest_name(std::string_view name,
   bool tie = false;
   for (const auto& c : candidates) {
     if (c == name) continue;
-    const bool case_only = lowered(c) == lowered(name);
-    Rank d{case_only ? 0 : 1, case_only ? 0 : edit_distance(name, c), 1, 0};
+    const bool case_only = equal_ignoring_case(c, name);
+    Rank d{case_only ? 0 : 1, case_only ? 0 : edit_distance_within(name, c, limit), 1, 0};
     if (!case_only && (std::get<1>(d) > limit || std::get<0>(best_d) == 0 ||
                        std::get<1>(d) > std::get<1>(best_d)))
       continue;

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <random>
 
 using namespace sinew::support;
 
@@ -117,4 +119,35 @@ TEST_CASE("closest_name knows transpositions and case") {
   CHECK(edit_distance("FPD", "FDP") == 1);
   CHECK(edit_distance("ab", "ba") == 1);
   CHECK(edit_distance("abc", "ca") == 3);  // optimal string alignment, not full Damerau
+}
+
+// closest_name's banded, early-stopping distance agrees with the full one: over random pairs
+// of a small alphabet (many near misses, transpositions, case-only twins), a single candidate
+// is suggested exactly when the full edit distance is within the name's limit.
+TEST_CASE("closest_name's bounded distance matches edit_distance") {
+  std::mt19937 rng(20261217);
+  const std::string alphabet = "abAB.";
+  auto random_name = [&](size_t n) {
+    std::string s;
+    for (size_t i = 0; i < n; ++i) s += alphabet[rng() % alphabet.size()];
+    return s;
+  };
+  auto lower = [](std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
+  int suggested = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const std::string a = random_name(1 + rng() % 12);
+    std::string b = k % 3 == 0 ? a : random_name(1 + rng() % 12);
+    if (k % 3 == 0 && !b.empty()) b[rng() % b.size()] = alphabet[rng() % alphabet.size()];
+    if (a == b) continue;
+    size_t limit = std::clamp<size_t>(a.size() / 3, 1, 3);
+    if (limit >= a.size()) limit = a.size() - 1;
+    const bool want = lower(a) == lower(b) || edit_distance(a, b) <= limit;
+    CAPTURE(a, b, edit_distance(a, b), limit);
+    CHECK(closest_name(a, {b}).has_value() == want);
+    suggested += want;
+  }
+  CHECK(suggested > 1000);  // the family does have near misses
 }
