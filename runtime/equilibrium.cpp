@@ -50,11 +50,24 @@ bool contacts_outside(const Model& model, const Workspace& fresh, EquilibriumChe
   return true;
 }
 
-/// N: the largest tension, load or force source in the model (at the state ws).
-double force_scale(const Model& model, const Workspace& ws) {
-  double scale = model.load.size() ? model.load.colwise().norm().maxCoeff() : 0.0;
+/// N: the largest force that meets at primary node `node`: the tensions of the elements whose
+/// paths pass it (directly or through a node it carries), its load and its contact forces.
+double force_at(const Model& model, const Workspace& ws, int32_t node) {
+  auto carried_by = [&](size_t j) {
+    for (size_t k = 0; k < 2; ++k)
+      if (model.weight[j][k] != 0 && model.source[j][k] == node) return true;
+    return false;
+  };
+  double scale = 0;
+  for (size_t j = 0; j < model.nodes(); ++j)
+    if (carried_by(j)) scale = std::max(scale, model.load.col(col(static_cast<int32_t>(j))).norm());
   for (size_t e = 0; e < model.elements(); ++e)
-    scale = std::max({scale, std::abs(ws.tension[e]), std::abs(model.laws[e].force)});
+    for (uint32_t p = model.path_begin[e]; p < model.path_begin[e + 1]; ++p)
+      if (carried_by(static_cast<size_t>(model.path_nodes[p])))
+        scale = std::max(scale, std::abs(ws.tension[e]));
+  for (size_t c = 0; c < model.contacts.size(); ++c)
+    if (ws.contact_active[c] && carried_by(static_cast<size_t>(model.contacts[c].node)))
+      scale = std::max(scale, std::abs(ws.contact_force[c]));
   return scale;
 }
 
@@ -96,11 +109,12 @@ EquilibriumCheck check_equilibrium(const Model& model, const Workspace& solved, 
   // |dT/dl| times its length's rounding (check 2 allowed that much), and their statics by
   // the same through the sums. Within that floor, and where it is far below the forces (a
   // near-rigid bone's floor is not: then stiff-limit must resolve its tension), the result is
-  // as balanced as doubles can say: accepted, with the floor reported (S7005).
+  // as balanced as doubles can say: accepted, with the floor reported (S7005). "Far below"
+  // is judged at the node, against the forces that meet there.
   compute_floor(model, fresh, floor, /*with_stiffness=*/true);
   const FloorCheck through_laws = check_floor(model, fresh, floor);
   if (through_laws.ratio <= 1 &&
-      through_laws.at_node <= kLawFloorRelative * force_scale(model, fresh)) {
+      through_laws.at_node <= kLawFloorRelative * force_at(model, fresh, through_laws.node)) {
     out.ok = true;
     out.through_laws = true;
     out.floor = through_laws.at_node;

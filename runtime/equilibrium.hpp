@@ -6,7 +6,8 @@
 //      coordinate within the tolerance, or within the rounding of the forces that meet there
 //      (summation and direction rounding only: no stiffness term) — or, where that fails,
 //      within the floor with the laws' rounding (|dT/dl| times the rounding of the
-//      length) when that floor is below kLawFloorRelative of the largest force;
+//      length) when that floor is below kLawFloorRelative of the largest force that meets at
+//      the node where it is reached;
 //   2. the laws: every reported tension is its law's tension at the reported length, within
 //      what the positions resolve (|dT/dl| times the rounding of the length);
 //   3. contact: no contact node sits inside its surface by more than the position rounding.
@@ -19,7 +20,8 @@
 namespace sinew::runtime {
 
 /// The largest floor with the laws' rounding that is accepted, relative to the largest force
-/// (far below printed digits; a near-rigid bone's floor is of the order of its tension).
+/// that meets at its node (far below printed digits; a near-rigid bone's floor is of the
+/// order of its tension).
 inline constexpr double kLawFloorRelative = 1e-7;
 
 struct EquilibriumCheck {
