@@ -52,11 +52,12 @@ bool known_newton_mechanism(const std::string& /*file*/, std::string_view /*case
   return false;
 }
 
-// Where relax's 0.25 N node residual leaves tensions off by more than kAgreement_N: extensor
-// case III, whose G nodes hang on 0 N strands, converges slowly there (measured: EH off by
-// 1.44 N at 0.25 N, by 0.06 N at 0.01 N). relax is run to 0.01 N for these.
-double relax_threshold(const std::string& file, std::string_view case_name) {
-  return file == "examples/extensor/finger.sinew" && case_name == "III" ? 0.01 : 0.25;
+// Where relax's 0.25 N node residual leaves tensions off by more than kAgreement_N: the
+// extensor, whose nodes rest on bones and hang on 0 N strands (measured: EH off by 1.44 N at
+// 0.25 N in Case III, by 0.58 N in Case I since the midline nodes rest on the bone by contact;
+// 0.06 N at 0.01 N). relax is run to 0.01 N for it.
+double relax_threshold(const std::string& file, std::string_view /*case_name*/) {
+  return file == "examples/extensor/finger.sinew" ? 0.01 : 0.25;
 }
 
 // Both solvers on one case: converged, finite, agreeing within kAgreement_N (PHYSICS.md 7).

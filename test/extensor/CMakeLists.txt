@@ -2,8 +2,9 @@
 # examples/extensor (the paper's qualitative findings).
 if(TARGET sinew_compare AND TARGET sinew_frontend)
   sinew_test(NAME extensor_tests
-    SOURCES table_test.cpp picture_test.cpp model_test.cpp arms_test.cpp
-    DEPS sinew::compare sinew::frontend sinew::runtime sinew::ir sinew::support)
+    SOURCES table_test.cpp picture_test.cpp model_test.cpp arms_test.cpp findings_test.cpp
+    DEPS sinew::compare sinew::frontend sinew::runtime sinew::ir sinew::support
+      nlohmann_json::nlohmann_json)
 endif()
 
 # The sweeps through the binary (heavy: not under the sanitizers, where the same solver code

@@ -2,69 +2,13 @@
 // solvers, the two agree, and the paper's qualitative findings (EXTENSOR.md §1).
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-#include "apps/sinew/compare_run.hpp"
-#include "frontend/compile.hpp"
-#include "ir/verify.hpp"
+#include "test/extensor/study.hpp"
 
 using namespace sinew;
 using cli::compare::ModelRun;
 
-namespace {
-
-const char* const kModel = SINEW_SOURCE_DIR "/examples/extensor/finger.sinew";
-
-std::vector<cli::compare::ReferenceRow> paper() {
-  std::ifstream in(SINEW_SOURCE_DIR "/examples/extensor/paper_table.csv");
-  std::stringstream s;
-  s << in.rdbuf();
-  cli::compare::ReferenceError e;
-  auto rows = cli::compare::parse_reference(s.str(), e);
-  REQUIRE(rows);
-  return *rows;
-}
-
-// NAME=VALUE texts as compile overrides.
-void add_overrides(const std::vector<std::string>& texts, support::SourceManager& sm,
-                   std::vector<frontend::Override>& out) {
-  for (const auto& s : texts) {
-    auto eq = s.find('=');
-    support::FileId id = sm.add("<override>", s);
-    out.push_back(
-        {s.substr(0, eq), s.substr(eq + 1), support::Span{id, 0, static_cast<uint32_t>(s.size())}});
-  }
-}
-
-// Compiles the model with `variants` and `sets` (NAME=VALUE), fails the test on any error.
-ir::Model compile(const std::vector<std::string>& variants,
-                  const std::vector<std::string>& sets = {}) {
-  support::SourceManager sm;
-  support::DiagnosticEngine diags(sm);
-  frontend::CompileOptions options;
-  add_overrides(variants, sm, options.variants);
-  add_overrides(sets, sm, options.sets);
-  auto model = frontend::compile_file(kModel, sm, diags, options);
-  INFO("diagnostics: " << diags.diagnostics().size());
-  REQUIRE(model);
-  REQUIRE(ir::verify(*model, diags));
-  return std::move(*model);
-}
-
-ModelRun solve(const std::vector<std::string>& variants, runtime::SolverKind solver,
-               double relax_threshold_N = 0.25) {
-  runtime::SolverOptions o;
-  o.solver = solver;
-  o.threshold = relax_threshold_N;
-  return cli::compare::solve_reference_cases(compile(variants), paper(), o, "radial");
-}
-
-const std::vector<std::string> kModel1 = {"topology=winslow"};
-const std::vector<std::string> kModel2 = {"topology=garcia_elias", "layout=m2a"};
-const std::vector<std::string> kModel2b = {"topology=garcia_elias", "layout=m2b"};
-
-}  // namespace
+using namespace sinew::extensor_test;
 
 TEST_CASE("every case reaches equilibrium with relax and newton, and the two agree") {
   for (const auto& sets : {kModel1, kModel2, kModel2b}) {
@@ -93,32 +37,6 @@ TEST_CASE("every case reaches equilibrium with relax and newton, and the two agr
                        tight.results[c].elements[e].tension) < 0.2);
       }
     }
-  }
-}
-
-TEST_CASE("the paper's findings on the default geometry (relax, M2-a)") {
-  auto ref = paper();
-  ModelRun m1 = solve(kModel1, runtime::SolverKind::relax);
-  ModelRun m2 = solve(kModel2, runtime::SolverKind::relax);
-  cli::compare::Table t = cli::compare::compare_runs(ref, m1, m2);
-  cli::compare::Findings f = cli::compare::findings(t);
-  INFO(cli::compare::render_table(t));
-  SECTION("Model 1, Case II: the central band AC is slack") {
-    CHECK(*m1.tension("II", "AC") < 0.05);
-  }
-  SECTION("Model 1, Case II: AF carries load, but a fifth of the paper's 3.4 N") {
-    // The finding holds (AC < 0.05 N, AF > 0.5 N) only because the unloaded EC's tendon holds
-    // A; AF stays small since G sends most of DI through GC (docs/extensor.md).
-    CHECK(f.m1_case2_ac_slack == true);
-    CHECK(*m1.tension("II", "AF") < 1.5);
-    CHECK(*m1.tension("II", "GC") > *m1.tension("II", "GF") + *m1.tension("II", "FE"));
-  }
-  SECTION("Case I: BC of Model 2 carries several times AC of Model 1") {
-    CHECK(f.case1_bc_over_ac == true);
-    CHECK(*f.bc_ac_ratio > 2.0);
-  }
-  SECTION("the topology effect is largest in Case I and smallest in Case III") {
-    CHECK(f.effect_order == true);
   }
 }
 
@@ -173,21 +91,40 @@ TEST_CASE("the ulnar side is the MIRROR image of the radial side, and so is the 
   }
 }
 
-TEST_CASE("a passive tendon is slack whenever its muscle pulls, and holds its node otherwise") {
+TEST_CASE("an input of 0 N carries 0 N: nothing pulls through an undriven muscle's origin") {
+  // A passive tendon beside a force source (as the model had once) would hold its node and
+  // load the origin in the cases that do not drive it (EC_tendon 1.6 N in Model 1, Case II).
   for (const auto& sets : {kModel1, kModel2, kModel2b}) {
-    ModelRun relax = solve(sets, runtime::SolverKind::relax);
-    for (const auto& [muscle, tendon] : {std::pair{"EC", "EC_tendon"}, std::pair{"DI", "DI_tendon"},
-                                         std::pair{"PI", "PI_tendon"}}) {
-      for (const char* c : {"I", "II", "III"}) {
-        INFO(sets.back() << " case " << c << ": " << tendon);
-        auto t = relax.tension(c, tendon);
-        auto m = relax.tension(c, muscle);
-        REQUIRE(t);
-        REQUIRE(m);
-        if (*m > 0) CHECK(*t < 0.01);
+    ModelRun newton = solve(sets, runtime::SolverKind::newton);
+    const std::vector<std::pair<const char*, std::vector<const char*>>> undriven = {
+        {"II", {"EC0"}}, {"III", {"radial.IO", "ulnar.IO"}}};
+    for (const auto& [c, origins] : undriven) {
+      const runtime::CaseResult& r = newton.results[newton.by_case.at(c)];
+      REQUIRE(r.report.converged());
+      for (const char* origin : origins) {
+        INFO(sets.back() << " case " << c << ": " << origin);
+        auto id = newton.model.find_node(origin);
+        REQUIRE(id);
+        const auto& reaction = r.nodes[id->index()].reaction;
+        REQUIRE(reaction);
+        CHECK(std::hypot((*reaction)[0], (*reaction)[1], (*reaction)[2]) < 1e-9);
       }
     }
-    // Model 1, Case II: the unloaded EC's tendon holds A, which AF pulls distally.
-    if (sets == kModel1) CHECK(*relax.tension("II", "EC_tendon") > 0.5);
+  }
+}
+
+TEST_CASE("no strand passes through bone, in any case of any network (S7010/S7011 silent)") {
+  for (const auto& sets : {kModel1, kModel2, kModel2b}) {
+    ModelRun newton = solve(sets, runtime::SolverKind::newton);
+    for (const auto& r : newton.results) {
+      REQUIRE(r.report.converged());
+      for (const auto& f : r.surface_findings) {
+        INFO(sets.back() << " case " << r.name << ": "
+                         << newton.model.elements[f.element.index()].name << " "
+                         << newton.model.surfaces[f.surface.index()].name << " by " << f.depth
+                         << " mm");
+        CHECK(false);
+      }
+    }
   }
 }

@@ -1,0 +1,68 @@
+// Shared by the extensor tests: the example model compiled with variants and params, solved
+// in the paper's cases. Units: N, mm.
+#pragma once
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/sinew/compare_run.hpp"
+#include "frontend/compile.hpp"
+#include "ir/verify.hpp"
+
+namespace sinew::extensor_test {
+
+using cli::compare::ModelRun;
+
+inline const char* const kModel = SINEW_SOURCE_DIR "/examples/extensor/finger.sinew";
+
+inline std::vector<cli::compare::ReferenceRow> paper() {
+  std::ifstream in(SINEW_SOURCE_DIR "/examples/extensor/paper_table.csv");
+  std::stringstream s;
+  s << in.rdbuf();
+  cli::compare::ReferenceError e;
+  auto rows = cli::compare::parse_reference(s.str(), e);
+  REQUIRE(rows);
+  return *rows;
+}
+
+// NAME=VALUE texts as compile overrides.
+inline void add_overrides(const std::vector<std::string>& texts, support::SourceManager& sm,
+                          std::vector<frontend::Override>& out) {
+  for (const auto& s : texts) {
+    auto eq = s.find('=');
+    support::FileId id = sm.add("<override>", s);
+    out.push_back(
+        {s.substr(0, eq), s.substr(eq + 1), support::Span{id, 0, static_cast<uint32_t>(s.size())}});
+  }
+}
+
+// Compiles the model with `variants` and `sets` (NAME=VALUE), fails the test on any error.
+inline ir::Model compile(const std::vector<std::string>& variants,
+                         const std::vector<std::string>& sets = {}) {
+  support::SourceManager sm;
+  support::DiagnosticEngine diags(sm);
+  frontend::CompileOptions options;
+  add_overrides(variants, sm, options.variants);
+  add_overrides(sets, sm, options.sets);
+  auto model = frontend::compile_file(kModel, sm, diags, options);
+  INFO("diagnostics: " << diags.diagnostics().size());
+  REQUIRE(model);
+  REQUIRE(ir::verify(*model, diags));
+  return std::move(*model);
+}
+
+inline ModelRun solve(const std::vector<std::string>& variants, runtime::SolverKind solver,
+                      double relax_threshold_N = 0.25, const std::vector<std::string>& sets = {}) {
+  runtime::SolverOptions o;
+  o.solver = solver;
+  o.threshold = relax_threshold_N;
+  return cli::compare::solve_reference_cases(compile(variants, sets), paper(), o, "radial");
+}
+
+inline const std::vector<std::string> kModel1 = {"topology=winslow"};
+inline const std::vector<std::string> kModel2 = {"topology=garcia_elias", "layout=m2a"};
+inline const std::vector<std::string> kModel2b = {"topology=garcia_elias", "layout=m2b"};
+
+}  // namespace sinew::extensor_test
