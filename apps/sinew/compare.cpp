@@ -10,12 +10,12 @@
 #include "apps/sinew/commands.hpp"
 #include "apps/sinew/compare_run.hpp"
 #include "apps/sinew/extensor_commands.hpp"
-#include "report/output.hpp"
+#include "apps/sinew/svg_picture.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/solve_report.hpp"
-#include "apps/sinew/svg_picture.hpp"
 #include "engine/warning_flags.hpp"
 #include "report/engine_names.hpp"
+#include "report/output.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -97,8 +97,7 @@ std::optional<std::array<compare::ModelRun, 2>> solve_both(
   for (size_t k = 0; k < 2; ++k)
     runs[k] = compare::solve_reference_cases(std::move(*models[k]), ref, solver, args.side);
   for (size_t k = 0; k < 2 && report; ++k)
-    for (const auto& r : runs[k].results)
-      report_result(runs[k].model, r, solver, session.diags());
+    for (const auto& r : runs[k].results) report_result(runs[k].model, r, solver, session.diags());
   return runs;
 }
 
@@ -117,6 +116,13 @@ std::string label(const compare::ModelRun& run, const Which& w) {
   for (const auto& v : w.variants) s += " " + v;
   for (const auto& v : w.sets) s += " " + v;
   return s;
+}
+
+// The chart's title names the solver and how many params --set changes in both models.
+std::string chart_title(const CompareArgs& args) {
+  size_t n = args.common.sets.size();
+  return fmt::format("Tensions at equilibrium ({}{}): sinew against the paper", args.solver,
+                     n == 0 ? "" : fmt::format(", {} param{} --set", n, n == 1 ? "" : "s"));
 }
 
 int print_table(const CompareArgs& args, const std::vector<ReferenceRow>& ref, Session& session) {
@@ -139,12 +145,10 @@ int print_table(const CompareArgs& args, const std::vector<ReferenceRow>& ref, S
     std::fprintf(stderr,
                  "note: cases the model does not define were made from the reference's "
                  "`inputs` column (muscle forces in N)\n");
-  std::string text =
-      args.format == "json"  ? compare::render_json(table)
-      : args.format == "csv" ? compare::render_csv(table)
-      : args.format == "svg"
-          ? svg::render_chart(table, "Tensions at equilibrium: sinew against the paper")
-          : compare::render_table(table);
+  std::string text = args.format == "json"  ? compare::render_json(table)
+                     : args.format == "csv" ? compare::render_csv(table)
+                     : args.format == "svg" ? svg::render_chart(table, chart_title(args))
+                                            : compare::render_table(table);
   if (!write_output(text, args.output, session)) return kUsage;
   bool solved = (*runs)[0].all_converged() && (*runs)[1].all_converged();
   return solved ? kOk : kNotConverged;

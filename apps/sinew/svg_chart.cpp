@@ -43,6 +43,22 @@ void bar(std::string& out, double x, double y0, double w, double h, const Series
                        x, y0 - h, w, h, s.colour);
 }
 
+// Text content of an SVG element: the XML specials escaped.
+std::string escape_text(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string render_chart(const compare::Table& t, std::string_view title) {
@@ -61,8 +77,10 @@ std::string render_chart(const compare::Table& t, std::string_view title) {
     max_rows = std::max(max_rows, n);
   }
   const double top_v = nice_ceiling(max_v);
-  const double group_w = 64, left = 60, panel_h = 220, gap = 70, top = 95;
-  const double width = std::max(660.0, left + static_cast<double>(max_rows) * group_w + 40);
+  const double group_w = 64, left = 60, panel_h = 220, gap = 70, top = 115;
+  // Wide enough for the bars and for the title (bold 15 px: about 8.6 px per character).
+  const double width = std::max({660.0, left + static_cast<double>(max_rows) * group_w + 40,
+                                 left + 8.6 * static_cast<double>(title.size()) + 20});
   const double height = top + static_cast<double>(cases.size()) * (panel_h + gap) + 10;
   std::string out = fmt::format(
       R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{0:.0f}" height="{1:.0f}" viewBox="0 0 {0:.0f} {1:.0f}">)~"
@@ -81,11 +99,15 @@ std::string render_chart(const compare::Table& t, std::string_view title) {
          "\n";
   out += fmt::format(R"~(<text x="{}" y="22" class="t">{}</text>)~"
                      "\n",
-                     left, title);
+                     left, escape_text(title));
+  out += fmt::format(
+      R"~(<text x="{0}" y="38" class="a">Model 1: {1}</text><text x="{0}" y="52" class="a">Model 2: {2}</text>)~"
+      "\n",
+      left, escape_text(t.model1_label), escape_text(t.model2_label));
   for (size_t k = 0; k < 4; ++k) {  // legend
     double x = left + 145 * static_cast<double>(k);
-    bar(out, x, 50, 14, 12, kSeries[k]);
-    out += fmt::format(R"~(<text x="{:.1f}" y="48" class="a">{}</text>)~"
+    bar(out, x, 78, 14, 12, kSeries[k]);
+    out += fmt::format(R"~(<text x="{:.1f}" y="76" class="a">{}</text>)~"
                        "\n",
                        x + 18, kSeries[k].label);
   }

@@ -18,18 +18,38 @@ struct P2 {
   double x = 0, y = 0;
 };
 
-// A view maps a 3-D point (mm) to the picture plane (mm, y down as in SVG).
-enum class View { dorsal, lateral };
-P2 project(View v, const V3& p) {
-  if (v == View::dorsal) return {p[0], -p[1]};  // looking down from dorsal: radial (+y) up
-  return {p[0], -p[2]};                         // looking from the radial side: dorsal (+z) up
-}
-
 V3 add(V3 a, V3 b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 V3 sub(V3 a, V3 b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 V3 scale(V3 a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
 double dot(V3 a, V3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 double norm(V3 a) { return std::sqrt(dot(a, a)); }
+
+// A view maps a 3-D point (mm) to the picture plane (mm, y down as in SVG). The dorsal view
+// lays `along` (a direction in the x-z plane) horizontally, radial (+y) up: looking down z
+// when `along` is x, and face on to a flexed finger when it is the bones' main direction.
+enum class View { dorsal, lateral };
+P2 project(View v, const V3& along, const V3& p) {
+  if (v == View::dorsal) return {dot(p, along), -p[1]};
+  return {p[0], -p[2]};  // looking from the radial side: dorsal (+z) up
+}
+
+// The main direction of the nodes in the x-z plane (principal axis of their spread), pointing
+// to +x; x itself when it is within 5 deg or the spread has no main direction.
+V3 dorsal_along(const runtime::CaseResult& r) {
+  double n = 0, mx = 0, mz = 0;
+  for (const auto& node : r.nodes) mx += node.position[0], mz += node.position[2], ++n;
+  if (n < 2) return {1, 0, 0};
+  mx /= n, mz /= n;
+  double sxx = 0, szz = 0, sxz = 0;
+  for (const auto& node : r.nodes) {
+    double dx = node.position[0] - mx, dz = node.position[2] - mz;
+    sxx += dx * dx, szz += dz * dz, sxz += dx * dz;
+  }
+  double gap = std::hypot(sxx - szz, 2 * sxz);  // eigenvalue difference of the 2x2 spread
+  double angle = 0.5 * std::atan2(2 * sxz, sxx - szz);
+  if (gap < 0.25 * (sxx + szz) || std::abs(angle) < 5 * std::acos(-1.0) / 180) return {1, 0, 0};
+  return {std::cos(angle), 0, std::sin(angle)};
+}
 
 std::string escape(std::string_view s) {
   std::string out;
@@ -106,14 +126,14 @@ struct Box {
   }
 };
 
-Box bounds(const ir::Model& m, const runtime::CaseResult& r, View v) {
+Box bounds(const ir::Model& m, const runtime::CaseResult& r, View v, const V3& along) {
   Box b;
-  for (const auto& n : r.nodes) b.take(project(v, n.position), 3);
+  for (const auto& n : r.nodes) b.take(project(v, along, n.position), 3);
   for (const auto& s : m.surfaces) {
     V3 c, axis;
     double half = 0;
     surface_frame(m, r, s, c, axis, half);
-    b.take(project(v, c), s.radius + half);
+    b.take(project(v, along, c), s.radius + half);
   }
   if (b.x0 > b.x1) b = Box{0, 0, 1, 1};
   return b;
@@ -121,11 +141,12 @@ Box bounds(const ir::Model& m, const runtime::CaseResult& r, View v) {
 
 struct Panel {
   View view;
+  V3 along;          // the dorsal view's horizontal direction
   double ox, oy, s;  // picture = (p - box origin) * s + panel origin
   Box box;
   double w, h;  // px, the panel's extent (labels stay inside)
   P2 map(const V3& p) const {
-    P2 q = project(view, p);
+    P2 q = project(view, along, p);
     return {ox + (q.x - box.x0) * s, oy + (q.y - box.y0) * s};
   }
 };
@@ -222,11 +243,22 @@ void draw_strands(std::string& out, const ir::Model& m, const runtime::CaseResul
                       slack ? -1.0 : er.tension});
   }
   for (size_t i = 0; i < m.nodes.size(); ++i) {
-    P2 q = p.map(r.nodes.at(i).position);
+    const V3& at = r.nodes.at(i).position;
+    P2 q = p.map(at);
     out += fmt::format(
         R"~(<circle cx="{:.2f}" cy="{:.2f}" r="1.8" class="node"><title>{}</title></circle>)~"
         "\n",
         q.x, q.y, escape(m.nodes[i].name));
+    // The network's nodes carry their names (the paper's letters), without the instance path;
+    // grounded nodes (origins, joint centres) do not, nor the ulnar side in the lateral view.
+    if (m.nodes[i].kind == ir::NodeKind::grounded) continue;
+    if (p.view == View::lateral && at[1] < -1e-6) continue;
+    std::string_view name = m.nodes[i].name;
+    if (auto dot_at = name.rfind('.'); dot_at != std::string_view::npos)
+      name = name.substr(dot_at + 1);
+    out += fmt::format(R"~(<text x="{:.2f}" y="{:.2f}" class="nodename">{}</text>)~"
+                       "\n",
+                       q.x + 3, q.y - 3, escape(name));
   }
   out += place_labels(std::move(labels), {p.ox, p.oy, p.ox + p.w, p.oy + p.h});
 }
@@ -272,11 +304,12 @@ std::string render_network(const ir::Model& m, const runtime::CaseResult& r,
   if (max_t <= 0) max_t = 1;
   const double panel_w = 520, panel_h = 520, top = 50;
   std::vector<Panel> panels;
+  const V3 along = dorsal_along(r);
   for (View v : {View::dorsal, View::lateral}) {
-    Box b = bounds(m, r, v);
+    Box b = bounds(m, r, v, along);
     double s = std::min(panel_w / (b.x1 - b.x0), (panel_h - 60) / (b.y1 - b.y0));
-    panels.push_back(
-        {v, 20 + (v == View::dorsal ? 0 : panel_w + 20), top + 20, s, b, panel_w, panel_h - 40});
+    panels.push_back({v, along, 20 + (v == View::dorsal ? 0 : panel_w + 20), top + 20, s, b,
+                      panel_w, panel_h - 40});
   }
   std::string out = fmt::format(
       R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{0}" height="{1}" viewBox="0 0 {0} {1}">)~"
@@ -285,7 +318,9 @@ std::string render_network(const ir::Model& m, const runtime::CaseResult& r,
   out +=
       "<style>.bone{fill:#e4e0d8;stroke:#b8b2a6;stroke-width:0.8}"
       ".shaft{stroke:#e4e0d8;stroke-linecap:butt}.bonebar{stroke:#cfc8bb;stroke-linecap:round}"
-      ".node{fill:#333}.label{font:9px sans-serif;fill:#222;paint-order:stroke;stroke:#fff;"
+      ".node{fill:#333}.nodename{font:bold 10px sans-serif;fill:#1a4f8a;paint-order:stroke;"
+      "stroke:#fff;stroke-width:2.5px}.label{font:9px "
+      "sans-serif;fill:#222;paint-order:stroke;stroke:#fff;"
       "stroke-width:2.5px;stroke-linejoin:round}.leader{stroke:#777;stroke-width:0.6}"
       ".small{font:11px sans-serif;fill:#333}.title{font:bold 15px sans-serif}"
       ".head{font:13px sans-serif;fill:#444}</style>\n";
@@ -294,8 +329,13 @@ std::string render_network(const ir::Model& m, const runtime::CaseResult& r,
   out += fmt::format(R"~(<text x="20" y="24" class="title">{}</text>)~"
                      "\n",
                      escape(title));
-  const char* heads[] = {"dorsal view (radial up)",
-                         "lateral view from the radial side (dorsal up)"};
+  double tilt = std::atan2(-along[2], along[0]) * 180 / std::acos(-1.0);
+  const std::string heads[] = {
+      std::abs(tilt) > 0 ? fmt::format("dorsal view, tilted {:.0f} deg about y to face the "
+                                       "bones (radial up)",
+                                       tilt)
+                         : std::string("dorsal view (radial up)"),
+      "lateral view from the radial side (dorsal up)"};
   for (size_t k = 0; k < panels.size(); ++k) {
     out += fmt::format(R"~(<text x="{:.1f}" y="{:.1f}" class="head">{}</text>)~"
                        "\n",

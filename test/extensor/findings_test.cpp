@@ -5,6 +5,7 @@
 // so docs/extensor.md's table ("The paper's findings") stays true. Units: N.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 
@@ -124,19 +125,6 @@ std::vector<Finding> findings() {
        },
        true},
   };
-}
-
-std::vector<std::string> calibrated_sets() {
-  std::ifstream in(SINEW_SOURCE_DIR "/examples/extensor/calibrated.json");
-  REQUIRE(in);
-  nlohmann::json j = nlohmann::json::parse(in);
-  std::vector<std::string> sets;
-  for (const auto& [name, bounds] : j.at("bounds").items()) {
-    double v = j.at("calibrated").at(name).get<double>();
-    std::string unit = bounds.at(2).get<std::string>();
-    sets.push_back(name + "=" + std::to_string(v) + unit);
-  }
-  return sets;
 }
 
 }  // namespace

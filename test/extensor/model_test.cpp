@@ -115,15 +115,18 @@ TEST_CASE("an input of 0 N carries 0 N: nothing pulls through an undriven muscle
 
 TEST_CASE("no strand passes through bone, in any case of any network (S7010/S7011 silent)") {
   for (const auto& sets : {kModel1, kModel2, kModel2b}) {
-    ModelRun newton = solve(sets, runtime::SolverKind::newton);
-    for (const auto& r : newton.results) {
-      REQUIRE(r.report.converged());
-      for (const auto& f : r.surface_findings) {
-        INFO(sets.back() << " case " << r.name << ": "
-                         << newton.model.elements[f.element.index()].name << " "
-                         << newton.model.surfaces[f.surface.index()].name << " by " << f.depth
-                         << " mm");
-        CHECK(false);
+    for (bool calibrated : {false, true}) {
+      ModelRun newton = solve(sets, runtime::SolverKind::newton, 0.25,
+                              calibrated ? calibrated_sets() : std::vector<std::string>{});
+      for (const auto& r : newton.results) {
+        REQUIRE(r.report.converged());
+        for (const auto& f : r.surface_findings) {
+          INFO(sets.back() << (calibrated ? " calibrated" : "") << " case " << r.name << ": "
+                           << newton.model.elements[f.element.index()].name << " "
+                           << newton.model.surfaces[f.surface.index()].name << " by " << f.depth
+                           << " mm");
+          CHECK(false);
+        }
       }
     }
   }

@@ -72,6 +72,32 @@ TEST_CASE("a network picture draws bones, strands with their tensions, and nodes
   CHECK(svg.find("#8b0000") != std::string::npos);                // PN is the largest tension
   CHECK(svg.find("BONE1") == std::string::npos);                  // bones are not labelled
   CHECK(count(svg, "class=\"node\"") == 6);                       // 3 nodes x 2 views
+  // The network's nodes carry their names (both views; N lies on the midline y = 0), the
+  // grounded ones do not; the nodes lie along x, so the dorsal view is not tilted.
+  CHECK(count(svg, "class=\"nodename\">N</text>") == 2);
+  CHECK(svg.find("class=\"nodename\">P<") == std::string::npos);
+  CHECK(svg.find(">dorsal view (radial up)<") != std::string::npos);
+}
+
+TEST_CASE("a flexed network's dorsal view faces its bones; node names lose the instance path") {
+  ir::Model m;
+  runtime::CaseResult r;
+  // Nodes along a line 40 deg below x in the x-z plane (a flexed digit), one off the midline.
+  for (int k = 0; k < 5; ++k) {
+    ir::Node n;
+    n.name = k == 2 ? "radial.G" : fmt::format("J{}", k);
+    n.kind = k == 2 ? ir::NodeKind::free : ir::NodeKind::grounded;
+    const double a = 40 * std::acos(-1.0) / 180;
+    n.position = {10.0 * k * std::cos(a), k == 2 ? 3.0 : 0.0, -10.0 * k * std::sin(a)};
+    m.nodes.push_back(n);
+    runtime::NodeResult nr;
+    nr.position = n.position;
+    r.nodes.push_back(nr);
+  }
+  std::string svg = cli::svg::render_network(m, r, "flexed");
+  CHECK(svg.find("dorsal view, tilted 40 deg about y") != std::string::npos);
+  CHECK(count(svg, "class=\"nodename\">G</text>") == 2);  // radial side: also lateral
+  CHECK(svg.find(">radial.G</text>") == std::string::npos);
 }
 
 TEST_CASE("the chart has a panel per case and bars for both models and the paper") {
@@ -88,7 +114,12 @@ TEST_CASE("the chart has a panel per case and bars for both models and the paper
   b.paper2.reset();
   t.rows = {a, b};
   t.cases = {{"I", {}, {}, {}, {}, 1}, {"II", {}, {}, {}, {}, 1}};
-  std::string svg = cli::svg::render_chart(t, "chart");
+  t.model1_label = "m.sinew topology=<a>";
+  t.model2_label = "m.sinew topology=b";
+  std::string svg = cli::svg::render_chart(t, "chart (relax) & more");
+  CHECK(svg.find(">chart (relax) &amp; more</text>") != std::string::npos);
+  CHECK(svg.find(">Model 1: m.sinew topology=&lt;a&gt;</text>") != std::string::npos);
+  CHECK(svg.find(">Model 2: m.sinew topology=b</text>") != std::string::npos);
   CHECK(count(svg, ">Case ") == 2);
   CHECK(count(svg, "<rect x=") == 4 + 4 + 3);  // legend 4, case I 4 bars, case II 3 bars
   CHECK(count(svg, "</svg>") == 1);

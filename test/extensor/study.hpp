@@ -3,6 +3,7 @@
 #pragma once
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -64,5 +65,19 @@ inline ModelRun solve(const std::vector<std::string>& variants, runtime::SolverK
 inline const std::vector<std::string> kModel1 = {"topology=winslow"};
 inline const std::vector<std::string> kModel2 = {"topology=garcia_elias", "layout=m2a"};
 inline const std::vector<std::string> kModel2b = {"topology=garcia_elias", "layout=m2b"};
+
+// The placements calibrated on Case I (examples/extensor/calibrated.json) as NAME=VALUE sets.
+inline std::vector<std::string> calibrated_sets() {
+  std::ifstream in(SINEW_SOURCE_DIR "/examples/extensor/calibrated.json");
+  REQUIRE(in);
+  nlohmann::json j = nlohmann::json::parse(in);
+  std::vector<std::string> sets;
+  for (const auto& [name, bounds] : j.at("bounds").items()) {
+    double v = j.at("calibrated").at(name).get<double>();
+    std::string unit = bounds.at(2).get<std::string>();
+    sets.push_back(name + "=" + std::to_string(v) + unit);
+  }
+  return sets;
+}
 
 }  // namespace sinew::extensor_test
