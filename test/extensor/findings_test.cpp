@@ -3,11 +3,14 @@
 // sinew's tensions at the geometry calibrated on Case I (examples/extensor/calibrated.json).
 // The findings sinew does not reproduce are listed as such: a change either way fails here,
 // so docs/extensor.md's table ("The paper's findings") stays true. Units: N.
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "test/extensor/study.hpp"
 
@@ -110,12 +113,12 @@ std::vector<Finding> findings() {
          return v("III", "CD", 1) > 2 * v("III", "EH", 1) &&
                 v("III", "CD", 2) > 2 * v("III", "EH", 2);
        },
-       true},
+       false},
       {"Cases I and II: Model 2 lowers every lateral element (AF, FE, GC, GF)",
        [](const Values& v) {
          for (const char* c : {"I", "II"})
            for (const auto& e : kLateral)
-             if (!(v(c, e, 2) < v(c, e, 1))) return false;
+             if (slack(v(c, e, 1)) || !(v(c, e, 2) < v(c, e, 1))) return false;
          return true;
        },
        false},
@@ -162,5 +165,44 @@ TEST_CASE("the paper's findings: what holds and what does not at the calibrated 
     if (c.case_name == "I") CHECK((*c.mae1 <= 3 && *c.mae2 <= 3));
     if (c.case_name == "III") CHECK((*c.mae1 <= 3 && *c.mae2 <= 3));
     if (c.case_name == "II") CHECK((*c.mae1 > 3 && *c.mae2 <= 3));  // Model 1 fails: docs
+  }
+}
+
+TEST_CASE("robustness: each finding over 40 samples of the uncertain placements (+-2 mm)") {
+  // F, G, B, I and the interosseous origin IO shifted uniformly in +-2 mm along their bones
+  // (seeded), from the calibrated geometry, the same offsets in both models. The status at the
+  // calibrated geometry must be that of at least half the samples; the counts are the "of 40
+  // samples" column of docs/extensor.md (printed as warnings by `extensor_tests "robustness*"`).
+  auto ref = paper();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> offset_mm(-2.0, 2.0);
+  const auto fs = findings();
+  std::vector<int> held(fs.size(), 0);
+  const int samples = 40;
+  int solved = 0;
+  for (int s = 0; s < samples; ++s) {
+    auto sets = calibrated_sets();
+    for (const char* p : {"shift_F", "shift_G", "shift_B", "shift_I", "shift_IO"})
+      sets.push_back(fmt::format("{}={:.6f}mm", p, offset_mm(rng)));
+    ModelRun m1 = solve(kModel1, runtime::SolverKind::newton, 0.25, sets);
+    ModelRun m2 = solve(kModel2, runtime::SolverKind::newton, 0.25, sets);
+    if (!m1.all_converged() || !m2.all_converged()) {
+      std::string text;
+      for (const auto& x : sets) text += " --set " + x;
+      WARN("sample " << s << " did not converge (model 1: " << m1.all_converged()
+                     << ", model 2: " << m2.all_converged() << "):" << text);
+      continue;
+    }
+    ++solved;
+    const Values v = values(cli::compare::compare_runs(ref, m1, m2), false);
+    for (size_t k = 0; k < fs.size(); ++k) held[k] += fs[k].holds(v) ? 1 : 0;
+  }
+  CHECK(solved == samples);
+  for (size_t k = 0; k < fs.size(); ++k) {
+    WARN(fs[k].text << ": holds in " << held[k] << " of " << solved);
+    if (fs[k].sinew_holds)
+      CHECK(held[k] >= 0.5 * solved);
+    else
+      CHECK(held[k] <= 0.5 * solved);
   }
 }

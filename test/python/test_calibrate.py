@@ -16,7 +16,7 @@ TABLE = os.path.join(ROOT, "examples", "extensor", "paper_table.csv")
 def calibrate(tmp_path, reference, name):
     out = tmp_path / name
     subprocess.run([sys.executable, SCRIPT, "--build", BUILD, "--evaluations", "150", "--seed",
-                    "3", "--reference", str(reference), "--output", str(out)],
+                    "3", "--starts", "2", "--reference", str(reference), "--output", str(out)],
                    check=True, capture_output=True, text=True)
     return json.loads(out.read_text())
 
