@@ -93,10 +93,39 @@ DiagnosticBuilder DiagnosticEngine::emit_global(Code code, std::string message) 
 
 namespace {
 
+bool name_start(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
+
+// The message with every name in backticks cut to its last path component (`l[3].Y` -> `Y`,
+// `a.b.T` -> `T`; `1.5` stays): the same statement reached through another instance says the
+// same thing of its own copy, and is the same mistake.
+std::string without_instance_paths(std::string_view m) {
+  std::string out;
+  bool quoted = false;
+  size_t name = 0;  // where the current quoted name (or its last component) starts in `out`
+  for (size_t i = 0; i < m.size(); ++i) {
+    const char c = m[i];
+    if (c == '`') {
+      quoted = !quoted;
+      out += c;
+      name = out.size();
+      continue;
+    }
+    if (quoted && c == '.' && name < out.size() && name_start(out[name]) && i + 1 < m.size() &&
+        name_start(m[i + 1])) {
+      out.resize(name);  // a path component: drop it with its dot
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
 std::string fold_key(const Diagnostic& d) {
   std::string key = std::to_string(static_cast<int>(d.code)) + '/' +
                     std::to_string(static_cast<int>(d.severity)) + (d.suppressed ? "s/" : "/") +
-                    d.message;
+                    without_instance_paths(d.message);
   for (const auto& l : d.labels)
     key += '\0' + std::to_string(l.span.file.value) + ':' + std::to_string(l.span.begin) + '-' +
            std::to_string(l.span.end) + ':' + l.text;
@@ -105,11 +134,17 @@ std::string fold_key(const Diagnostic& d) {
 
 // The first note of `repeat` that the first diagnostic does not have at the same place: what
 // tells the repeat apart (usually its innermost "in loop `i = 2`" or "in instance" frame).
+// A frame (a note with a span: the instance or loop) is preferred to a help or note that
+// differs only because it names the repeat's own copy.
 std::optional<std::string> distinguishing_note(const Diagnostic& first, const Diagnostic& repeat) {
-  for (size_t i = 0; i < repeat.children.size(); ++i)
-    if (i >= first.children.size() || first.children[i].message != repeat.children[i].message)
-      return repeat.children[i].message;
-  return std::nullopt;
+  std::optional<std::string> other;
+  for (size_t i = 0; i < repeat.children.size(); ++i) {
+    const Child& c = repeat.children[i];
+    if (i < first.children.size() && first.children[i].message == c.message) continue;
+    if (c.span) return c.message;
+    if (!other) other = c.message;
+  }
+  return other;
 }
 
 }  // namespace

@@ -91,6 +91,32 @@ TEST_CASE("the same diagnostic reached again through a loop is folded into the f
   CHECK(e.diagnostics()[0].children.empty());  // clear() forgets what was folded
 }
 
+TEST_CASE("the same statement's error in every instance is folded; another value is not") {
+  SourceManager sm;
+  FileId f = sm.add("m.sinew", "submodel Leaf(A) {\n  T = TENDON A Y 10 k 0.5\n}\n");
+  DiagnosticEngine e(sm);
+  for (const char* inst : {"l[0]", "l[1]", "side.l[2]"}) {
+    ContextScope scope(e, {Severity::note, fmt::format("in instance `{}` of `Leaf`", inst),
+                           Span{f, 0, 3}});
+    e.emit(Code::unknown_joint, {f, 34, 35}, fmt::format("unknown joint `{}.Y`", inst))
+        .help(fmt::format("did you mean `{}.X`?", inst));
+  }
+  // Not the same mistake: a number with a dot, and a different name, at the same place.
+  e.emit(Code::unknown_joint, {f, 34, 35}, "unknown joint `1.5`");
+  e.emit(Code::unknown_joint, {f, 34, 35}, "unknown joint `2.5`");
+  e.emit(Code::unknown_joint, {f, 34, 35}, "unknown joint `l[0].Z`");
+  REQUIRE(e.diagnostics().size() == 4);
+  CHECK(e.diagnostics()[0].message == "unknown joint `l[0].Y`");
+  const auto& kids = e.diagnostics()[0].children;
+  REQUIRE(kids.size() == 3);  // help, the fold note, the frame
+  CHECK(kids[1].message ==
+        "reported once: the same error here 2 more times (in instance `l[1]` of `Leaf`; in "
+        "instance `side.l[2]` of `Leaf`)");
+  CHECK(e.diagnostics()[1].message == "unknown joint `1.5`");
+  CHECK(e.diagnostics()[2].message == "unknown joint `2.5`");
+  CHECK(e.diagnostics()[3].message == "unknown joint `l[0].Z`");
+}
+
 TEST_CASE("closest_name suggests near misses only") {
   CHECK(closest_name("J13", {"J12", "K99", "Joint"}) == std::optional<std::string>("J12"));
   CHECK_FALSE(closest_name("zzz", {"J12", "A"}));
