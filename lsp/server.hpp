@@ -74,6 +74,8 @@ class Server {
   Json document_symbol(const Json& params);
   Json completion(const Json& params);
   Json rename(const Json& params);
+  /// Throws InvalidParams when the rename's `changes` would give `uri` new errors.
+  void check_rename(const Json& changes, const std::string& uri, const std::string& new_name);
   Json formatting(const Json& params);
   Json code_action(const Json& params);
   Json workspace_symbol(const Json& params);

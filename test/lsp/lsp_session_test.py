@@ -244,6 +244,15 @@ def main():
     bad = c.request("textDocument/rename", {"textDocument": doc, "position": pos(good, "B = "),
                                             "newName": "1x"})
     check(bad["error"]["code"] == -32602, f"rename to a non-name: {bad}")
+    # A rename that would break the model is refused with the reason: a clash with the
+    # grounded node A (a duplicate definition); a fresh name (Bee, above) is not. (Keywords
+    # are names in this language: `JOINT = JOINT ...` compiles, so renaming to one is allowed.)
+    for clash in ("A",):
+        refused = c.request("textDocument/rename", {
+            "textDocument": doc, "position": pos(good, "B = "), "newName": clash})
+        check(refused.get("error", {}).get("code") == -32602 and
+              "would break the model" in refused["error"]["message"],
+              f"rename B -> {clash} refused: {refused}")
 
     # formatting: the whole buffer as `sinew fmt` lays it out, once; nothing when laid out.
     messy = good.replace("B = ", "B  =  ", 1)
