@@ -43,22 +43,6 @@ void bar(std::string& out, double x, double y0, double w, double h, const Series
                        x, y0 - h, w, h, s.colour);
 }
 
-// Text content of an SVG element: the XML specials escaped.
-std::string escape_text(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string render_chart(const compare::Table& t, std::string_view title) {
@@ -99,11 +83,11 @@ std::string render_chart(const compare::Table& t, std::string_view title) {
          "\n";
   out += fmt::format(R"~(<text x="{}" y="22" class="t">{}</text>)~"
                      "\n",
-                     left, escape_text(title));
+                     left, escape(title));
   out += fmt::format(
       R"~(<text x="{0}" y="38" class="a">Model 1: {1}</text><text x="{0}" y="52" class="a">Model 2: {2}</text>)~"
       "\n",
-      left, escape_text(t.model1_label), escape_text(t.model2_label));
+      left, escape(t.model1_label), escape(t.model2_label));
   for (size_t k = 0; k < 4; ++k) {  // legend
     double x = left + 145 * static_cast<double>(k);
     bar(out, x, 78, 14, 12, kSeries[k]);

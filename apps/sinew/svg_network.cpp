@@ -51,23 +51,6 @@ V3 dorsal_along(const runtime::CaseResult& r) {
   return {std::cos(angle), 0, std::sin(angle)};
 }
 
-std::string escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 // The centre and axis of a surface at equilibrium (anchored surfaces follow their nodes).
 void surface_frame(const ir::Model& m, const runtime::CaseResult& r, const ir::Surface& s,
                    V3& centre, V3& axis, double& half_length) {
@@ -283,6 +266,24 @@ void draw_legend(std::string& out, double x, double y, double max_t) {
 }
 
 }  // namespace
+
+// The XML specials of a text or attribute value escaped.
+std::string escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
+  }
+  return out;
+}
 
 std::string tension_colour(double tension, double max_tension) {
   // From pale yellow (#ffe08a) through orange to dark red (#8b0000).

@@ -26,4 +26,7 @@ std::string render_chart(const compare::Table& table, std::string_view title);
 /// Colour of a tension (N) on the scale 0..max: "#rrggbb".
 std::string tension_colour(double tension, double max_tension);
 
+/// `s` with the XML specials (<, >, &, ") escaped, for SVG text and attribute values.
+std::string escape(std::string_view s);
+
 }  // namespace sinew::cli::svg
