@@ -1,4 +1,4 @@
-// The API's kept Solver on the extensor model (examples/extensor/finger.sinew, case I): each
+// The API's kept Solver on the extensor model (studies/extensor/finger.sinew, case I): each
 // iteration changes EC's force and solves, warm-started, through the public API (libsinew.so).
 // Baselines in the same process: the same change through Model::solve (lower + set-up + the
 // whole ladder from the start geometry each time), and a fresh compile + solve per change
@@ -13,7 +13,7 @@ namespace {
 
 std::shared_ptr<const sinew::Model> finger() {
   static std::shared_ptr<const sinew::Model> model = [] {
-    sinew::Compilation c = sinew::compile_file(SINEW_SOURCE_DIR "/examples/extensor/finger.sinew");
+    sinew::Compilation c = sinew::compile_file(SINEW_SOURCE_DIR "/studies/extensor/finger.sinew");
     if (!c) throw std::runtime_error(c.diagnostics.text());
     return c.model;
   }();
@@ -61,7 +61,7 @@ void BM_CompileAndSolve(benchmark::State& state) {
     sinew::CompileOptions options;
     options.params["shift_F"] = std::to_string(static_cast<double>(k % 100) * 0.001) + "mm";
     sinew::Compilation c =
-        sinew::compile_file(SINEW_SOURCE_DIR "/examples/extensor/finger.sinew", options);
+        sinew::compile_file(SINEW_SOURCE_DIR "/studies/extensor/finger.sinew", options);
     sinew::Result r = c.model->solve(solve);
     benchmark::DoNotOptimize(r.elements.data());
     ++k;

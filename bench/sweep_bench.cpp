@@ -1,4 +1,4 @@
-// The topology study's sweep (issue 12): 40 seeded samples of examples/extensor/finger.sinew
+// The topology study's sweep (issue 12): 40 seeded samples of studies/extensor/finger.sinew
 // with shift_F, shift_G, shift_B, shift_I uniform in +-2 mm, both topologies, every case.
 // One benchmark iteration solves them all with one solver; counters: the fraction solved
 // (checked converged), the median and mean time of one solve (us), and how many were solved
@@ -25,7 +25,7 @@ struct Sample {
 };
 
 std::vector<Sample> samples() {
-  const std::string path = std::string(SINEW_SOURCE_DIR) + "/examples/extensor/finger.sinew";
+  const std::string path = std::string(SINEW_SOURCE_DIR) + "/studies/extensor/finger.sinew";
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> shift(-2, 2);
   std::vector<Sample> out;

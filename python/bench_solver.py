@@ -2,7 +2,7 @@
 """Repeated kept solves of the extensor model from Python, against the C++ bench_api.
 
 Each solve changes EC's force (20..30 N, a new value every time) on
-examples/extensor/finger.sinew case I and solves through a kept sinew.Solver, warm-started,
+studies/extensor/finger.sinew case I and solves through a kept sinew.Solver, warm-started,
 as bench/api_bench.cpp's BM_KeptSolver does in C++. Measured, one thread and two threads
 (one Solver per thread, one shared Model):
 
@@ -102,7 +102,7 @@ def run_cxx(bench_api, seconds):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--model", default=os.path.join(ROOT, "examples/extensor/finger.sinew"))
+    ap.add_argument("--model", default=os.path.join(ROOT, "studies/extensor/finger.sinew"))
     ap.add_argument("--seconds", type=float, default=1.0, help="per measurement")
     ap.add_argument("--rounds", type=int, default=10)
     ap.add_argument("--bench-api", help="build/<preset>/bench/bench_api, run interleaved")

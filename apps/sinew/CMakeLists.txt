@@ -8,7 +8,7 @@ set_target_properties(sinew PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY
 target_link_libraries(sinew PRIVATE sinew::batch sinew::report sinew::lsp sinew::studio sinew::engine CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 sinew_warnings(sinew)
-include(extensor.cmake)  # sinew compare, sinew svg (the extensor example)
+include(compare.cmake)  # sinew compare, sinew svg
 
 # The man page and the shell completions, generated from the driver's own options (sinew
 # completion), installed by cmake/SinewInstall.cmake.

@@ -1,6 +1,8 @@
 // `sinew compare`: compile Model 1 and Model 2 (two variants of one file, or two files), solve
-// both in every case of the reference table, print the table (or its chart); with --samples,
-// repeat over perturbed params and report how often each of the paper's findings holds.
+// both in every case of the reference table, print the table (or its chart) and the findings
+// given with --findings; with --samples, repeat over perturbed params and report how often
+// each finding holds. No study is known here: the table, the variants and the findings are
+// the user's (studies/extensor/ holds the founding paper's).
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -8,8 +10,9 @@
 #include <sstream>
 
 #include "apps/sinew/commands.hpp"
+#include "apps/sinew/compare_commands.hpp"
+#include "apps/sinew/compare_findings.hpp"
 #include "apps/sinew/compare_run.hpp"
-#include "apps/sinew/extensor_commands.hpp"
 #include "apps/sinew/svg_picture.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/solve_report.hpp"
@@ -52,6 +55,45 @@ std::optional<std::vector<ReferenceRow>> load_reference(const std::string& path,
   return rows;
 }
 
+// The span of `length` bytes at `offset` of a loaded file (clamped to it).
+support::Span span_at(const support::SourceFile& file, support::FileId id, size_t offset,
+                      size_t length) {
+  auto size = static_cast<uint32_t>(file.text().size());
+  auto begin = static_cast<uint32_t>(std::min<size_t>(offset, size));
+  return support::Span{id, begin, static_cast<uint32_t>(std::min<size_t>(begin + length, size))};
+}
+
+std::optional<std::vector<compare::Finding>> load_findings(const std::string& path,
+                                                           const std::vector<ReferenceRow>& ref,
+                                                           Session& session) {
+  support::LoadError error = support::LoadError::none;
+  support::FileId id = session.sources().load(path, &error);
+  if (error != support::LoadError::none) {
+    session.diags().emit_global(support::Code::file_not_found,
+                                fmt::format("cannot read the findings file `{}`", path));
+    return std::nullopt;
+  }
+  const support::SourceFile& file = session.sources().file(id);
+  compare::FindingsError bad;
+  auto findings = compare::parse_findings(file.text(), bad);
+  std::optional<compare::FindingsError> names;
+  if (findings) names = compare::check_names(*findings, ref, file.text());
+  if (findings && !names) return findings;
+  const compare::FindingsError& e = findings ? *names : bad;
+  auto note =
+      "a finding: {\"id\": ..., \"text\": ..., \"holds\": \"T2(I, AC/BC) >= 2 * "
+      "T1(I, AC/BC)\"}; the expressions are in docs/cli.md (Findings)";
+  if (e.length == 0)
+    session.diags()
+        .emit_global(support::Code::bad_findings, fmt::format("`{}`: {}", path, e.message))
+        .note(note);
+  else
+    session.diags()
+        .emit(support::Code::bad_findings, span_at(file, id, e.offset, e.length), e.message, "here")
+        .note(note);
+  return std::nullopt;
+}
+
 struct Which {
   std::vector<std::string> variants, sets;
 };
@@ -68,15 +110,7 @@ std::optional<frontend::CompileOptions> options_for(const CompareArgs& args, con
 }
 
 std::array<Which, 2> models_of(const CompareArgs& args) {
-  std::array<Which, 2> w{Which{args.model1, args.model1_sets},
-                         Which{args.model2, args.model2_sets}};
-  bool none = args.model1.empty() && args.model2.empty() && args.model1_sets.empty() &&
-              args.model2_sets.empty();
-  if (args.files.size() == 1 && none) {  // one file: the paper's two topologies as variants
-    w[0].variants = {"topology=winslow"};
-    w[1].variants = {"topology=garcia_elias"};
-  }
-  return w;
+  return {Which{args.model1, args.model1_sets}, Which{args.model2, args.model2_sets}};
 }
 
 // Compiles and solves both models; nullopt when either failed to compile.
@@ -125,10 +159,12 @@ std::string chart_title(const CompareArgs& args) {
                      n == 0 ? "" : fmt::format(", {} param{} --set", n, n == 1 ? "" : "s"));
 }
 
-int print_table(const CompareArgs& args, const std::vector<ReferenceRow>& ref, Session& session) {
+int print_table(const CompareArgs& args, const std::vector<ReferenceRow>& ref,
+                const std::vector<compare::Finding>& findings, Session& session) {
   auto runs = solve_both(args, ref, {}, session, true);
   if (!runs) return kErrors;
   compare::Table table = compare::compare_runs(ref, (*runs)[0], (*runs)[1]);
+  compare::add_findings(table, findings);
   auto which = models_of(args);
   table.model1_label = label((*runs)[0], which[0]);
   table.model2_label = label((*runs)[1], which[1]);
@@ -162,17 +198,34 @@ std::optional<std::array<compare::ModelRun, 2>> solve_both_for_robustness(
   return solve_both(args, ref, extra_sets, session, false);
 }
 
-int run_robustness(const CompareArgs& args, const std::vector<ReferenceRow>& ref, Session& session);
+int run_robustness(const CompareArgs& args, const std::vector<ReferenceRow>& ref,
+                   const std::vector<compare::Finding>& findings, Session& session);
+
+// One file compares two of its variants (or param sets): they must be named.
+bool models_named(const CompareArgs& args, Session& session) {
+  bool none = args.model1.empty() && args.model2.empty() && args.model1_sets.empty() &&
+              args.model2_sets.empty();
+  if (args.files.size() == 2 || !none) return true;
+  session.diags()
+      .emit_global(support::Code::bad_option_value,
+                   "one model file: name the two models it holds with --model1 and --model2")
+      .note(
+          "e.g. `--model1 topology=winslow --model2 topology=garcia_elias` (variants) or "
+          "--model1-set / --model2-set NAME=VALUE (params); or give two model files");
+  return false;
+}
 
 int run_compare(const CompareArgs& args) {
   Session session;
   int code = kOk;
   auto policy = parse_warning_flags(args.common.warning_flags, session);
   auto ref = load_reference(args.reference, session);
-  if (policy && ref) {
+  std::optional<std::vector<compare::Finding>> findings = std::vector<compare::Finding>{};
+  if (ref && !args.findings.empty()) findings = load_findings(args.findings, *ref, session);
+  if (policy && ref && findings && models_named(args, session)) {
     session.diags().set_policy(*policy);
-    code =
-        args.samples > 0 ? run_robustness(args, *ref, session) : print_table(args, *ref, session);
+    code = args.samples > 0 ? run_robustness(args, *ref, *findings, session)
+                            : print_table(args, *ref, *findings, session);
   }
   session.render(args.common);
   int from_diagnostics = session.exit_code();
@@ -187,8 +240,10 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
       ->required()
       ->expected(1, 2);
   sub->add_option("--reference", args.reference, "the published table (CSV)")->required();
-  sub->add_option("--model1", args.model1, "Model 1's variant NAME=VALUE (topology=winslow)");
-  sub->add_option("--model2", args.model2, "Model 2's variant NAME=VALUE (topology=garcia_elias)");
+  sub->add_option("--findings", args.findings,
+                  "the study's findings (JSON), evaluated on the table (docs/cli.md)");
+  sub->add_option("--model1", args.model1, "Model 1's variant NAME=VALUE (repeatable)");
+  sub->add_option("--model2", args.model2, "Model 2's variant NAME=VALUE (repeatable)");
   sub->add_option("--model1-set", args.model1_sets, "Model 1's param NAME=VALUE");
   sub->add_option("--model2-set", args.model2_sets, "Model 2's param NAME=VALUE");
   sub->add_option("--side", args.side, "the side of a mirrored pair to report (radial)");
@@ -209,7 +264,7 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
 
 CLI::App* add_svg(CLI::App& app, SvgArgs& args);
 
-ExtensorCommands::ExtensorCommands(CLI::App& app)
+CompareCommands::CompareCommands(CLI::App& app)
     : compare_cmd_(add_compare(app, compare_)), svg_cmd_(add_svg(app, svg_)) {}
 
 }  // namespace sinew::cli

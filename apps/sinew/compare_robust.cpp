@@ -1,17 +1,18 @@
-// `sinew compare --samples N --perturb P ...`: how often the paper's findings survive random
-// offsets (uniform in +-amplitude mm, seeded) of the inferred node placements.
+// `sinew compare --samples N --perturb P ... --findings F`: how often a study's findings survive
+// random offsets (uniform in +-amplitude mm, seeded) of uncertain params.
 #include <fmt/format.h>
 
 #include <cstdio>
 #include <random>
 
-#include "batch/batch_run.hpp"
+#include "apps/sinew/compare_commands.hpp"
+#include "apps/sinew/compare_findings.hpp"
 #include "apps/sinew/compare_run.hpp"
-#include "apps/sinew/extensor_commands.hpp"
-#include "report/output.hpp"
+#include "batch/batch_run.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/solve_report.hpp"
 #include "report/engine_names.hpp"
+#include "report/output.hpp"
 #include "support/json_writer.hpp"
 
 namespace sinew::cli {
@@ -28,7 +29,7 @@ double symmetric_unit(std::mt19937_64& rng) {
 }
 
 struct Tally {
-  const char* name;
+  std::string name;
   int held = 0, evaluated = 0;
   void add(const std::optional<bool>& v) {
     if (!v) return;
@@ -73,10 +74,20 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+// The CSV header: one column per finding (1 held, 0 failed, empty unknown), one per value.
+std::string csv_header(const CompareArgs& args, const std::vector<compare::Finding>& findings) {
+  std::string h = "sample,converged";
+  for (const auto& f : findings) h += "," + f.id;
+  for (const auto& f : findings)
+    if (f.value) h += "," + f.id + "_value";
+  for (const auto& p : args.perturb) h += "," + p + "_mm";
+  return h + ",reason\n";
+}
+
 }  // namespace
 
 int run_robustness(const CompareArgs& args, const std::vector<compare::ReferenceRow>& ref,
-                   Session& session) {
+                   const std::vector<compare::Finding>& findings, Session& session) {
   auto base = solve_both_for_robustness(args, ref, {}, session);
   if (!base) return kErrors;
   std::vector<double> defaults;
@@ -86,11 +97,10 @@ int run_robustness(const CompareArgs& args, const std::vector<compare::Reference
     defaults.push_back(*v);
   }
   std::mt19937_64 rng(args.seed);
-  std::array<Tally, 3> tally{{{"m1_case2_ac_slack"}, {"case1_bc_over_ac"}, {"effect_order"}}};
+  std::vector<Tally> tally;
+  for (const auto& f : findings) tally.push_back({f.id});
   int failed = 0;
-  std::string rows = "sample,converged,m1_case2_ac_slack,case1_bc_over_ac,bc_ac_ratio,effect_order";
-  for (const auto& p : args.perturb) rows += "," + p + "_mm";
-  rows += ",reason\n";
+  std::string rows = csv_header(args, findings);
   for (int s = 0; s < args.samples; ++s) {
     std::vector<std::string> sets;
     std::vector<double> values;
@@ -101,24 +111,29 @@ int run_robustness(const CompareArgs& args, const std::vector<compare::Reference
     Session quiet;  // each sample's diagnostics stay local; a failure is counted
     auto runs = solve_both_for_robustness(args, ref, sets, quiet);
     bool ok = runs && (*runs)[0].all_converged() && (*runs)[1].all_converged();
-    compare::Findings f;
-    if (ok) f = compare::findings(compare::compare_runs(ref, (*runs)[0], (*runs)[1]));
+    std::vector<compare::FindingResult> f(findings.size());
+    if (ok) {
+      compare::Table table = compare::compare_runs(ref, (*runs)[0], (*runs)[1]);
+      for (size_t k = 0; k < findings.size(); ++k)
+        f[k] = compare::evaluate(findings[k], table, compare::Values::simulated);
+    }
     failed += ok ? 0 : 1;
     std::string reason = ok ? std::string() : failure_reason(args, runs, quiet);
-    if (!ok) {  // as it happens, not only as a 0 in the table
+    if (!ok) {         // as it happens, not only as a 0 in the table
       std::string at;  // the values the sample ran with, to re-run it by `--set`
       for (const std::string& set : sets) at += " --set " + set;
       std::fprintf(stderr, "compare: sample %d (%s) failed: %s\n", s, at.c_str() + 1,
                    reason.c_str());
       std::fflush(stderr);
     }
-    tally[0].add(f.m1_case2_ac_slack);
-    tally[1].add(f.case1_bc_over_ac);
-    tally[2].add(f.effect_order);
-    auto b = [](const std::optional<bool>& v) { return v ? (*v ? "1" : "0") : ""; };
-    rows += fmt::format(
-        "{},{},{},{},{},{}", s, ok ? 1 : 0, b(f.m1_case2_ac_slack), b(f.case1_bc_over_ac),
-        f.bc_ac_ratio ? fmt::format("{:.3f}", *f.bc_ac_ratio) : "", b(f.effect_order));
+    rows += fmt::format("{},{}", s, ok ? 1 : 0);
+    for (size_t k = 0; k < findings.size(); ++k) {
+      tally[k].add(f[k].holds);
+      rows += f[k].holds ? (*f[k].holds ? ",1" : ",0") : ",";
+    }
+    for (size_t k = 0; k < findings.size(); ++k)
+      if (findings[k].value)
+        rows += f[k].value ? fmt::format(",{:.6g}", *f[k].value) : std::string(",");
     for (double v : values) rows += fmt::format(",{:.6f}", v);  // as run: `--set` them again
     rows += "," + csv_field(reason) + "\n";
   }
@@ -145,8 +160,9 @@ int run_robustness(const CompareArgs& args, const std::vector<compare::Reference
                        args.amplitude, args.seed, fmt::join(args.perturb, ", "));
     text += fmt::format("{} samples failed to compile or reach equilibrium\n", failed);
     for (const Tally& t : tally)
-      text += fmt::format("{:<20} held in {:>4} of {:>4} ({:.0f} %)\n", t.name, t.held, t.evaluated,
+      text += fmt::format("{:<28} held in {:>4} of {:>4} ({:.0f} %)\n", t.name, t.held, t.evaluated,
                           t.evaluated ? 100.0 * t.held / t.evaluated : 0.0);
+    if (findings.empty()) text += "no findings counted (give them with --findings FILE)\n";
   }
   if (!write_output(text, args.output, session)) return kUsage;
   return failed ? kNotConverged : kOk;

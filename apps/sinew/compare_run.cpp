@@ -1,4 +1,4 @@
-// Solving a model for a reference table's cases; the qualitative findings.
+// Solving a model for a reference table's cases.
 #include "apps/sinew/compare_run.hpp"
 
 #include <fmt/format.h>
@@ -11,19 +11,6 @@ namespace {
 
 std::vector<std::string> spellings(const std::string& name, const std::string& side) {
   return {name, side + "." + name, name + "." + side, name + "_" + side, name + "[" + side + "]"};
-}
-
-const CaseSummary* summary(const Table& t, const std::string& c) {
-  for (const auto& s : t.cases)
-    if (s.case_name == c) return &s;
-  return nullptr;
-}
-
-const Row* row(const Table& t, const std::string& c, const std::string& element) {
-  for (const auto& r : t.rows)
-    if (r.case_name == c && (r.element == element || r.name1 == element || r.name2 == element))
-      return &r;
-  return nullptr;
 }
 
 }  // namespace
@@ -130,23 +117,6 @@ Table compare_runs(const std::vector<ReferenceRow>& reference, ModelRun& model1,
   return build(
       reference, [&](const auto& c, const auto& n) { return model1.tension(c, n); },
       [&](const auto& c, const auto& n) { return model2.tension(c, n); });
-}
-
-Findings findings(const Table& t) {
-  Findings f;
-  const Row* ac2 = row(t, "II", "AC/BC");
-  const Row* af2 = row(t, "II", "AF");
-  if (ac2 && af2 && ac2->model1 && af2->model1)
-    f.m1_case2_ac_slack = *ac2->model1 < 0.05 && *af2->model1 > 0.5;
-  const Row* ac1 = row(t, "I", "AC/BC");
-  if (ac1 && ac1->model1 && ac1->model2) {
-    f.case1_bc_over_ac = *ac1->model2 >= 2 * *ac1->model1;
-    if (*ac1->model1 > 1e-9) f.bc_ac_ratio = *ac1->model2 / *ac1->model1;
-  }
-  const CaseSummary *s1 = summary(t, "I"), *s2 = summary(t, "II"), *s3 = summary(t, "III");
-  if (s1 && s2 && s3 && s1->effect && s2->effect && s3->effect)
-    f.effect_order = *s1->effect > *s2->effect && *s2->effect > *s3->effect;
-  return f;
 }
 
 }  // namespace sinew::cli::compare

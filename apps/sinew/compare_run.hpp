@@ -1,5 +1,5 @@
-// Solving a compiled model for the cases of a reference table, and the paper's qualitative
-// findings evaluated on a comparison table. Used by `sinew compare` and by test/extensor.
+// Solving a compiled model for the cases of a reference table. Used by `sinew compare` and by
+// the studies' tests (test/extensor).
 // Units: N, mm.
 #pragma once
 #include <map>
@@ -55,14 +55,5 @@ ModelRun solve_reference_cases(ir::Model model, const std::vector<ReferenceRow>&
 /// The table of two runs against the reference; rows whose element a model lacks are kept with
 /// an empty value, and the name is added to that run's `missing`.
 Table compare_runs(const std::vector<ReferenceRow>& reference, ModelRun& model1, ModelRun& model2);
-
-/// The paper's qualitative findings (EXTENSOR.md §1), evaluated on a table.
-struct Findings {
-  std::optional<bool> m1_case2_ac_slack;  ///< M1 Case II: AC < 0.05 N while AF > 0.5 N
-  std::optional<bool> case1_bc_over_ac;   ///< Case I: BC (M2) >= 2 x AC (M1)
-  std::optional<bool> effect_order;       ///< mean |% change|: Case I > Case II > Case III
-  std::optional<double> bc_ac_ratio;      ///< Case I: BC (M2) / AC (M1)
-};
-Findings findings(const Table& t);
 
 }  // namespace sinew::cli::compare

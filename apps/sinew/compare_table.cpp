@@ -211,6 +211,13 @@ std::string render_table(const Table& t) {
   for (const CaseSummary& s : t.cases)
     out += fmt::format("{:<5} {:>12} {:>12} {:>16} {:>16}\n", s.case_name, cell(s.mae1, 2),
                        cell(s.mae2, 2), cell(s.effect), cell(s.paper_effect));
+  if (t.findings.empty()) return out;
+  auto status = [](const std::optional<bool>& b) { return b ? (*b ? "holds" : "fails") : "?"; };
+  out +=
+      fmt::format("\n{:<6} {:<6} {:>9} {:>9}  {}\n", "sinew", "paper", "value", "paper", "finding");
+  for (const FindingRow& f : t.findings)
+    out += fmt::format("{:<6} {:<6} {:>9} {:>9}  {}: {}\n", status(f.holds), status(f.paper_holds),
+                       cell(f.value, 2), cell(f.paper_value, 2), f.id, f.text);
   return out;
 }
 
@@ -255,7 +262,24 @@ std::string render_json(const Table& t) {
     optional_field(w, "paper_mean_abs_pct_change", s.paper_effect);
     w.end_object();
   }
-  w.end_array().end_object();
+  w.end_array();
+  if (!t.findings.empty()) {  // only with --findings: the key is absent otherwise
+    w.key("findings").begin_array();
+    auto flag = [&](const char* key, const std::optional<bool>& b) {
+      w.key(key);
+      b ? w.value(*b) : w.null();
+    };
+    for (const FindingRow& f : t.findings) {
+      w.begin_object().field("id", f.id).field("text", f.text);
+      flag("holds", f.holds);
+      flag("paper_holds", f.paper_holds);
+      optional_field(w, "value", f.value);
+      optional_field(w, "paper_value", f.paper_value);
+      w.end_object();
+    }
+    w.end_array();
+  }
+  w.end_object();
   return w.take() + "\n";
 }
 

@@ -1,7 +1,7 @@
-// The paper's comparison table: the published tensions (a reference CSV such as
-// examples/extensor/paper_table.csv) beside the tensions of two solved models, per case and
-// element, with % change, the difference from the paper and the mean absolute error per case.
-// Pure functions of text and numbers: no compiling or solving here (cli/compare.cpp does that).
+// A comparison table: published tensions (a reference CSV such as
+// studies/extensor/paper_table.csv) beside the tensions of two solved models, per case and
+// element, with % change, the difference from the reference and the mean absolute error per
+// case. Pure functions of text and numbers: no compiling or solving here (compare.cpp does).
 // Units: tensions in N, changes in %.
 #pragma once
 #include <functional>
@@ -63,9 +63,18 @@ struct CaseSummary {
   int rows = 0;
 };
 
+/// A finding of a study (compare_findings.hpp) evaluated on the table: on sinew's tensions and
+/// on the published ones. nullopt: a value it needs is missing.
+struct FindingRow {
+  std::string id, text;
+  std::optional<bool> holds, paper_holds;
+  std::optional<double> value, paper_value;  ///< its `value` expression, if it has one
+};
+
 struct Table {
   std::vector<Row> rows;
-  std::vector<CaseSummary> cases;  ///< in the reference's order of first appearance
+  std::vector<CaseSummary> cases;    ///< in the reference's order of first appearance
+  std::vector<FindingRow> findings;  ///< empty unless findings were given
   std::string model1_label = "Model 1", model2_label = "Model 2";
 };
 

@@ -7,7 +7,7 @@
 
 #include "apps/sinew/batch_command.hpp"  // batch, merge
 #include "apps/sinew/commands.hpp"
-#include "apps/sinew/extensor_commands.hpp"
+#include "apps/sinew/compare_commands.hpp"
 
 namespace {
 
@@ -63,7 +63,7 @@ int dispatch(int argc, char** argv) {
   MergeArgs merge;
   CLI::App* batch_cmd = add_batch(app, batch);
   CLI::App* merge_cmd = add_merge(app, merge);
-  ExtensorCommands extensor(app);                              // compare, svg
+  CompareCommands pictures(app);                               // compare, svg
   CLI::App* completion_cmd = add_completion(app, completion);  // last: it lists the others
   try {
     app.parse(argc, argv);
@@ -82,7 +82,7 @@ int dispatch(int argc, char** argv) {
   if (studio_cmd->parsed()) return run_studio(studio);
   if (batch_cmd->parsed()) return run_batch(batch);
   if (merge_cmd->parsed()) return run_merge(merge);
-  if (extensor.parsed()) return extensor.run();
+  if (pictures.parsed()) return pictures.run();
   return kUsage;
 }
 

@@ -3,7 +3,7 @@
 
 #include "apps/sinew/commands.hpp"
 #include "apps/sinew/compare_run.hpp"
-#include "apps/sinew/extensor_commands.hpp"
+#include "apps/sinew/compare_commands.hpp"
 #include "apps/sinew/svg_picture.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/solve_report.hpp"

@@ -1,6 +1,6 @@
 // Batch throughput in runs per second: each iteration runs a batch of kRuns runs of one model
 // (compile + verify + solve every case, rows rendered) through the batch's ordered thread
-// pool with 1 or 2 threads. Models: examples/extensor/*.sinew if present, else
+// pool with 1 or 2 threads. Models: studies/extensor/*.sinew if present, else
 // examples/legacy/*.sinew. Run: build-x/bench/batch/bench_batch (from any directory).
 #include <benchmark/benchmark.h>
 
@@ -19,7 +19,7 @@ namespace {
 constexpr size_t kRuns = 16;
 
 std::vector<fs::path> models() {
-  for (const char* dir : {"examples/extensor", "examples/legacy"}) {
+  for (const char* dir : {"studies/extensor", "examples/legacy"}) {
     fs::path d = fs::path(SINEW_SOURCE_DIR) / dir;
     std::vector<fs::path> found;
     std::error_code ec;

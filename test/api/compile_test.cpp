@@ -96,7 +96,7 @@ TEST_CASE("api: compile a file, lint on request") {
   sinew::CompileOptions options;
   options.lint = true;
   sinew::Compilation c =
-      sinew::compile_file(SINEW_SOURCE_DIR "/examples/extensor/finger.sinew", options);
+      sinew::compile_file(SINEW_SOURCE_DIR "/studies/extensor/finger.sinew", options);
   REQUIRE(c);
   CHECK(c.model->nodes().size() > 20);
   CHECK(c.model->variants().count("topology") == 1);

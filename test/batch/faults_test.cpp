@@ -199,8 +199,10 @@ TEST_CASE("--dry-run plans without running or writing", "[batch][faults]") {
 TEST_CASE("a failed compare sample says why, in its row and on stderr", "[compare][faults]") {
   // One iteration cannot reach equilibrium: every sample fails, each with its reason.
   const std::string compare =
-      "\"$SINEW\" compare " + fs::absolute("examples/extensor/finger.sinew").string() +
-      " --reference " + fs::absolute("examples/extensor/paper_table.csv").string() +
+      "\"$SINEW\" compare " + fs::absolute("studies/extensor/finger.sinew").string() +
+      " --reference " + fs::absolute("studies/extensor/paper_table.csv").string() +
+      " --model1 topology=winslow --model2 topology=garcia_elias --findings " +
+      fs::absolute("studies/extensor/findings.json").string() +
       " --samples 2 --seed 7 --perturb shift_F --max-iterations 1";
   Outcome r = shell(compare + " --format csv");
   INFO(r.err);

@@ -34,6 +34,13 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
                    $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_ci)
 endif()
 
+# sinew compare as a general command: a model that is not the paper's, findings as data, E0032.
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_compare
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_test.py
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/compare)
+endif()
+
 # newton's --tolerance on run, svg and batch (and a spec's tolerance_N), the floor rule of S7005.
 if(TARGET sinew AND Python3_Interpreter_FOUND)
   add_test(NAME cli_tolerance

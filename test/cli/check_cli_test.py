@@ -290,15 +290,16 @@ def test_file_larger_than_4_gib():
 
 
 def test_compare_reference_mistakes():
-    model = ROOT / "examples" / "extensor" / "finger.sinew"
+    model = ROOT / "studies" / "extensor" / "finger.sinew"
     bad = WORK / "bad_reference.csv"
     bad.write_text("a,b\n1,2\n")
     p = sinew("compare", model, "--reference", bad)
     check(p.returncode == 1 and b"error[E0030]" in p.stderr, f"E0030: exit {p.returncode}")
-    table = (ROOT / "examples" / "extensor" / "paper_table.csv").read_text()
+    table = (ROOT / "studies" / "extensor" / "paper_table.csv").read_text()
     renamed = WORK / "renamed_reference.csv"
     renamed.write_text(table.replace(",AF,", ",ZZ,", 1))
-    p = sinew("compare", model, "--reference", renamed)
+    p = sinew("compare", model, "--reference", renamed, "--model1", "topology=winslow",
+              "--model2", "topology=garcia_elias")
     check(p.returncode == 1 and b"E0031" in p.stderr and b"ZZ" in p.stderr,
           f"E0031: exit {p.returncode}: {p.stderr[-400:]!r}")
 

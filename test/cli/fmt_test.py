@@ -205,7 +205,7 @@ def main():
         shutil.rmtree(WORK)
     WORK.mkdir(parents=True)
     files = []
-    for top in ["examples", "stdlib", "test"]:
+    for top in ["examples", "studies", "stdlib", "test"]:
         for f in sorted((ROOT / top).rglob("*.sinew")):
             rel = f.relative_to(ROOT)
             if "blowup" in f.name:

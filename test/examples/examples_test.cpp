@@ -14,13 +14,15 @@ using namespace sinew;
 
 namespace {
 
-// Example paths relative to the project root (CTest runs there), sorted for a stable order.
+// Example and study model paths relative to the project root (CTest runs there), sorted for a
+// stable order.
 std::vector<std::string> example_files() {
   std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator("examples"))
-    if (e.is_regular_file() && e.path().extension() == ".sinew" &&
-        e.path().filename().string().rfind("fail_", 0) != 0)
-      out.push_back(e.path().generic_string());
+  for (const char* root : {"examples", "studies"})
+    for (const auto& e : fs::recursive_directory_iterator(root))
+      if (e.is_regular_file() && e.path().extension() == ".sinew" &&
+          e.path().filename().string().rfind("fail_", 0) != 0)
+        out.push_back(e.path().generic_string());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -57,7 +59,7 @@ bool known_newton_mechanism(const std::string& /*file*/, std::string_view /*case
 // 0.25 N in Case III, by 0.58 N in Case I since the midline nodes rest on the bone by contact;
 // 0.06 N at 0.01 N). relax is run to 0.01 N for it.
 double relax_threshold(const std::string& file, std::string_view /*case_name*/) {
-  return file == "examples/extensor/finger.sinew" ? 0.01 : 0.25;
+  return file == "studies/extensor/finger.sinew" ? 0.01 : 0.25;
 }
 
 // Both solvers on one case: converged, finite, agreeing within kAgreement_N (PHYSICS.md 7).

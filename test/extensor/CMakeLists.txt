@@ -1,5 +1,5 @@
 # The extensor example: the comparison table and pictures (pure), and the solved models of
-# examples/extensor (the paper's qualitative findings).
+# studies/extensor (the paper's qualitative findings).
 if(TARGET sinew_compare AND TARGET sinew_frontend)
   sinew_test(NAME extensor_tests
     SOURCES table_test.cpp picture_test.cpp model_test.cpp arms_test.cpp findings_test.cpp

@@ -1,4 +1,4 @@
-// Moment arms and joint torques of the extensor finger (examples/extensor/finger.sinew,
+// Moment arms and joint torques of the extensor finger (studies/extensor/finger.sinew,
 // Winslow's rhombus, Case I), against the closed forms its geometry gives: a strand wrapped
 // over a sphere centred on a joint, its path in the plane normal to the flexion axis, has a
 // moment arm of minus the sphere's radius (MCP 10, PIP 8, DIP 6 mm: EC, CD, EH extend).
@@ -17,7 +17,7 @@ ir::Model finger() {
   support::SourceManager sm;
   support::DiagnosticEngine diags(sm);
   auto model =
-      frontend::compile_file(SINEW_SOURCE_DIR "/examples/extensor/finger.sinew", sm, diags, {});
+      frontend::compile_file(SINEW_SOURCE_DIR "/studies/extensor/finger.sinew", sm, diags, {});
   REQUIRE(model);
   REQUIRE(ir::verify(*model, diags));
   return std::move(*model);

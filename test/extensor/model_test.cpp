@@ -1,4 +1,4 @@
-// The solved extensor models of examples/extensor: every case reaches equilibrium with both
+// The solved extensor models of studies/extensor: every case reaches equilibrium with both
 // solvers, the two agree, and the paper's qualitative findings (EXTENSOR.md §1).
 #include <catch2/catch.hpp>
 #include <cmath>

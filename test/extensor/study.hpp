@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/sinew/compare_findings.hpp"
 #include "apps/sinew/compare_run.hpp"
 #include "frontend/compile.hpp"
 #include "ir/verify.hpp"
@@ -16,10 +17,28 @@ namespace sinew::extensor_test {
 
 using cli::compare::ModelRun;
 
-inline const char* const kModel = SINEW_SOURCE_DIR "/examples/extensor/finger.sinew";
+inline const char* const kModel = SINEW_SOURCE_DIR "/studies/extensor/finger.sinew";
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The paper's findings as the study states them (studies/extensor/findings.json).
+inline std::vector<cli::compare::Finding> paper_findings() {
+  cli::compare::FindingsError e;
+  auto f = cli::compare::parse_findings(
+      read_text(SINEW_SOURCE_DIR "/studies/extensor/findings.json"), e);
+  INFO(e.message);
+  REQUIRE(f);
+  return *f;
+}
 
 inline std::vector<cli::compare::ReferenceRow> paper() {
-  std::ifstream in(SINEW_SOURCE_DIR "/examples/extensor/paper_table.csv");
+  std::ifstream in(SINEW_SOURCE_DIR "/studies/extensor/paper_table.csv");
   std::stringstream s;
   s << in.rdbuf();
   cli::compare::ReferenceError e;
@@ -66,9 +85,9 @@ inline const std::vector<std::string> kModel1 = {"topology=winslow"};
 inline const std::vector<std::string> kModel2 = {"topology=garcia_elias", "layout=m2a"};
 inline const std::vector<std::string> kModel2b = {"topology=garcia_elias", "layout=m2b"};
 
-// The placements calibrated on Case I (examples/extensor/calibrated.json) as NAME=VALUE sets.
+// The placements calibrated on Case I (studies/extensor/calibrated.json) as NAME=VALUE sets.
 inline std::vector<std::string> calibrated_sets() {
-  std::ifstream in(SINEW_SOURCE_DIR "/examples/extensor/calibrated.json");
+  std::ifstream in(SINEW_SOURCE_DIR "/studies/extensor/calibrated.json");
   REQUIRE(in);
   nlohmann::json j = nlohmann::json::parse(in);
   std::vector<std::string> sets;

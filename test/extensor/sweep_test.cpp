@@ -1,6 +1,6 @@
 // The topology study's sweeps through the `sinew` binary, as a user runs them (issue: "a
 // solver you can trust on every variant"): +-2 mm on the four least certain placements of
-// examples/extensor/finger.sinew. newton must solve every sample and every batch run, and
+// studies/extensor/finger.sinew. newton must solve every sample and every batch run, and
 // agree with relax run to 1e-6 N within 1e-4 N on every strand of every case.
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -13,8 +13,9 @@ namespace {
 
 using sinew_test::run;
 
-const std::string kModel = std::string(SINEW_SOURCE_DIR) + "/examples/extensor/finger.sinew";
-const std::string kTable = std::string(SINEW_SOURCE_DIR) + "/examples/extensor/paper_table.csv";
+const std::string kModel = std::string(SINEW_SOURCE_DIR) + "/studies/extensor/finger.sinew";
+const std::string kTable = std::string(SINEW_SOURCE_DIR) + "/studies/extensor/paper_table.csv";
+const std::string kFindings = std::string(SINEW_SOURCE_DIR) + "/studies/extensor/findings.json";
 
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out(1);
@@ -74,12 +75,15 @@ const std::string kSubset =
 }  // namespace
 
 TEST_CASE("compare --samples 100 at +-2 mm: newton solves every sample", "[extensor][sweep]") {
-  const auto r = run("compare '" + kModel + "' --reference '" + kTable +
-                     "' --solver newton --samples 100 --seed 7 --perturb shift_F --perturb "
-                     "shift_G --perturb shift_B --perturb shift_I --format json");
+  const auto r =
+      run("compare '" + kModel + "' --reference '" + kTable +
+          "' --model1 topology=winslow --model2 topology=garcia_elias --findings '" + kFindings +
+          "' --solver newton --samples 100 --seed 7 --perturb shift_F --perturb "
+          "shift_G --perturb shift_B --perturb shift_I --format json");
   INFO(r.err);
   CHECK(r.exit == 0);
   CHECK(r.out.find("\"failed\": 0") != std::string::npos);
+  CHECK(r.out.find("\"slips_below_inputs\": {") != std::string::npos);  // all 15 counted
 }
 
 TEST_CASE("a 400-run batch at +-2 mm: newton solves every run, as relax at 1e-6 N does",

@@ -1,9 +1,11 @@
-// The comparison table: parsing the published CSV, pairing, % change, MAE and findings.
+// The comparison table: parsing the published CSV, pairing, % change, MAE, and the study's
+// findings (studies/extensor/findings.json) on it.
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "apps/sinew/compare_findings.hpp"
 #include "apps/sinew/compare_run.hpp"
 #include "apps/sinew/compare_table.hpp"
 
@@ -18,7 +20,7 @@ std::string read(const std::string& path) {
 }
 std::vector<ReferenceRow> paper() {
   ReferenceError e;
-  auto rows = parse_reference(read(SINEW_SOURCE_DIR "/examples/extensor/paper_table.csv"), e);
+  auto rows = parse_reference(read(SINEW_SOURCE_DIR "/studies/extensor/paper_table.csv"), e);
   REQUIRE(rows);
   return *rows;
 }
@@ -89,26 +91,42 @@ TEST_CASE("the published values compared with themselves: zero error, the paper'
   CHECK(*t.cases[0].paper_effect == Approx((305 + 9.4 + 32.8 + 50 + 32.6 + 72.8 + 17.1) / 7));
 }
 
-TEST_CASE("the paper's own table satisfies the paper's findings") {
+TEST_CASE("the paper's own table satisfies every finding of findings.json") {
   auto ref = paper();
-  Findings f = findings(build(ref, published(ref, false), published(ref, true)));
-  CHECK(f.m1_case2_ac_slack == true);
-  CHECK(f.case1_bc_over_ac == true);
-  CHECK(*f.bc_ac_ratio == Approx(21.8 / 5.4));
-  CHECK(f.effect_order == true);
+  FindingsError e;
+  auto fs = parse_findings(read(SINEW_SOURCE_DIR "/studies/extensor/findings.json"), e);
+  INFO(e.message);
+  REQUIRE(fs);
+  REQUIRE_FALSE(check_names(*fs, ref, "").has_value());
+  Table t = build(ref, published(ref, false), published(ref, true));
+  for (const Finding& f : *fs) {
+    INFO(f.id);
+    // Simulated = the published tensions, % changes recomputed from them; and the published
+    // columns themselves: the paper's numbers make each finding true either way.
+    CHECK(evaluate(f, t, Values::simulated).holds == true);
+    CHECK(evaluate(f, t, Values::published).holds == true);
+  }
+  CHECK(*evaluate((*fs)[0], t, Values::published).value == Approx(21.8 / 5.4));
 }
 
 TEST_CASE("findings fail when the numbers say otherwise; missing values stay unknown") {
   auto ref = paper();
+  FindingsError e;
+  auto fs = parse_findings(read(SINEW_SOURCE_DIR "/studies/extensor/findings.json"), e);
+  REQUIRE(fs);
   auto same = [](const std::string&, const std::string&) -> std::optional<double> { return 10.0; };
-  Findings f = findings(build(ref, same, same));
-  CHECK(f.m1_case2_ac_slack == false);  // AC carries 10 N
-  CHECK(f.case1_bc_over_ac == false);
-  CHECK(f.effect_order == false);  // no topology effect anywhere
+  Table t = build(ref, same, same);
+  std::vector<std::string> held;
+  for (const Finding& f : *fs)
+    if (evaluate(f, t, Values::simulated).holds != false) held.push_back(f.id);
+  // 10 N everywhere: no change, nothing slack; only "BC > 5 N" and "CD + EH < 75 N" hold.
+  CHECK(held == std::vector<std::string>{"case2_bc_carries_interossei", "slips_below_inputs"});
   auto none = [](const std::string&, const std::string&) -> std::optional<double> { return {}; };
-  Findings g = findings(build(ref, none, none));
-  CHECK_FALSE(g.m1_case2_ac_slack.has_value());
-  CHECK_FALSE(g.effect_order.has_value());
+  Table u = build(ref, none, none);
+  for (const Finding& f : *fs) {
+    INFO(f.id);
+    CHECK_FALSE(evaluate(f, u, Values::simulated).holds.has_value());
+  }
 }
 
 TEST_CASE("differences, MAE and the renderers") {

@@ -1,7 +1,7 @@
 """Measures how long `sinew lsp` takes to publish diagnostics after a didChange (docs/lsp.md).
 Not a test: timings depend on the machine. Usage:
   python3 test/lsp/lsp_latency.py build/release/bin/sinew [MODEL] [N]
-MODEL defaults to examples/extensor/finger.sinew; N (default 50) changes are sent one after the
+MODEL defaults to studies/extensor/finger.sinew; N (default 50) changes are sent one after the
 other, each waiting for its diagnostics. Prints the median, 90th percentile and maximum."""
 import os
 import pathlib
@@ -22,7 +22,7 @@ def main():
     binary = sys.argv[1]
     root = pathlib.Path(__file__).resolve().parents[2]
     model = pathlib.Path(sys.argv[2] if len(sys.argv) > 2 else
-                         root / "examples/extensor/finger.sinew").resolve()
+                         root / "studies/extensor/finger.sinew").resolve()
     n = int(sys.argv[3]) if len(sys.argv) > 3 else 50
     text = model.read_text(encoding="utf-8")
     uri = model.as_uri()

@@ -57,6 +57,7 @@ def parse_args(argv):
 
 def sources(root):
     files = sorted(pathlib.Path(root).glob('examples/**/*.sinew'))
+    files += sorted(pathlib.Path(root).glob('studies/**/*.sinew'))
     files += sorted(pathlib.Path(root).glob('test/golden/**/*.sinew'))
     return [(str(f.relative_to(root)), f.read_bytes()) for f in files]
 

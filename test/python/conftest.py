@@ -49,4 +49,4 @@ def junction():
 @pytest.fixture(scope="session")
 def finger():
     import sinew
-    return sinew.compile(ROOT / "examples/extensor/finger.sinew")
+    return sinew.compile(ROOT / "studies/extensor/finger.sinew")

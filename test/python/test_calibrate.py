@@ -1,4 +1,4 @@
-"""scripts/calibrate-extensor fits Case I only: scrambling the paper's Cases II and III changes
+"""studies/extensor/calibrate fits Case I only: scrambling the paper's Cases II and III changes
 the reported errors of those cases, never the fitted placements or any tension."""
 import csv
 import json
@@ -9,8 +9,8 @@ import sys
 ROOT = os.environ.get("SINEW_SOURCE_DIR", os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__)))))
 BUILD = os.environ.get("SINEW_BUILD_DIR", os.path.join(ROOT, "build", "ci"))
-SCRIPT = os.path.join(ROOT, "scripts", "calibrate-extensor")
-TABLE = os.path.join(ROOT, "examples", "extensor", "paper_table.csv")
+SCRIPT = os.path.join(ROOT, "studies", "extensor", "calibrate")
+TABLE = os.path.join(ROOT, "studies", "extensor", "paper_table.csv")
 
 
 def calibrate(tmp_path, reference, name):

@@ -118,7 +118,7 @@ def test_variants(finger):
 
 
 def finger_path():
-    return pathlib.Path(__file__).resolve().parents[2] / "examples/extensor/finger.sinew"
+    return pathlib.Path(__file__).resolve().parents[2] / "studies/extensor/finger.sinew"
 
 
 def test_import_paths(tmp_path):

@@ -44,7 +44,7 @@ def test_model_solve_and_compile_on_threads(finger, root):
     want = [r.tensions for r in finger.solve_all()]
 
     def work(i):
-        model = sinew.compile(root / "examples/extensor/finger.sinew") if i % 2 else finger
+        model = sinew.compile(root / "studies/extensor/finger.sinew") if i % 2 else finger
         return [r.tensions for r in model.solve_all()]
 
     for got in run_threads(4, work):

@@ -1,5 +1,5 @@
 // The studio in a real browser (Debian's chromium, headless, driven by puppeteer-core from
-// web/node_modules): open a copy of examples/extensor/finger.sinew, wait for `solved`, and
+// web/node_modules): open a copy of studies/extensor/finger.sinew, wait for `solved`, and
 // hold every number and diagnostic on the page to what the CLI says of the same text.
 // Screenshots of each step go to WORKDIR/*.png (docs/studio.md uses copies of them).
 // usage: node studio_browser_test.mjs SINEW SOURCE_ROOT WORKDIR   (exit 77: skipped)
@@ -18,7 +18,7 @@ const puppeteer = createRequire(join(root, "web/package.json"))("puppeteer-core"
 rmSync(work, { recursive: true, force: true });
 mkdirSync(work, { recursive: true });
 const model = join(work, "finger.sinew");
-copyFileSync(join(root, "examples/extensor/finger.sinew"), model);
+copyFileSync(join(root, "studies/extensor/finger.sinew"), model);
 let failures = 0;
 const expect = (what, ok, detail = "") => {
   console.log(`${ok ? "ok  " : "FAIL"} ${what}${ok || !detail ? "" : `: ${detail}`}`);

@@ -58,7 +58,7 @@ def main():
     shutil.rmtree(WORK, ignore_errors=True)
     WORK.mkdir(parents=True)
     model = WORK / "finger.sinew"
-    shutil.copy(ROOT / "examples/extensor/finger.sinew", model)
+    shutil.copy(ROOT / "studies/extensor/finger.sinew", model)
     other = WORK / "other.sinew"
     other.write_text("% not given to the studio\n")
     proc, port, token = start(model)

@@ -1,6 +1,6 @@
-// `sinew compare` (the paper's table from two solved models, and the robustness of its
-// findings under perturbed node placements) and `sinew svg` (a solved network as a picture).
-// main.cpp constructs one ExtensorCommands on its CLI::App and dispatches to it when parsed.
+// `sinew compare` (two solved models against a reference table, a study's findings on it, and
+// their robustness under perturbed params) and `sinew svg` (a solved network as a picture).
+// main.cpp constructs one CompareCommands on its CLI::App and dispatches to it when parsed.
 #pragma once
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -16,6 +16,7 @@ struct CompareArgs {
   CommonOptions common;                         ///< --set / --variant apply to both models
   std::vector<std::string> files;               ///< one model with two variants, or two files
   std::string reference;                        ///< the published table (CSV)
+  std::string findings;                         ///< the study's findings (JSON), optional
   std::vector<std::string> model1{}, model2{};  ///< --model1 NAME=VALUE: variants
   std::vector<std::string> model1_sets{}, model2_sets{};  ///< --model1-set NAME=VALUE: params
   std::string side = "radial";  ///< side of a mirrored pair the table reports
@@ -44,11 +45,11 @@ struct SvgArgs {
 int run_compare(const CompareArgs& args);
 int run_svg(const SvgArgs& args);
 
-class ExtensorCommands {
+class CompareCommands {
  public:
-  explicit ExtensorCommands(CLI::App& app);
-  ExtensorCommands(const ExtensorCommands&) = delete;
-  ExtensorCommands& operator=(const ExtensorCommands&) = delete;
+  explicit CompareCommands(CLI::App& app);
+  CompareCommands(const CompareCommands&) = delete;
+  CompareCommands& operator=(const CompareCommands&) = delete;
   bool parsed() const { return compare_cmd_->parsed() || svg_cmd_->parsed(); }
   int run() const { return compare_cmd_->parsed() ? run_compare(compare_) : run_svg(svg_); }
 
