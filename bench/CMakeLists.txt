@@ -1,6 +1,6 @@
 # Benchmarks (Google Benchmark). Built in CI (warning-free), run by bench/report, never in CI.
 add_library(sinew_bench_support STATIC models.cpp)
-target_link_libraries(sinew_bench_support PUBLIC sinew::frontend sinew::runtime sinew::ir
+target_link_libraries(sinew_bench_support PUBLIC sinew::engine sinew::frontend sinew::runtime sinew::ir
                                                  sinew::support fmt::fmt)
 target_compile_definitions(sinew_bench_support PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(sinew_bench_support PUBLIC ${PROJECT_SOURCE_DIR})  # bench/*.hpp

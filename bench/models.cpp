@@ -6,8 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "frontend/compile.hpp"
-#include "ir/verify.hpp"
+#include "engine/pipeline.hpp"
 #include "runtime/generate.hpp"
 #include "support/diagnostics.hpp"
 
@@ -55,10 +54,9 @@ std::vector<Example> compiled_examples() {
   std::sort(files.begin(), files.end());
   std::vector<Example> out;
   for (const fs::path& path : files) {
-    support::SourceManager sm;
-    support::DiagnosticEngine diags(sm);
-    auto model = frontend::compile_file(path.string(), sm, diags);
-    if (!model || !ir::verify(*model, diags)) continue;
+    engine::Session session;  // the one pipeline: compile and verify as `sinew run` does
+    auto model = engine::compile_and_verify(path.string(), {}, session);
+    if (!model) continue;
     out.push_back({fs::relative(path, root).string(), std::move(*model)});
   }
   return out;

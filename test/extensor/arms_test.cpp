@@ -6,22 +6,13 @@
 
 #include <catch2/catch.hpp>
 
-#include "frontend/compile.hpp"
-#include "ir/verify.hpp"
+#include "test/extensor/study.hpp"
 
 using namespace sinew;
 
 namespace {
 
-ir::Model finger() {
-  support::SourceManager sm;
-  support::DiagnosticEngine diags(sm);
-  auto model =
-      frontend::compile_file(SINEW_SOURCE_DIR "/studies/extensor/finger.sinew", sm, diags, {});
-  REQUIRE(model);
-  REQUIRE(ir::verify(*model, diags));
-  return std::move(*model);
-}
+ir::Model finger() { return extensor_test::compile({}); }  // the model as written
 
 double arm(const ir::Model& m, const runtime::JointMechanics& jm, std::string_view element,
            std::string_view joint, std::string_view axis) {

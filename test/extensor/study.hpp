@@ -10,8 +10,8 @@
 
 #include "apps/sinew/compare_findings.hpp"
 #include "apps/sinew/compare_run.hpp"
-#include "frontend/compile.hpp"
-#include "ir/verify.hpp"
+#include "engine/pipeline.hpp"
+#include "engine/session.hpp"
 
 namespace sinew::extensor_test {
 
@@ -47,29 +47,19 @@ inline std::vector<cli::compare::ReferenceRow> paper() {
   return *rows;
 }
 
-// NAME=VALUE texts as compile overrides.
-inline void add_overrides(const std::vector<std::string>& texts, support::SourceManager& sm,
-                          std::vector<frontend::Override>& out) {
-  for (const auto& s : texts) {
-    auto eq = s.find('=');
-    support::FileId id = sm.add("<override>", s);
-    out.push_back(
-        {s.substr(0, eq), s.substr(eq + 1), support::Span{id, 0, static_cast<uint32_t>(s.size())}});
-  }
-}
-
-// Compiles the model with `variants` and `sets` (NAME=VALUE), fails the test on any error.
+// Compiles the model with `variants` and `sets` (NAME=VALUE) through the engine's pipeline, as
+// `sinew compare --model1 ... --model1-set ...` does; fails the test on any error.
 inline ir::Model compile(const std::vector<std::string>& variants,
                          const std::vector<std::string>& sets = {}) {
-  support::SourceManager sm;
-  support::DiagnosticEngine diags(sm);
-  frontend::CompileOptions options;
-  add_overrides(variants, sm, options.variants);
-  add_overrides(sets, sm, options.sets);
-  auto model = frontend::compile_file(kModel, sm, diags, options);
-  INFO("diagnostics: " << diags.diagnostics().size());
+  engine::Session session;
+  engine::CommonOptions common;
+  common.variants = variants;
+  common.sets = sets;
+  auto options = engine::compile_options(common, session);
+  REQUIRE(options);
+  auto model = engine::compile_and_verify(kModel, *options, session);
+  INFO("diagnostics: " << session.diags().diagnostics().size());
   REQUIRE(model);
-  REQUIRE(ir::verify(*model, diags));
   return std::move(*model);
 }
 

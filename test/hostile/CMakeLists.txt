@@ -2,7 +2,7 @@
 # no equilibrium, NaN/inf from --set; and the no-allocation check of the solver loops.
 sinew_test(NAME hostile_tests
   SOURCES numeric_test.cpp
-  DEPS sinew::frontend sinew::runtime sinew::lint sinew::ir sinew::support)
+  DEPS sinew::engine sinew::frontend sinew::runtime sinew::lint sinew::ir sinew::support)
 
 # Its own binary: it replaces the global operator new.
 sinew_test(NAME hostile_alloc_tests

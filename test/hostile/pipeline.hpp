@@ -1,15 +1,17 @@
-// The whole pipeline for the hostility tests: text -> compile -> verify -> lint -> solve every
-// case with both solvers, keeping each diagnostic's code and every number the runtime returned,
-// so a test can say "a clear diagnostic (with a code and a span) or a correct result".
+// The whole pipeline for the hostility tests: text -> the engine's compile + verify -> lint ->
+// solve every case with both solvers through the engine's solve step (S7xxx reported as `sinew
+// run` reports them), keeping each diagnostic's code and every number the runtime returned, so
+// a test can say "a clear diagnostic (with a code and a span) or a correct result".
 #pragma once
 #include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "frontend/compile.hpp"
-#include "lint/lint.hpp"
+#include "engine/pipeline.hpp"
+#include "engine/session.hpp"
 #include "ir/verify.hpp"
+#include "lint/lint.hpp"
 #include "runtime/solve.hpp"
 #include "support/diagnostics.hpp"
 #include "support/render.hpp"
@@ -17,8 +19,9 @@
 namespace sinew::hostile {
 
 struct Outcome {
-  support::SourceManager sm;
-  support::DiagnosticEngine diags{sm};
+  engine::Session session;
+  support::SourceManager& sm = session.sources();
+  support::DiagnosticEngine& diags = session.diags();
   std::optional<ir::Model> model;  ///< set when it compiled and verified
   std::vector<runtime::CaseResult> newton, relax;
 
@@ -58,26 +61,33 @@ inline bool all_finite(const runtime::CaseResult& r) {
   return true;
 }
 
-inline std::vector<runtime::CaseResult> solve_all(const ir::Model& m, runtime::SolverKind kind) {
+inline std::vector<runtime::CaseResult> solve_all(const ir::Model& m, runtime::SolverKind kind,
+                                                  support::DiagnosticEngine& diags) {
   runtime::SolverOptions options;
   options.solver = kind;
   std::vector<runtime::CaseResult> out;
   if (m.cases.empty()) {
-    out.push_back(runtime::solve_case(m, std::nullopt, options));
+    out.push_back(engine::solve_and_report(m, std::nullopt, options, diags));
   } else {
     for (size_t c = 0; c < m.cases.size(); ++c)
-      out.push_back(runtime::solve_case(m, ir::CaseId(static_cast<int32_t>(c)), options));
+      out.push_back(
+          engine::solve_and_report(m, ir::CaseId(static_cast<int32_t>(c)), options, diags));
   }
   return out;
 }
 
-/// Verifies, lints and solves `model` (already compiled or built in C++) into `o`.
+/// Lints and solves a verified `model` into `o`.
+inline void lint_and_solve(Outcome& o, ir::Model model, const frontend::CompileOptions& options) {
+  lint::run(model, o.diags, engine::lint_options(options));
+  o.newton = solve_all(model, runtime::SolverKind::newton, o.diags);
+  o.relax = solve_all(model, runtime::SolverKind::relax, o.diags);
+  o.model = std::move(model);
+}
+
+/// Verifies, lints and solves `model` built in C++ (no source to compile) into `o`.
 inline void check_and_solve(Outcome& o, ir::Model model) {
   if (!ir::verify(model, o.diags)) return;
-  lint::run(model, o.diags);
-  o.newton = solve_all(model, runtime::SolverKind::newton);
-  o.relax = solve_all(model, runtime::SolverKind::relax);
-  o.model = std::move(model);
+  lint_and_solve(o, std::move(model), {});
 }
 
 /// Compiles `text` with `--set NAME=VALUE` overrides, then check_and_solve.
@@ -91,8 +101,8 @@ inline void run_text(Outcome& o, const std::string& text,
     options.sets.push_back({name, value, {f, begin, static_cast<uint32_t>(arg.size())}});
   }
   const support::FileId file = o.sm.add("hostile.sinew", text);
-  auto model = frontend::compile(file, o.sm, o.diags, options);
-  if (model) check_and_solve(o, std::move(*model));
+  auto model = engine::compile_and_verify(file, options, o.session);
+  if (model) lint_and_solve(o, std::move(*model), options);
 }
 
 }  // namespace sinew::hostile
