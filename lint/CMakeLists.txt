@@ -1,4 +1,5 @@
-# lint: the passes of `sinew check` over the verified IR (ir + support only).
+# lint: the passes of `sinew check` over the verified IR (ir, support, and the wrap geometry
+# shared with the runtime).
 sinew_library(NAME lint
   SOURCES lint.cpp context.cpp suppress.cpp graph.cpp reach.cpp
           linalg.cpp dofs.cpp wrap_tangents.cpp
@@ -7,4 +8,4 @@ sinew_library(NAME lint
           node_inside_surface.cpp unused_surface.cpp duplicate_element.cpp
           unused_definition.cpp mirror_symmetry.cpp stiffness_outlier.cpp
           empty_case.cpp mechanism.cpp implausible_magnitude.cpp
-  DEPS sinew::ir sinew::support)
+  DEPS sinew::ir sinew::support PRIVATE_DEPS sinew::geometry)

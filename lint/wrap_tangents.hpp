@@ -1,6 +1,6 @@
 // Where a wrapped segment leaves its end nodes at the start positions, for the mechanism
-// check: the tangent points of the path over a sphere on the wrap's side, or of the helix over a
-// cylinder on the wrap's side, computed as runtime/wrap.cpp does (ir/ may not use runtime/).
+// check: the tangent points of the path over a sphere or of the helix over a cylinder on the
+// wrap's side, from the geometry the solvers use (geometry/, shared with runtime/).
 #pragma once
 #include <optional>
 

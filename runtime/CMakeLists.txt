@@ -1,10 +1,10 @@
 # runtime: packed solver model, laws, wrapping, relax and newton solvers.
 # Depends on support and ir; Eigen stays inside (solve.hpp has none).
 sinew_library(NAME runtime
-  SOURCES laws.cpp packed.cpp wrap.cpp state.cpp surface_check.cpp relax.cpp newton.cpp unloaded.cpp
+  SOURCES laws.cpp packed.cpp state.cpp surface_check.cpp relax.cpp newton.cpp unloaded.cpp
           solve.cpp kept.cpp generate.cpp factor.cpp floor.cpp equilibrium.cpp strategy.cpp
           arms.cpp arms_joints.cpp excursion.cpp
-  DEPS sinew::support sinew::ir Eigen3::Eigen fmt::fmt)
+  DEPS sinew::support sinew::ir sinew::geometry Eigen3::Eigen fmt::fmt)
 
 # CHOLMOD (SuiteSparse 5, Debian's libsuitesparse-dev: no CMake package, so found by hand):
 # newton's supernodal factorisation of large meshes (factor.cpp). Optional: without it every

@@ -1,4 +1,4 @@
-#include "runtime/wrap.hpp"
+#include "geometry/wrap.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-namespace sinew::runtime {
+namespace sinew::geometry {
 namespace {
 
 using Eigen::Vector3d;
@@ -214,4 +214,4 @@ SegmentGeometry wrap_sequence(const Vector3d& a, const Vector3d& b,
   return out;
 }
 
-}  // namespace sinew::runtime
+}  // namespace sinew::geometry

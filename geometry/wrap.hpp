@@ -1,0 +1,70 @@
+// Path geometry of one element segment a -> b: straight, or wrapped over a sphere or an
+// infinite cylinder along the shortest path (straight, tangent arc or helix, straight).
+// All lengths mm, angles rad.
+#pragma once
+#include <Eigen/Core>
+#include <span>
+
+namespace sinew::geometry {
+
+struct SegmentGeometry {
+  double length = 0;                                ///< mm, total path length a -> b
+  Eigen::Vector3d dir_a = Eigen::Vector3d::Zero();  ///< unit: a pulled toward here (= -dL/da)
+  Eigen::Vector3d dir_b = Eigen::Vector3d::Zero();  ///< unit: b pulled toward here (= -dL/db)
+  double straight_a = 0, straight_b = 0;  ///< mm, straight parts at a and b (curvature terms)
+  bool wrapped = false;                   ///< true when the path touches the surface
+  double angle = 0;                       ///< rad, wrap angle about the centre / axis
+  Eigen::Vector3d tangent_a = Eigen::Vector3d::Zero(), tangent_b = Eigen::Vector3d::Zero();
+  // Cylinder wraps only (axis zero otherwise): the unrolled geometry, for the exact Hessian.
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();  ///< unit cylinder axis
+  double plane_length = 0;                         ///< mm, cross-section path length L2
+  double plane_a = 0, plane_b = 0;                 ///< mm, cross-section straight parts
+};
+
+/// Second derivatives of a cylinder-wrapped segment's length (1/mm), tangent points free:
+/// d2l/da2, d2l/db2, d2l/dadb. False (nothing set) for other segments.
+bool cylinder_length_hessian(const SegmentGeometry& g, Eigen::Matrix3d& aa, Eigen::Matrix3d& bb,
+                             Eigen::Matrix3d& ab);
+
+/// Straight segment; a zero-length segment pulls nowhere (dir zero).
+SegmentGeometry straight_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+/// Path over a sphere of centre `c`, radius `r` (mm), in the plane of a, b, c. side 0 / +1:
+/// the short way (the positive sense about (a - c) x (b - c)), wrapping only when the straight
+/// line would cross; -1: the long way round that great circle (it always wraps). An end
+/// inside the sphere gives the straight segment.
+SegmentGeometry sphere_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c, double r, int side = 0);
+
+/// Shortest path over an infinite cylinder through `c` along unit `axis`, radius `r` (mm).
+/// side 0: the shorter way round; +1 / -1: pass in the positive / negative sense about the
+/// axis (right hand) going from a to b, wrapping only when the straight line would cross.
+SegmentGeometry cylinder_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Eigen::Vector3d& c, const Eigen::Vector3d& axis, double r,
+                                 int side);
+
+/// One surface of a segment's wrap list, placed where it is now (anchored surfaces move).
+struct Obstacle {
+  bool cylinder = false;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< mm
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit, cylinders
+  double radius = 0;                                 ///< mm
+  int side = 0;                                      ///< as in sphere_segment / cylinder_segment
+};
+
+/// The path a -> b over one obstacle (sphere_segment or cylinder_segment).
+SegmentGeometry obstacle_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Obstacle& o);
+
+/// Shortest path a -> b over `obstacles` in the order given, each touched or not (docs/
+/// physics.md, "Several surfaces on one segment"). pieces[i] (same size) gets obstacle i's
+/// part: `wrapped`, tangent points, angle, and dir_a / dir_b = unit vectors from its tangent
+/// points toward the path's neighbouring points, so the surface's force on the strand is
+/// T (dir_a + dir_b). The result is the whole segment: length, end directions, straight parts
+/// at a and b, first and last tangent points. One obstacle: exactly obstacle_segment (with
+/// the cylinder's exact-Hessian data); several: axis zero (the Hessian holds tangent points).
+SegmentGeometry wrap_sequence(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                              std::span<const Obstacle> obstacles,
+                              std::span<SegmentGeometry> pieces);
+
+}  // namespace sinew::geometry
