@@ -99,6 +99,7 @@ Json Server::request(const std::string& method, const Json& params) {
   if (method == "textDocument/completion") return completion(params);
   if (method == "textDocument/rename") return rename(params);
   if (method == "textDocument/formatting") return formatting(params);
+  if (method == "textDocument/rangeFormatting") return range_formatting(params);
   if (method == "textDocument/codeAction") return code_action(params);
   if (method == "workspace/symbol") return workspace_symbol(params);
   if (method == "textDocument/signatureHelp") return signature_help(params);
@@ -145,6 +146,7 @@ Json Server::initialize(const Json& params) {
       {"documentSymbolProvider", true},
       {"renameProvider", true},
       {"documentFormattingProvider", true},
+      {"documentRangeFormattingProvider", true},
       {"codeActionProvider", {{"codeActionKinds", {"quickfix"}}}},
       {"workspaceSymbolProvider", true},
       {"signatureHelpProvider", {{"triggerCharacters", {" "}}}},

@@ -77,6 +77,7 @@ class Server {
   /// Throws InvalidParams when the rename's `changes` would give `uri` new errors.
   void check_rename(const Json& changes, const std::string& uri, const std::string& new_name);
   Json formatting(const Json& params);
+  Json range_formatting(const Json& params);  // format_range.cpp
   Json code_action(const Json& params);
   Json workspace_symbol(const Json& params);
   Json signature_help(const Json& params);  // signature.cpp

@@ -15,6 +15,7 @@ endif()
 # session and over mutated ones.
 sinew_test(NAME lsp_tests
   SOURCES transport_test.cpp positions_test.cpp serve_test.cpp document_index_test.cpp
+          format_range_test.cpp
   DEPS sinew::lsp)
 
 # The server's input fuzzed (`cmake --preset fuzz`, then `--target fuzz_lsp`).

@@ -57,6 +57,26 @@ def pos(text, needle, nth=0, into=0):
     return {"line": line, "character": ch + into}
 
 
+def index_of(text, position):
+    """The str index of an LSP position (UTF-16 characters) in text."""
+    starts = [0] + [i + 1 for i, ch in enumerate(text) if ch == "\n"]
+    at = starts[min(position["line"], len(starts) - 1)]
+    units = 0
+    while units < position["character"] and at < len(text) and text[at] != "\n":
+        units += utf16(text[at])
+        at += 1
+    return at
+
+
+def apply_edits(text, edits):
+    """The text with the (non-overlapping) LSP edits applied, last first."""
+    spans = [(index_of(text, e["range"]["start"]), index_of(text, e["range"]["end"]),
+              e["newText"]) for e in edits]
+    for begin, end, new in sorted(spans, reverse=True):
+        text = text[:begin] + new + text[end:]
+    return text
+
+
 def errors(params):
     return sorted((d["code"], d["range"]["start"]["line"], d["range"]["start"]["character"],
                    d["range"]["end"]["character"])
@@ -270,6 +290,34 @@ def main():
     again = c.request("textDocument/formatting", {"textDocument": doc, "options": {
         "tabSize": 2, "insertSpaces": True}})["result"]
     check(again == [], f"formatting a laid out buffer: {again}")
+
+    # range formatting: only the lines asked for; the whole range is the whole layout.
+    laid_out = edits[0]["newText"]
+    two = laid_out.replace("B = ", "B  =  ", 1).replace("T1 = ", "T1  =  ", 1)
+    b_line = where(two, "B  =  ")[0]
+    two = two.replace("\n", "\n\n\n  \n", 1)  # a blank run after the first line
+    b_line += 3 if where(two, "B  =  ")[0] != b_line else 0
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 10},
+                                        "contentChanges": [{"text": two}]})
+    c.diagnostics(main_uri)
+    one = c.request("textDocument/rangeFormatting", {"textDocument": doc, "range": {
+        "start": {"line": b_line, "character": 0}, "end": {"line": b_line, "character": 2}},
+        "options": {"tabSize": 2, "insertSpaces": True}})["result"]
+    got = apply_edits(two, one)
+    check(len(one) == 1 and "B = " in got and "T1  =  " in got and "\n\n\n  \n" in got,
+          f"range formatting of B's line only: {one}")
+    whole = c.request("textDocument/rangeFormatting", {"textDocument": doc, "range": {
+        "start": {"line": 0, "character": 0}, "end": {"line": two.count("\n") + 1,
+                                                      "character": 0}},
+        "options": {"tabSize": 2, "insertSpaces": True}})["result"]
+    full = c.request("textDocument/formatting", {"textDocument": doc, "options": {
+        "tabSize": 2, "insertSpaces": True}})["result"]
+    check(len(full) == 1 and apply_edits(two, whole) == full[0]["newText"] and
+          full[0]["newText"].startswith('import "parts.sinew"\n\n%'),
+          f"range formatting of every line is the whole layout: {whole}")
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 10},
+                                        "contentChanges": [{"text": laid_out}]})
+    c.diagnostics(main_uri)
 
     # a code action: the did-you-mean of a typo, as an edit of its range.
     typo = edits[0]["newText"].replace("T1 = TENDON A B L stiff", "T1 = TENDON A B L stif")
