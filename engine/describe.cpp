@@ -131,6 +131,9 @@ std::string DocumentIndex::describe(const NameDef& def, std::string_view written
       facts = generated(*checked_.model, def.name + ".");
     else if (facts.empty() && def.written.find('[') != std::string::npos)
       facts = generated(*checked_.model, def.name + "[");
+    if (facts.empty() && def.kind == NameKind::let)
+      for (const frontend::LetValue& v : checked_.let_values)
+        if (v.span == def.name_span) facts = "value " + v.text;
     if (facts.empty() && def.kind <= NameKind::surface)
       facts = generated(*checked_.model, "." + def.written, true);
     if (!facts.empty()) out += "\n\n" + facts;

@@ -40,8 +40,10 @@ const Document* DocumentStore::find(const std::string& path) const {
 namespace {
 
 // check.cpp's check_one: compile + verify, then lint.
-void check(CheckedDocument& out, const std::string& path, const frontend::CompileOptions& options) {
+void check(CheckedDocument& out, const std::string& path, const frontend::CompileOptions& given) {
   Session& session = *out.session;
+  frontend::CompileOptions options = given;
+  options.let_values = &out.let_values;
   LintConfigs configs;
   session.diags().set_policy(configs.policy_for(path, {}, session.sources(), session.diags()));
   if (auto id = session.sources().find(path)) {

@@ -48,6 +48,7 @@ struct CheckedDocument {
   std::optional<ir::Model> model;    ///< the verified IR, when it compiled
   std::vector<support::Diagnostic> diagnostics;  ///< in source order, suppressed ones left out
   std::vector<runtime::CaseResult> solved;       ///< solve_document's results, in case order
+  std::vector<frontend::LetValue> let_values;    ///< each top-level `let`'s value (hover)
 };
 
 /// Compiles, verifies and lints `path` as `sinew check` does (under the nearest

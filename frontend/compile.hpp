@@ -18,6 +18,13 @@ struct Override {
   support::Span span;
 };
 
+/// A top-level `let`'s value, for editors (hover), as text in internal units.
+struct LetValue {
+  std::string name;
+  support::Span span;  ///< the name, where it is defined
+  std::string text;    ///< "12 mm", "(0, -1, 0) N", "true", "\"text\"", "a law"
+};
+
 struct CompileOptions {
   std::vector<Override> sets;             ///< `--set NAME=VALUE` (unit-checked against the param)
   std::vector<Override> variants;         ///< `--variant NAME=VALUE`
@@ -28,6 +35,9 @@ struct CompileOptions {
   /// a tree of instances that doubles at each level stays under the statement limit long
   /// after it has exhausted memory. An estimate, charged before each entity is made.
   size_t memory_limit = size_t{1} << 30;
+  /// When set, receives the value of every `let` at the top level of a file (not inside a
+  /// loop, a condition or a submodel, where one name has many values). For editors.
+  std::vector<LetValue>* let_values = nullptr;
 };
 
 /// The folder `import NAME` reads stdlib modules from under `options` (empty: none found).

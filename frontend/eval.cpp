@@ -1,5 +1,7 @@
 #include "frontend/eval.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 
@@ -19,6 +21,26 @@ std::string describe(const Value& v) {
       return "a boolean";
     case Value::Kind::string:
       return "a string";
+    case Value::Kind::law:
+      return "a law";
+  }
+  return "a value";
+}
+
+std::string value_text(const Value& v) {
+  auto with_unit = [&](std::string number) {
+    std::string unit = v.dim.dimensionless() ? "" : internal_unit(v.dim);
+    return unit.empty() ? number : number + " " + unit;
+  };
+  switch (v.kind) {
+    case Value::Kind::scalar:
+      return with_unit(fmt::format("{:g}", v.x));
+    case Value::Kind::vector:
+      return with_unit(fmt::format("({:g}, {:g}, {:g})", v.v[0], v.v[1], v.v[2]));
+    case Value::Kind::boolean:
+      return v.b ? "true" : "false";
+    case Value::Kind::string:
+      return "\"" + v.s + "\"";
     case Value::Kind::law:
       return "a law";
   }

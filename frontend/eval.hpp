@@ -32,6 +32,8 @@ class Scopes {
     ++depth_;
   }
   void pop();
+  /// 1 at the top level of the model (scopes pushed by loops, conditions and instances above).
+  size_t depth() const { return depth_; }
   /// Innermost binding of `name`, or nullptr.
   Binding* find(const std::string& name);
   /// Binds in the innermost scope; returns the binding that `name` already had (anywhere).

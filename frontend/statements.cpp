@@ -172,6 +172,8 @@ void Lowerer::let_or_param(const Stmt& s) {
     return;
   }
   b.value = *v;
+  if (s.kind == StmtKind::let && opt_.let_values && scopes_.depth() == 1)
+    opt_.let_values->push_back({s.name, s.name_span, value_text(*v)});
   if (s.kind == StmtKind::param) {
     if (v->kind != Value::Kind::scalar) {
       diags_.emit(Code::wrong_type, s.value->span, "a param must be a number with a unit",

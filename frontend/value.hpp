@@ -47,5 +47,7 @@ struct Value {
 
 /// "a length", "a vector of forces", "a boolean", ... for messages.
 std::string describe(const Value& v);
+/// The value itself as text, in internal units: "12 mm", "(0, -1, 0) N", "true", "\"s\"".
+std::string value_text(const Value& v);
 
 }  // namespace sinew::frontend

@@ -170,6 +170,17 @@ def main():
                                              "position": pos(good, "T1 =", 0, 1)})["result"]
     check("tendon" in hover["contents"]["value"] and "rest length 12 mm" in
           hover["contents"]["value"], f"hover T1: {hover}")
+    # a let's evaluated value: at a use, and one defined in the imported file
+    hover = c.request("textDocument/hover", {"textDocument": doc,
+                                             "position": pos(good, "A B L", 0, 4)})["result"]
+    check("**let** `L`" in hover["contents"]["value"] and "value 12 mm" in
+          hover["contents"]["value"], f"hover L: {hover}")
+    hover = c.request("textDocument/hover", {"textDocument": doc,
+                                             "position": pos(good, "span 1e9", 0, 1)})["result"]
+    check("value 20 mm" in hover["contents"]["value"], f"hover span: {hover}")
+    hover = c.request("textDocument/hover", {"textDocument": doc,
+                                             "position": pos(good, "let s", 0, 4)})["result"]
+    check('value "café ☃ 𝄞"' in hover["contents"]["value"], f"hover s: {hover}")
 
     # definition of P: in the imported file.
     defs = c.request("textDocument/definition", {"textDocument": doc,
