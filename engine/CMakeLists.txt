@@ -5,7 +5,7 @@
 sinew_library(NAME engine
   SOURCES session.cpp pipeline.cpp warning_flags.cpp solve_report.cpp surface_report.cpp
           documents.cpp document_index.cpp describe.cpp
-          lint_config.cpp format.cpp
+          lint_config.cpp format.cpp sensitivity_params.cpp
   DEPS sinew::frontend sinew::lint sinew::runtime sinew::ir sinew::support
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(sinew_engine PRIVATE SINEW_VERSION="${PROJECT_VERSION}")

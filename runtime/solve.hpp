@@ -112,6 +112,27 @@ struct SurfaceFinding {
   bool listed = false;
 };
 
+/// The derivative of one output at the equilibrium with respect to one parameter, by the
+/// implicit function theorem (runtime/sensitivity.hpp; docs/physics.md, "Sensitivities").
+struct Sensitivity {
+  std::string output;     ///< "tension:AC" (N), "position:H.x" (mm), "reaction:G.y" (N)
+  std::string parameter;  ///< a param's name, "force:EC" (N), "modulus:AC" (N/mm^2), "load:H.y" (N)
+  std::string unit;       ///< the derivative's unit: output unit / parameter unit ("N/N", "mm/rad")
+  double output_value = 0;     ///< the output at the equilibrium, its unit
+  double parameter_value = 0;  ///< the parameter's value, its (internal) unit
+  std::optional<double> derivative;  ///< nullopt: it does not exist or was not computed (reason)
+  std::optional<double> elasticity;  ///< derivative * p / y; nullopt when p or y is 0
+  std::string reason;                ///< why `derivative` is missing
+};
+
+struct SensitivityReport {
+  /// Why none were computed (not converged, a singular stiffness, a slack switch ...); empty
+  /// when `rows` holds every output against every parameter.
+  std::string note;
+  std::vector<Sensitivity> rows;
+  int parameters = 0;  ///< how many parameters were differentiated
+};
+
 /// Results of one case; `elements`, `nodes`, `surfaces` are indexed like the IR's arrays.
 struct CaseResult {
   std::string name;  ///< the case's name, or "default"
@@ -121,6 +142,7 @@ struct CaseResult {
   std::vector<SurfaceResult> surfaces;
   std::vector<WrapResult> wraps;
   std::vector<SurfaceFinding> surface_findings;  ///< at the final positions, any status
+  std::optional<SensitivityReport> sensitivities;  ///< only when asked for (sensitivity.hpp)
 };
 
 /// Solves case `which` (nullopt: the model's default, no case settings) of `model`.

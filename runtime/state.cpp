@@ -113,7 +113,7 @@ void contact_forces(const Model& model, Workspace& ws) {
                                    model.node_radius[static_cast<size_t>(ct.node)], n);
     ws.contact_normal[c] = n;
     const double push = ws.force.col(col(ct.node)).dot(n);
-    const bool active = gap <= 1e-9 && push < 0;
+    const bool active = ws.contact_hold.empty() ? gap <= 1e-9 && push < 0 : ws.contact_hold[c] != 0;
     ws.contact_active[c] = active ? 1 : 0;
     ws.contact_force[c] = active ? -push : 0;
     if (!active) continue;

@@ -27,6 +27,10 @@ struct Workspace {
   std::vector<Eigen::Vector3d> contact_normal;  ///< per contact: outward unit normal
   std::vector<double> contact_force;            ///< per contact: normal force, N (>= 0)
   std::vector<uint8_t> contact_active;          ///< per contact: 1 while pressed on
+  /// Empty (the solvers): a contact is active while its node is on the surface and pushed
+  /// into it. Else per contact: 1 held active, 0 held released, whatever the gap and the push
+  /// (sensitivities differentiate at a fixed active set, sensitivity.hpp).
+  std::vector<uint8_t> contact_hold;
   double energy = 0;                            ///< N mm
   Eigen::VectorXd q_trial;                      ///< dof: line search / relax scratch
   Eigen::Matrix3Xd x_trial;                     ///< 3 x n scratch

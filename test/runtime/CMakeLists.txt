@@ -12,3 +12,7 @@ sinew_test(NAME runtime_alloc_tests
 sinew_test(NAME runtime_arms_tests
   SOURCES arms_test.cpp arms_fd_test.cpp
   DEPS sinew::runtime Eigen3::Eigen)
+# Sensitivities: closed forms and against re-solves (runtime/sensitivity.hpp).
+sinew_test(NAME runtime_sensitivity_tests
+  SOURCES sensitivity_test.cpp
+  DEPS sinew::runtime Eigen3::Eigen)

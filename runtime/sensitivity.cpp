@@ -1,0 +1,223 @@
+// The implicit function theorem at a solved equilibrium (sensitivity.hpp says what and why).
+#include "runtime/sensitivity.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/kept.hpp"
+#include "runtime/sensitivity_outputs.hpp"
+#include "runtime/state.hpp"
+
+namespace sinew::runtime {
+namespace {
+
+using Eigen::Index;
+using Eigen::MatrixXd;
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+Index col(size_t i) { return static_cast<Index>(i); }
+
+/// An active contact's node: its three residual rows become the two tangential forces (in a
+/// frame fixed at the equilibrium's normal) and its gap, scaled to a force.
+struct ContactRows {
+  size_t contact = 0;
+  Index offset = 0;
+  Eigen::Matrix3d basis;
+  Vector3d t1, t2;
+};
+
+/// The residual r(q, p) and the outputs y(q, p) at coordinates q of a (perturbed) model.
+struct Evaluator {
+  const ir::Model& ir_model;
+  const std::vector<Output>& outputs;
+  std::vector<ContactRows> contacts;
+  double gap_scale = 1;  ///< N/mm: makes a gap row commensurate with the force rows
+  Workspace ws;
+
+  void operator()(const Model& m, const VectorXd& q, VectorXd& r, VectorXd& y) {
+    ws.q = q;
+    evaluate(m, ws, false);
+    r = ws.gen_force;
+    for (const ContactRows& c : contacts) {
+      const Vector3d f = c.basis * r.segment<3>(c.offset);
+      r[c.offset] = c.t1.dot(f);
+      r[c.offset + 1] = c.t2.dot(f);
+      r[c.offset + 2] = gap_scale * contact_gap(m, ws, c.contact);
+    }
+    output_values(ir_model, m, ws, outputs, y);
+  }
+
+  /// Which tension-only strands pull at the last evaluation (the slack side of the switch).
+  std::vector<uint8_t> taut(const Model& m) const {
+    std::vector<uint8_t> out(m.elements(), 1);
+    for (size_t e = 0; e < m.elements(); ++e) out[e] = m.compresses[e] || ws.tension[e] > 0;
+    return out;
+  }
+};
+
+/// The first element whose slack state differs from `center`'s, or -1.
+int32_t switched(const std::vector<uint8_t>& center, const std::vector<uint8_t>& now) {
+  for (size_t e = 0; e < center.size(); ++e)
+    if (center[e] != now[e]) return static_cast<int32_t>(e);
+  return -1;
+}
+
+VectorXd equilibrium_q(const Model& m, const CaseResult& result) {
+  VectorXd q = VectorXd::Zero(m.dof);
+  for (size_t i = 0; i < m.nodes(); ++i) {
+    if (m.dof_offset[i] < 0 || !m.is_primary[i]) continue;
+    const auto& p = result.nodes[i].position;
+    const Vector3d d = Vector3d(p[0], p[1], p[2]) - m.start.col(col(i));
+    for (uint8_t j = 0; j < m.dof_count[i]; ++j) q[m.dof_offset[i] + j] = m.basis[i].col(j).dot(d);
+  }
+  return q;
+}
+
+/// Holds the equilibrium's active set and turns active contacts into rows; a reason when the
+/// derivative does not exist there (a contact at zero force or just touching) or is not
+/// supported (a contact on a hinge or slider, two on one node).
+std::string fix_contacts(const ir::Model& irm, const Model& m, Evaluator& ev, double step) {
+  Workspace& ws = ev.ws;
+  ws.contact_hold.clear();
+  evaluate(m, ws, false);
+  ws.contact_hold = ws.contact_active;
+  double scale = 1;
+  for (size_t e = 0; e < m.elements(); ++e)
+    scale = std::max(scale, std::max(ws.tangent[e], 0.0) +
+                                (ws.length[e] > 0 ? std::abs(ws.tension[e]) / ws.length[e] : 0));
+  ev.gap_scale = scale;
+  std::vector<uint8_t> seen(m.nodes(), 0);
+  for (size_t c = 0; c < m.contacts.size(); ++c) {
+    const auto node = static_cast<size_t>(m.contacts[c].node);
+    const std::string& name = irm.nodes[node].name;
+    const std::string& surface = irm.surfaces[static_cast<size_t>(m.contacts[c].surface)].name;
+    if (!ws.contact_active[c]) {
+      if (m.dof_count[node] > 0 && m.is_primary[node] && contact_gap(m, ws, c) < 4 * step)
+        return fmt::format("node `{}` touches `{}` without pressing on it: a contact switch, "
+                           "where the derivatives are one-sided", name, surface);
+      continue;
+    }
+    if (ws.contact_force[c] <= 1e-9 * scale)
+      return fmt::format("node `{}` presses on `{}` with ~0 N: a contact switch, where the "
+                         "derivatives are one-sided", name, surface);
+    if (m.dof_count[node] != 3 || seen[node]++)
+      return fmt::format("node `{}` is in contact with `{}` and is not a free node in one "
+                         "contact: sensitivities are not supported there", name, surface);
+    const Vector3d n = ws.contact_normal[c];
+    const Vector3d t1 = n.unitOrthogonal();
+    ev.contacts.push_back({c, m.dof_offset[node], m.basis[node], t1, n.cross(t1)});
+  }
+  return {};
+}
+
+std::string unit_of(const std::string& out_unit, const std::string& param_unit) {
+  return param_unit.empty() ? out_unit : out_unit + "/" + param_unit;
+}
+
+void add_rows(SensitivityReport& rep, const std::vector<Output>& outs, const VectorXd& y0,
+              const SensitivityParameter& p, const VectorXd* dy, const std::string& reason) {
+  for (size_t o = 0; o < outs.size(); ++o) {
+    Sensitivity s;
+    s.output = outs[o].name;
+    s.parameter = p.name;
+    s.unit = unit_of(outs[o].unit, p.unit);
+    s.output_value = y0[col(o)];
+    s.parameter_value = p.value;
+    if (dy) {
+      s.derivative = (*dy)[col(o)];
+      if (p.value != 0 && s.output_value != 0)
+        s.elasticity = *s.derivative * p.value / s.output_value;
+    } else {
+      s.reason = reason;
+    }
+    rep.rows.push_back(std::move(s));
+  }
+}
+
+}  // namespace
+
+std::string sensitivity_precondition(const CaseResult& result) {
+  const SolveReport& r = result.report;
+  if (!r.converged()) return "the case did not converge: there is no equilibrium to differentiate";
+  if (r.solver == SolverKind::relax)
+    return "relax's equilibrium holds only to its threshold: sensitivities need newton's";
+  if (!r.unloaded.empty())
+    return "some nodes carry no force, so their positions (and the derivatives) are undetermined";
+  return {};
+}
+
+SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const CaseResult& result,
+                                std::span<const SensitivityParameter> params) {
+  SensitivityReport rep;
+  rep.parameters = static_cast<int>(params.size());
+  rep.note = sensitivity_precondition(result);
+  if (!rep.note.empty()) return rep;  // no outputs to list either
+  const std::vector<Output> outs = sensitivity_outputs(irm, result);
+  Evaluator ev{irm, outs, {}, 1, {}};
+  init_workspace(m, ev.ws);
+  const VectorXd q0 = equilibrium_q(m, result);
+  ev.ws.q = q0;
+  const double h = 1e-6 * std::max(1.0, m.start.cwiseAbs().maxCoeff());  // mm
+  std::string why = fix_contacts(irm, m, ev, h);
+  VectorXd r0, y0;
+  ev(m, q0, r0, y0);
+  const std::vector<uint8_t> taut0 = ev.taut(m);
+  // dr/dq and dy/dq, a column per coordinate.
+  const Index n = m.dof;
+  MatrixXd k(n, n), yq(col(outs.size()), n);
+  VectorXd rp, rm, yp, ym;
+  for (Index j = 0; j < n && why.empty(); ++j) {
+    VectorXd q = q0;
+    q[j] += h;
+    ev(m, q, rp, yp);
+    int32_t e = switched(taut0, ev.taut(m));
+    q[j] = q0[j] - h;
+    ev(m, q, rm, ym);
+    if (e < 0) e = switched(taut0, ev.taut(m));
+    if (e >= 0)
+      why = fmt::format("`{}` is at its slack length at the equilibrium: a switch, where the "
+                        "derivatives are one-sided", irm.elements[static_cast<size_t>(e)].name);
+    k.col(j) = (rp - rm) / (2 * h);
+    yq.col(j) = (yp - ym) / (2 * h);
+  }
+  Eigen::FullPivLU<MatrixXd> lu;
+  if (why.empty() && n > 0) {
+    lu.compute(k);
+    if (!lu.isInvertible()) why = "the stiffness at the equilibrium is singular (a mechanism)";
+  }
+  if (!why.empty()) {
+    rep.note = why;
+    for (const auto& p : params) add_rows(rep, outs, y0, p, nullptr, why);
+    return rep;
+  }
+  Model pm = m;
+  for (const SensitivityParameter& p : params) {
+    std::string fail;
+    for (double sign : {1.0, -1.0}) {
+      pm = m;
+      if (fail.empty()) fail = p.perturb(sign * p.step, pm);
+      if (fail.empty() && !same_structure(m, pm)) fail = "it changes the network's shape";
+      if (!fail.empty()) break;
+      ev(pm, q0, sign > 0 ? rp : rm, sign > 0 ? yp : ym);
+      const int32_t e = switched(taut0, ev.taut(pm));
+      if (e >= 0)
+        fail = fmt::format("`{}` changes between slack and taut within the step",
+                           irm.elements[static_cast<size_t>(e)].name);
+    }
+    if (!fail.empty()) {
+      add_rows(rep, outs, y0, p, nullptr, fail);
+      continue;
+    }
+    const VectorXd dq = n > 0 ? VectorXd(-lu.solve((rp - rm) / (2 * p.step))) : VectorXd();
+    const VectorXd dy = (yp - ym) / (2 * p.step) + (n > 0 ? VectorXd(yq * dq) : VectorXd::Zero(y0.size()));
+    add_rows(rep, outs, y0, p, &dy, {});
+  }
+  return rep;
+}
+
+}  // namespace sinew::runtime
