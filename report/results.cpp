@@ -7,6 +7,7 @@
 
 #include "report/arms.hpp"
 #include "report/joints.hpp"
+#include "report/sensitivity.hpp"
 #include "report/table.hpp"
 #include "support/json_writer.hpp"
 
@@ -235,6 +236,7 @@ void json_case(support::JsonWriter& w, const ir::Model& m, const runtime::CaseRe
     w.key("elements").begin_array().end_array().key("nodes").begin_array().end_array();
     w.key("moment_arms").begin_array().end_array().key("joint_torques").begin_array().end_array();
   }
+  if (c.sensitivities) json_sensitivities(w, *c.sensitivities);
   w.end_object();
 }
 
@@ -278,6 +280,7 @@ std::string render_table(const ir::Model& model, const std::vector<runtime::Case
     out += '\n' + element_table(model, cases[i]) + '\n' + node_table(model, cases[i]) +
            contact_table(model, cases[i]) + surface_table(model, cases[i]) +
            joint_table(model, cases[i]) + mechanics_tables(model, case_mechanics(model, cases[i]));
+    if (cases[i].sensitivities) out += sensitivity_table(*cases[i].sensitivities);
   }
   return out;
 }

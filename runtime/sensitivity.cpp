@@ -22,33 +22,26 @@ using Eigen::VectorXd;
 
 Index col(size_t i) { return static_cast<Index>(i); }
 
-/// An active contact's node: its three residual rows become the two tangential forces (in a
-/// frame fixed at the equilibrium's normal) and its gap, scaled to a force.
-struct ContactRows {
-  size_t contact = 0;
-  Index offset = 0;
-  Eigen::Matrix3d basis;
-  Vector3d t1, t2;
-};
-
-/// The residual r(q, p) and the outputs y(q, p) at coordinates q of a (perturbed) model.
+/// The residual r(z, p) and the outputs y(z, p) of a (perturbed) model at z = (q, N): the
+/// coordinates and each active contact's normal force, a free unknown (the surface pushes
+/// along its normal; a hinge or slider takes what is off its plane or line). r is the
+/// generalized force, then each active contact's gap scaled to a force.
 struct Evaluator {
   const ir::Model& ir_model;
   const std::vector<Output>& outputs;
-  std::vector<ContactRows> contacts;
-  double gap_scale = 1;  ///< N/mm: makes a gap row commensurate with the force rows
+  std::vector<size_t> active;  ///< the active contacts, in z's order after q
+  double gap_scale = 1;        ///< N/mm: makes a gap row commensurate with the force rows
   Workspace ws;
 
-  void operator()(const Model& m, const VectorXd& q, VectorXd& r, VectorXd& y) {
-    ws.q = q;
+  void operator()(const Model& m, const VectorXd& z, VectorXd& r, VectorXd& y) {
+    const Index n = m.dof;
+    ws.q = z.head(n);
+    for (size_t k = 0; k < active.size(); ++k) ws.contact_given[active[k]] = z[n + col(k)];
     evaluate(m, ws, false);
-    r = ws.gen_force;
-    for (const ContactRows& c : contacts) {
-      const Vector3d f = c.basis * r.segment<3>(c.offset);
-      r[c.offset] = c.t1.dot(f);
-      r[c.offset + 1] = c.t2.dot(f);
-      r[c.offset + 2] = gap_scale * contact_gap(m, ws, c.contact);
-    }
+    r.resize(z.size());
+    r.head(n) = ws.gen_force;
+    for (size_t k = 0; k < active.size(); ++k)
+      r[n + col(k)] = gap_scale * contact_gap(m, ws, active[k]);
     output_values(ir_model, m, ws, outputs, y);
   }
 
@@ -78,20 +71,23 @@ VectorXd equilibrium_q(const Model& m, const CaseResult& result) {
   return q;
 }
 
-/// Holds the equilibrium's active set and turns active contacts into rows; a reason when the
-/// derivative does not exist there (a contact at zero force or just touching) or is not
-/// supported (a contact on a hinge or slider, two on one node).
-std::string fix_contacts(const ir::Model& irm, const Model& m, Evaluator& ev, double step) {
+/// Holds the equilibrium's active set, each active contact's normal force an unknown (its
+/// value at the equilibrium appended to z); a reason when the derivative does not exist there
+/// (a contact at zero force, or touching without pressing).
+std::string fix_contacts(const ir::Model& irm, const Model& m, Evaluator& ev, VectorXd& z,
+                         double step) {
   Workspace& ws = ev.ws;
   ws.contact_hold.clear();
+  ws.contact_given.clear();
   evaluate(m, ws, false);
   ws.contact_hold = ws.contact_active;
+  ws.contact_given = ws.contact_force;
   double scale = 1;
   for (size_t e = 0; e < m.elements(); ++e)
     scale = std::max(scale, std::max(ws.tangent[e], 0.0) +
                                 (ws.length[e] > 0 ? std::abs(ws.tension[e]) / ws.length[e] : 0));
   ev.gap_scale = scale;
-  std::vector<uint8_t> seen(m.nodes(), 0);
+  std::vector<double> forces;
   for (size_t c = 0; c < m.contacts.size(); ++c) {
     const auto node = static_cast<size_t>(m.contacts[c].node);
     const std::string& name = irm.nodes[node].name;
@@ -105,13 +101,12 @@ std::string fix_contacts(const ir::Model& irm, const Model& m, Evaluator& ev, do
     if (ws.contact_force[c] <= 1e-9 * scale)
       return fmt::format("node `{}` presses on `{}` with ~0 N: a contact switch, where the "
                          "derivatives are one-sided", name, surface);
-    if (m.dof_count[node] != 3 || seen[node]++)
-      return fmt::format("node `{}` is in contact with `{}` and is not a free node in one "
-                         "contact: sensitivities are not supported there", name, surface);
-    const Vector3d n = ws.contact_normal[c];
-    const Vector3d t1 = n.unitOrthogonal();
-    ev.contacts.push_back({c, m.dof_offset[node], m.basis[node], t1, n.cross(t1)});
+    ev.active.push_back(c);
+    forces.push_back(ws.contact_force[c]);
   }
+  const Index n = z.size();
+  z.conservativeResize(n + col(forces.size()));
+  for (size_t k = 0; k < forces.size(); ++k) z[n + col(k)] = forces[k];
   return {};
 }
 
@@ -160,30 +155,31 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
   const std::vector<Output> outs = sensitivity_outputs(irm, result);
   Evaluator ev{irm, outs, {}, 1, {}};
   init_workspace(m, ev.ws);
-  const VectorXd q0 = equilibrium_q(m, result);
-  ev.ws.q = q0;
+  VectorXd z0 = equilibrium_q(m, result);
+  ev.ws.q = z0;  // fix_contacts reads the active set and the contact forces there
   const double h = 1e-6 * std::max(1.0, m.start.cwiseAbs().maxCoeff());  // mm
-  std::string why = fix_contacts(irm, m, ev, h);
+  std::string why = fix_contacts(irm, m, ev, z0, h);
   VectorXd r0, y0;
-  ev(m, q0, r0, y0);
+  ev(m, z0, r0, y0);
   const std::vector<uint8_t> taut0 = ev.taut(m);
-  // dr/dq and dy/dq, a column per coordinate.
-  const Index n = m.dof;
-  MatrixXd k(n, n), yq(col(outs.size()), n);
+  // dr/dz and dy/dz, a column per coordinate (h mm) and per contact force (linear: 1e-3 N).
+  const Index n = z0.size();
+  MatrixXd k(n, n), yz(col(outs.size()), n);
   VectorXd rp, rm, yp, ym;
   for (Index j = 0; j < n && why.empty(); ++j) {
-    VectorXd q = q0;
-    q[j] += h;
-    ev(m, q, rp, yp);
+    const double step = j < m.dof ? h : 1e-3 * std::max(1.0, std::abs(z0[j]));
+    VectorXd z = z0;
+    z[j] += step;
+    ev(m, z, rp, yp);
     int32_t e = switched(taut0, ev.taut(m));
-    q[j] = q0[j] - h;
-    ev(m, q, rm, ym);
+    z[j] = z0[j] - step;
+    ev(m, z, rm, ym);
     if (e < 0) e = switched(taut0, ev.taut(m));
     if (e >= 0)
       why = fmt::format("`{}` is at its slack length at the equilibrium: a switch, where the "
                         "derivatives are one-sided", irm.elements[static_cast<size_t>(e)].name);
-    k.col(j) = (rp - rm) / (2 * h);
-    yq.col(j) = (yp - ym) / (2 * h);
+    k.col(j) = (rp - rm) / (2 * step);
+    yz.col(j) = (yp - ym) / (2 * step);
   }
   Eigen::FullPivLU<MatrixXd> lu;
   if (why.empty() && n > 0) {
@@ -203,7 +199,7 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
       if (fail.empty()) fail = p.perturb(sign * p.step, pm);
       if (fail.empty() && !same_structure(m, pm)) fail = "it changes the network's shape";
       if (!fail.empty()) break;
-      ev(pm, q0, sign > 0 ? rp : rm, sign > 0 ? yp : ym);
+      ev(pm, z0, sign > 0 ? rp : rm, sign > 0 ? yp : ym);
       const int32_t e = switched(taut0, ev.taut(pm));
       if (e >= 0)
         fail = fmt::format("`{}` changes between slack and taut within the step",
@@ -213,8 +209,8 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
       add_rows(rep, outs, y0, p, nullptr, fail);
       continue;
     }
-    const VectorXd dq = n > 0 ? VectorXd(-lu.solve((rp - rm) / (2 * p.step))) : VectorXd();
-    const VectorXd dy = (yp - ym) / (2 * p.step) + (n > 0 ? VectorXd(yq * dq) : VectorXd::Zero(y0.size()));
+    VectorXd dy = (yp - ym) / (2 * p.step);
+    if (n > 0) dy -= yz * lu.solve((rp - rm) / (2 * p.step));
     add_rows(rep, outs, y0, p, &dy, {});
   }
   return rep;

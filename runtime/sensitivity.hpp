@@ -1,9 +1,9 @@
 // Exact sensitivities at an equilibrium by the implicit function theorem (docs/physics.md,
-// "Sensitivities"): with r(q, p) the residual (generalized forces; at an active contact its
-// node's two tangential forces and its gap) and y(q, p) the outputs (tensions N, positions mm,
-// reactions N), r(q*, p) = 0 gives
-//   dq/dp = -(dr/dq)^-1 dr/dp,   dy/dp = dy/dq dq/dp + dy/dp|_q.
-// dr/dq is factorised once (dense LU); each parameter costs one solve. Every partial is a
+// "Sensitivities"): with z = (q, N) the coordinates and each active contact's normal force,
+// r(z, p) the residual (the generalized forces, then each active contact's gap) and y(z, p)
+// the outputs (tensions N, positions mm, reactions N), r(z*, p) = 0 gives
+//   dz/dp = -(dr/dz)^-1 dr/dp,   dy/dp = dy/dz dz/dp + dy/dp|_z.
+// dr/dz is factorised once (dense LU); each parameter costs one solve. Every partial is a
 // central difference of the exact residual at the fixed equilibrium (never a re-solve): the
 // residual is smooth there at the fixed active set, and the inputs (loads, forces, moduli)
 // enter it linearly, so the differences are exact to rounding for them and to ~1e-10

@@ -31,7 +31,10 @@ bool has_modulus(const ir::Element& e) {
   const K k = e.law.kind;
   const bool law = k == K::linear || k == K::tension_linear || k == K::toe_linear ||
                    k == K::length_actuator;
-  return law && e.law.ea <= 0 && e.modulus > 0 && e.radius > 0;
+  if (!law || !(e.modulus > 0) || !(e.radius > 0)) return false;
+  // EA from E pi r^2 (packed.cpp uses law.ea when set: the frontend sets it to that product).
+  const double ea = e.modulus * std::numbers::pi * e.radius * e.radius;
+  return e.law.ea <= 0 || std::abs(e.law.ea - ea) <= 1e-12 * ea;
 }
 
 /// Linear inputs: a step of 1e-3 of the value (1 in its unit at 0) only has rounding error.

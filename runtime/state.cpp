@@ -115,9 +115,10 @@ void contact_forces(const Model& model, Workspace& ws) {
     const double push = ws.force.col(col(ct.node)).dot(n);
     const bool active = ws.contact_hold.empty() ? gap <= 1e-9 && push < 0 : ws.contact_hold[c] != 0;
     ws.contact_active[c] = active ? 1 : 0;
-    ws.contact_force[c] = active ? -push : 0;
+    const double normal = ws.contact_given.empty() ? -push : ws.contact_given[c];
+    ws.contact_force[c] = active ? normal : 0;
     if (!active) continue;
-    const Vector3d reaction = -push * n;
+    const Vector3d reaction = normal * n;
     ws.force.col(col(ct.node)) += reaction;
     ws.surface_force.col(col(s)) += reaction;
     load_anchors(model, ws, s, reaction, ws.x.col(col(ct.node)));

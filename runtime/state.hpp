@@ -31,6 +31,9 @@ struct Workspace {
   /// into it. Else per contact: 1 held active, 0 held released, whatever the gap and the push
   /// (sensitivities differentiate at a fixed active set, sensitivity.hpp).
   std::vector<uint8_t> contact_hold;
+  /// Empty: an active contact's normal force cancels the push. Else (with contact_hold) per
+  /// contact: the normal force of an active contact, N, a free unknown of the sensitivities.
+  std::vector<double> contact_given;
   double energy = 0;                            ///< N mm
   Eigen::VectorXd q_trial;                      ///< dof: line search / relax scratch
   Eigen::Matrix3Xd x_trial;                     ///< 3 x n scratch

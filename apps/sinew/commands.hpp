@@ -22,6 +22,7 @@ struct RunArgs {
   std::string format = "table";
   std::string csv_table = "elements";  ///< --csv-table: which tidy CSV table
   std::string output;
+  bool sensitivities = false;  ///< --sensitivities: derivatives at each equilibrium
 };
 CLI::App* add_run(CLI::App& app, RunArgs& args);
 int run_run(const RunArgs& args);

@@ -5,6 +5,7 @@
 
 #include "apps/sinew/commands.hpp"
 #include "engine/pipeline.hpp"
+#include "engine/sensitivity_params.hpp"
 #include "engine/warning_flags.hpp"
 #include "report/csv_tables.hpp"
 #include "report/engine_names.hpp"
@@ -65,7 +66,21 @@ std::string render(const RunArgs& args, const ir::Model& m,
   return render_table(m, results);
 }
 
-int solve_and_print(const RunArgs& args, const ir::Model& model, Session& session) {
+// --sensitivities needs newton's equilibrium: relax's holds only to its threshold.
+bool sensitivities_usable(const RunArgs& args, Session& session) {
+  if (!args.sensitivities || args.solver != "relax") return true;
+  support::Span span = session.add_command_line("--sensitivities --solver relax");
+  span.end = span.begin + 15;
+  session.diags()
+      .emit(support::Code::bad_option_value, span,
+            "--sensitivities needs newton's equilibrium; relax stops at its threshold",
+            "not with --solver relax")
+      .help("drop `--solver relax` (newton is the default)");
+  return false;
+}
+
+int solve_and_print(const RunArgs& args, const ir::Model& model,
+                    const frontend::CompileOptions& compile, Session& session) {
   auto selected = select_cases(model, args, session);
   if (!selected) return session.exit_code();
   runtime::SolverOptions options = solver_options(args.common, args.solver);
@@ -74,6 +89,9 @@ int solve_and_print(const RunArgs& args, const ir::Model& model, Session& sessio
   for (const auto& which : *selected) {
     results.push_back(solve_and_report(model, which, options, session.diags()));
     all_solved = all_solved && results.back().report.converged();
+    if (args.sensitivities)
+      results.back().sensitivities = case_sensitivities(
+          model, which, results.back(), file_recompiler(args.file, compile, session));
   }
   if (!write_output(render(args, model, results), args.output, session)) return kUsage;
   return all_solved ? kOk : kNotConverged;
@@ -96,6 +114,9 @@ CLI::App* add_run(CLI::App& app, RunArgs& args) {
       ->check(CLI::IsMember(csv_table_names()));
   sub->add_option("-o,--output", args.output,
                   "write results here (whole or not at all) instead of stdout");
+  sub->add_flag("--sensitivities", args.sensitivities,
+                "also the derivative of every tension, position and reaction with respect to "
+                "every param, muscle force, modulus and load, with elasticities (docs/cli.md)");
   add_common_options(*sub, args.common);
   return sub;
 }
@@ -104,8 +125,11 @@ int run_run(const RunArgs& args) {
   Session session;
   int code = kOk;
   if (auto options = command_options(args.common, session)) {
-    if (auto model = compile_and_verify(args.file, *options, session))
-      code = solve_and_print(args, *model, session);
+    if (!sensitivities_usable(args, session)) {
+      code = kUsage;
+    } else if (auto model = compile_and_verify(args.file, *options, session)) {
+      code = solve_and_print(args, *model, *options, session);
+    }
   }
   session.render(args.common);
   // A usage or I/O error wins; then "not converged" (3) over the S7001 errors it reported.

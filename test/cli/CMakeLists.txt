@@ -60,3 +60,10 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.py
                    $<TARGET_FILE:sinew> ${CMAKE_CURRENT_BINARY_DIR}/completion)
 endif()
+
+# run --sensitivities on the extensor: params against re-solves with --set, keys, table, relax.
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_sensitivities
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sensitivities_test.py
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR})
+endif()

@@ -185,6 +185,27 @@ TEST_CASE("sensitivities over a sphere and a cylinder match re-solves",
   }
 }
 
+TEST_CASE("sensitivities of a node pressed on a sphere match re-solves",
+          "[runtime][sensitivity]") {
+  // M lies on the sphere, pushed on it by its load and held sideways by four strands: the
+  // contact's normal force is an unknown of the derivative, its gap an equation.
+  Builder b;
+  auto m = b.node("M", {0, 0, 0});
+  auto s = b.surface(ir::SurfaceKind::sphere, {0, 0, -10}, 10);
+  b.m.nodes[m.index()].contacts.push_back(s);
+  const ir::Vec3 ends[] = {{-30, 0, -2}, {30, 0, -2}, {0, 30, -2}, {0, -30, -2}};
+  const double ea[] = {785, 600, 900, 500};
+  for (int i = 0; i < 4; ++i)
+    by_modulus(b.m, b.tendon("S" + std::to_string(i), {b.ground("G" + std::to_string(i), ends[i]), m},
+                             ea[i], 28));
+  b.load(m, {1, 0.5, -10});
+  const auto r = solve(b.m, runtime::SolverKind::newton, tight());
+  REQUIRE(r.report.converged());
+  REQUIRE(r.nodes[m.index()].contact);
+  CHECK(norm(*r.nodes[m.index()].contact) > 1);  // pressed on, not just touching
+  check_against_resolves(b.m);
+}
+
 TEST_CASE("no sensitivities without an equilibrium",
           "[runtime][sensitivity]") {
   // Not converged: a note, no rows.
