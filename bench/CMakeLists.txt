@@ -44,3 +44,8 @@ if(TARGET sinew_api)
   target_compile_definitions(bench_api PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   sinew_warnings(bench_api)
 endif()
+
+# Every sensitivity of the extensor model against a plain solve (issue 18 item 4).
+sinew_bench(bench_sensitivity sensitivity_bench.cpp)
+target_link_libraries(bench_sensitivity PRIVATE sinew::engine)
+target_compile_definitions(bench_sensitivity PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -60,7 +60,7 @@ std::vector<runtime::SensitivityParameter> param_parameters(const ir::Model& mod
     const std::string unit = info ? frontend::internal_unit(info->dim) : std::string();
     const std::string written = info ? p.unit : std::string();
     const double value = p.value;
-    out.push_back({p.name, unit, value, param_step(value, unit),
+    out.push_back({p.name, unit, value, param_step(value, unit), false,
                    [shared, name = p.name, written, to_internal, value, which](
                        double delta, runtime::Model& pm) {
                      std::string why;

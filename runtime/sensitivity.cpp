@@ -153,6 +153,7 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
   rep.note = sensitivity_precondition(result);
   if (!rep.note.empty()) return rep;  // no outputs to list either
   const std::vector<Output> outs = sensitivity_outputs(irm, result);
+  rep.rows.reserve(outs.size() * params.size());
   Evaluator ev{irm, outs, {}, 1, {}};
   init_workspace(m, ev.ws);
   VectorXd z0 = equilibrium_q(m, result);
@@ -167,19 +168,26 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
   MatrixXd k(n, n), yz(col(outs.size()), n);
   VectorXd rp, rm, yp, ym;
   for (Index j = 0; j < n && why.empty(); ++j) {
-    const double step = j < m.dof ? h : 1e-3 * std::max(1.0, std::abs(z0[j]));
+    // A contact force enters linearly: a forward difference is exact to rounding.
+    const bool linear = j >= m.dof;
+    const double step = linear ? 1e-3 * std::max(1.0, std::abs(z0[j])) : h;
     VectorXd z = z0;
     z[j] += step;
     ev(m, z, rp, yp);
     int32_t e = switched(taut0, ev.taut(m));
-    z[j] = z0[j] - step;
-    ev(m, z, rm, ym);
-    if (e < 0) e = switched(taut0, ev.taut(m));
+    rm = r0;
+    ym = y0;
+    if (!linear) {
+      z[j] = z0[j] - step;
+      ev(m, z, rm, ym);
+      if (e < 0) e = switched(taut0, ev.taut(m));
+    }
     if (e >= 0)
       why = fmt::format("`{}` is at its slack length at the equilibrium: a switch, where the "
                         "derivatives are one-sided", irm.elements[static_cast<size_t>(e)].name);
-    k.col(j) = (rp - rm) / (2 * step);
-    yz.col(j) = (yp - ym) / (2 * step);
+    const double span = linear ? step : 2 * step;
+    k.col(j) = (rp - rm) / span;
+    yz.col(j) = (yp - ym) / span;
   }
   Eigen::FullPivLU<MatrixXd> lu;
   if (why.empty() && n > 0) {
@@ -194,7 +202,10 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
   Model pm = m;
   for (const SensitivityParameter& p : params) {
     std::string fail;
+    rm = r0;
+    ym = y0;
     for (double sign : {1.0, -1.0}) {
+      if (sign < 0 && p.linear) break;  // (r(p + h) - r(p)) / h is exact to rounding
       pm = m;
       if (fail.empty()) fail = p.perturb(sign * p.step, pm);
       if (fail.empty() && !same_structure(m, pm)) fail = "it changes the network's shape";
@@ -209,8 +220,9 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
       add_rows(rep, outs, y0, p, nullptr, fail);
       continue;
     }
-    VectorXd dy = (yp - ym) / (2 * p.step);
-    if (n > 0) dy -= yz * lu.solve((rp - rm) / (2 * p.step));
+    const double span = p.linear ? p.step : 2 * p.step;
+    VectorXd dy = (yp - ym) / span;
+    if (n > 0) dy -= yz * lu.solve((rp - rm) / span);
     add_rows(rep, outs, y0, p, &dy, {});
   }
   return rep;

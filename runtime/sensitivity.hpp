@@ -27,6 +27,9 @@ struct SensitivityParameter {
   std::string unit;  ///< its internal unit: "mm", "N", "N/mm^2", "rad", "" (a pure number)
   double value = 0;  ///< its value, in `unit`
   double step = 0;   ///< the central difference's step, in `unit` (> 0)
+  /// The residual and the outputs are affine in it at a fixed state (loads, muscle forces,
+  /// moduli): one forward difference is exact to rounding, half the evaluations.
+  bool linear = false;
   /// Sets `out` (a copy of the case's packed model on entry) to the case with the parameter
   /// at value + delta. Returns an empty string, or why it cannot (a param whose model does
   /// not compile there, or whose network changes shape).

@@ -84,7 +84,7 @@ std::vector<SensitivityParameter> input_parameters(const ir::Model& irm, const M
   for (size_t e = 0; e < m.elements(); ++e) {
     if (m.laws[e].kind != ir::LawKind::force_source) continue;
     const double f = m.laws[e].force;
-    out.push_back({"force:" + irm.elements[e].name, "N", f, linear_step(f),
+    out.push_back({"force:" + irm.elements[e].name, "N", f, linear_step(f), true,
                    [e](double d, Model& pm) {
                      pm.laws[e].force += d;
                      return std::string();
@@ -95,7 +95,7 @@ std::vector<SensitivityParameter> input_parameters(const ir::Model& irm, const M
     if (!has_modulus(el)) continue;
     const double area = std::numbers::pi * el.radius * el.radius;
     // EA = E pi r^2 (packed.cpp), so the modulus enters the law through EA alone.
-    out.push_back({"modulus:" + el.name, "N/mm^2", el.modulus, linear_step(el.modulus),
+    out.push_back({"modulus:" + el.name, "N/mm^2", el.modulus, linear_step(el.modulus), true,
                    [e, area](double d, Model& pm) {
                      pm.laws[e].ea += d * area;
                      pm.nominal_ea[e] = pm.laws[e].ea;
@@ -107,7 +107,7 @@ std::vector<SensitivityParameter> input_parameters(const ir::Model& irm, const M
     for (int a = 0; a < 3; ++a) {
       const double v = m.load(a, col(i));
       out.push_back({fmt::format("load:{}.{}", irm.nodes[i].name, kAxis[a]), "N", v,
-                     linear_step(m.load.col(col(i)).norm()), [i, a](double d, Model& pm) {
+                     linear_step(m.load.col(col(i)).norm()), true, [i, a](double d, Model& pm) {
                        pm.load(a, col(i)) += d;
                        return std::string();
                      }});
