@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "engine/api_internal.hpp"
+#include "engine/sensitivity_params.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/warning_flags.hpp"
 #include "ir/print.hpp"
@@ -151,10 +152,34 @@ runtime::SolverOptions runtime_options(const SolveOptions& options) {
   return out;
 }
 
+namespace {
+
+/// The model compiled again from its source with one param changed (the sensitivities').
+engine::Recompile recompiler(const CompileSource& source) {
+  return [source](const std::string& name, const std::string& text,
+                  std::string& why) -> std::optional<ir::Model> {
+    CompileSource again = source;
+    again.options.lint = false;
+    again.options.params[name] = text;
+    Compilation c = compile_source(again);
+    if (!c) {
+      why = "the model does not compile with " + name + "=" + text;
+      return std::nullopt;
+    }
+    return c.model->impl().ir;
+  };
+}
+
+}  // namespace
+
 Result Model::solve(const SolveOptions& options) const {
   const std::optional<ir::CaseId> which = find_case(impl_->ir, options.case_name);
   const runtime::SolverOptions solver = runtime_options(options);
-  return to_result(*impl_, runtime::solve_case(impl_->ir, which, solver), solver);
+  runtime::CaseResult result = runtime::solve_case(impl_->ir, which, solver);
+  if (options.sensitivities)
+    result.sensitivities =
+        engine::case_sensitivities(impl_->ir, which, result, recompiler(impl_->source));
+  return to_result(*impl_, result, solver);
 }
 
 std::vector<Result> Model::solve_all(const SolveOptions& options) const {

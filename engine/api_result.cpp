@@ -75,6 +75,12 @@ Result to_result(const Model::Impl& model, const runtime::CaseResult& result,
     out.nodes.push_back({m.nodes[i].name, r.position, r.reaction, r.contact});
   }
   add_mechanics(m, result, out);
+  if (result.sensitivities) {
+    out.sensitivities_note = result.sensitivities->note;
+    for (const runtime::Sensitivity& x : result.sensitivities->rows)
+      out.sensitivities.push_back({x.output, x.parameter, x.unit, x.derivative, x.elasticity,
+                                   x.output_value, x.parameter_value, x.reason});
+  }
   support::DiagnosticEngine diags(model.session->sources());
   engine::report_result(m, result, options, diags);
   out.diagnostics = snapshot(model.session, diags);

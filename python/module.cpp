@@ -612,6 +612,31 @@ PYBIND11_MODULE(_sinew, m) {
           "list of dicts (element, joint, axis_name, axis, moment_arm_mm): the moment arm "
           "r = -dL/dtheta, mm, of every strand that crosses a joint, about each joint axis.")
       .def_property_readonly(
+          "sensitivities",
+          [](const PyResult& r) {
+            py::list l;
+            for (const sinew::Sensitivity& x : r.r.sensitivities) {
+              py::dict d;
+              d["output"] = x.output;
+              d["parameter"] = x.parameter;
+              d["unit"] = x.unit;
+              d["derivative"] = x.derivative ? py::cast(*x.derivative) : py::none();
+              d["elasticity"] = x.elasticity ? py::cast(*x.elasticity) : py::none();
+              d["output_value"] = x.output_value;
+              d["parameter_value"] = x.parameter_value;
+              if (!x.reason.empty()) d["reason"] = x.reason;
+              l.append(d);
+            }
+            return l;
+          },
+          "list of dicts (output, parameter, unit, derivative, elasticity, output_value, "
+          "parameter_value[, reason]) after solve(sensitivities=True): d output / d parameter "
+          "at the equilibrium (None where it does not exist, with the reason); empty "
+          "otherwise (sensitivities_note says why when asked for).")
+      .def_property_readonly(
+          "sensitivities_note", [](const PyResult& r) { return r.r.sensitivities_note; },
+          "why solve(sensitivities=True) gave no sensitivities ('' when it did).")
+      .def_property_readonly(
           "joint_torques",
           [](const PyResult& r) {
             py::list l;
@@ -726,9 +751,10 @@ PYBIND11_MODULE(_sinew, m) {
       .def(
           "solve",
           [](const PyModel& p, const py::object& case_name, const std::string& solver,
-             double tolerance, double threshold, int max_iterations) {
-            const sinew::SolveOptions options =
+             double tolerance, double threshold, int max_iterations, bool sensitivities) {
+            sinew::SolveOptions options =
                 solve_options(case_name, solver, tolerance, threshold, max_iterations);
+            options.sensitivities = sensitivities;
             sinew::Result r;
             {
               py::gil_scoped_release nogil;
@@ -737,12 +763,13 @@ PYBIND11_MODULE(_sinew, m) {
             return wrap_result(std::move(r));
           },
           "case"_a = py::none(), "solver"_a = "newton", "tolerance"_a = 1e-9, "threshold"_a = 0.25,
-          "max_iterations"_a = 0,
+          "max_iterations"_a = 0, "sensitivities"_a = false,
           "Solves one case (None: the first, or the model as written) and returns a Result.\n\n"
           "solver: \"newton\" or \"relax\"; tolerance: newton's stopping residual, N; "
           "threshold: relax's stopping residual, N; max_iterations: 0 for the solver's default "
-          "cap. sinew.Error for an unknown case or solver; a solver failure is a Result with "
-          "converged False and an S7001 diagnostic. Releases the GIL.")
+          "cap; sensitivities: also Result.sensitivities (newton; each param costs two "
+          "compiles). sinew.Error for an unknown case or solver; a solver failure is a Result "
+          "with converged False and an S7001 diagnostic. Releases the GIL.")
       .def(
           "solve_all",
           [](const PyModel& p, const std::string& solver, double tolerance, double threshold,

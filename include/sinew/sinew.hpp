@@ -192,6 +192,19 @@ struct JointTorque {
   double other = 0;   ///< N mm, loads, supports, contacts and bones on the distal side
 };
 
+/// The derivative of one output at the equilibrium with respect to one parameter, by the
+/// implicit function theorem (docs/physics.md, "Sensitivities"; SolveOptions::sensitivities).
+struct Sensitivity {
+  std::string output;     ///< "tension:AC" (N), "position:H.x" (mm), "reaction:G.y" (N)
+  std::string parameter;  ///< a param's name, "force:EC" (N), "modulus:AC" (N/mm^2), "load:H.y" (N)
+  std::string unit;       ///< output unit / parameter's internal unit, e.g. "N/N", "mm/rad"
+  std::optional<double> derivative;  ///< nullopt where it does not exist (see reason)
+  std::optional<double> elasticity;  ///< derivative * p / output; nullopt when either is 0
+  double output_value = 0;           ///< the output at the equilibrium
+  double parameter_value = 0;        ///< the parameter's value (internal unit: mm, N, rad, ...)
+  std::string reason;                ///< why derivative is missing
+};
+
 /// One load case solved. `elements` and `nodes` are in the model's order.
 struct SINEW_API Result {
   std::string case_name;  ///< the case's name, or "default"
@@ -201,6 +214,10 @@ struct SINEW_API Result {
   std::vector<NodeResult> nodes;
   std::vector<MomentArm> moment_arms;      ///< empty when not converged or without joints
   std::vector<JointTorque> joint_torques;  ///< one per joint and axis
+  /// With SolveOptions::sensitivities (Model::solve only): every tension, position and
+  /// reaction against every param, muscle force, modulus and load component.
+  std::vector<Sensitivity> sensitivities;
+  std::string sensitivities_note;  ///< why there are none (not converged, unloaded nodes ...)
   Diagnostics diagnostics;  ///< S7001 (not converged), S7004, S7010, ... pointing at the source
 
   /// Tension of element `name`, N; throws Error for an unknown name.
@@ -220,6 +237,8 @@ struct SolveOptions {
   /// start may find a different one than a solve from the start geometry; false: every
   /// solve starts from the start geometry (still reusing the set-up).
   bool warm_start = true;
+  /// Model::solve only (newton): also Result::sensitivities. Each param costs two compiles.
+  bool sensitivities = false;
 };
 
 // ---- the model ---------------------------------------------------------------------------
