@@ -114,8 +114,23 @@ std::string unit_of(const std::string& out_unit, const std::string& param_unit) 
   return param_unit.empty() ? out_unit : out_unit + "/" + param_unit;
 }
 
+/// Per output, the size below which its value is rounding (1e-9 of the largest value of its
+/// kind: a held bone's ~1e-10 N): no elasticity of that.
+VectorXd rounding_of(const std::vector<Output>& outs, const VectorXd& y0) {
+  double largest[3] = {0, 0, 0};
+  for (size_t o = 0; o < outs.size(); ++o) {
+    double& l = largest[static_cast<int>(outs[o].kind)];
+    l = std::max(l, std::abs(y0[col(o)]));
+  }
+  VectorXd out(y0.size());
+  for (size_t o = 0; o < outs.size(); ++o)
+    out[col(o)] = 1e-9 * largest[static_cast<int>(outs[o].kind)];
+  return out;
+}
+
 void add_rows(SensitivityReport& rep, const std::vector<Output>& outs, const VectorXd& y0,
               const SensitivityParameter& p, const VectorXd* dy, const std::string& reason) {
+  const VectorXd rounding = rounding_of(outs, y0);
   for (size_t o = 0; o < outs.size(); ++o) {
     Sensitivity s;
     s.output = outs[o].name;
@@ -125,7 +140,7 @@ void add_rows(SensitivityReport& rep, const std::vector<Output>& outs, const Vec
     s.parameter_value = p.value;
     if (dy) {
       s.derivative = (*dy)[col(o)];
-      if (p.value != 0 && s.output_value != 0)
+      if (p.value != 0 && std::abs(s.output_value) > rounding[col(o)])
         s.elasticity = *s.derivative * p.value / s.output_value;
     } else {
       s.reason = reason;
@@ -163,6 +178,11 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
   VectorXd r0, y0;
   ev(m, z0, r0, y0);
   const std::vector<uint8_t> taut0 = ev.taut(m);
+  // A result from other numbers than `m`'s (a caller's mistake) is no root of r: refused.
+  const double force_scale = 1 + (y0.size() ? y0.cwiseAbs().maxCoeff() : 0.0);
+  if (why.empty() && r0.size() && r0.cwiseAbs().maxCoeff() > 1e-6 * force_scale)
+    why = fmt::format("the result is not an equilibrium of this model (residual {:.3g} N)",
+                      r0.cwiseAbs().maxCoeff());
   // dr/dz and dy/dz, a column per coordinate (h mm) and per contact force (linear: 1e-3 N).
   const Index n = z0.size();
   MatrixXd k(n, n), yz(col(outs.size()), n);

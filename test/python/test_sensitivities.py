@@ -33,7 +33,9 @@ def test_sensitivities_against_resolves():
             s = rows[(out, name)]
             fd = (plus[out] - minus[out]) / (2 * h)
             assert s["derivative"] == pytest.approx(fd, rel=1e-6, abs=1e-9), (out, name)
-            if s["output_value"] != 0:
+            if out.startswith("tension:"):
+                assert s["elasticity"] is not None, (out, name)
+            if s["elasticity"] is not None:
                 assert s["elasticity"] == pytest.approx(s["derivative"] * value / s["output_value"])
     # F sets EC's force, so the param and the muscle force move every output alike.
     assert rows[("tension:LR", "F")]["derivative"] == pytest.approx(
