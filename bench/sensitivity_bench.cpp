@@ -47,8 +47,8 @@ void BM_SensitivitiesInputs(benchmark::State& state) {
   size_t rows = 0;
   for (auto _ : state) {
     const auto packed = sinew::runtime::lower(f.model, f.which);
-    const auto s = sinew::runtime::sensitivities(
-        f.model, packed, f.result, sinew::runtime::input_parameters(f.model, packed));
+    const auto s = sinew::runtime::sensitivities(f.model, packed, f.result,
+                                                 sinew::runtime::input_parameters(f.model, packed));
     rows = s.rows.size();
     benchmark::DoNotOptimize(s.rows.data());
   }

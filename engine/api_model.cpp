@@ -5,8 +5,8 @@
 #include <algorithm>
 
 #include "engine/api_internal.hpp"
-#include "engine/sensitivity_params.hpp"
 #include "engine/pipeline.hpp"
+#include "engine/sensitivity_params.hpp"
 #include "engine/warning_flags.hpp"
 #include "ir/print.hpp"
 #include "lint/lint.hpp"

@@ -61,11 +61,11 @@ std::vector<runtime::SensitivityParameter> param_parameters(const ir::Model& mod
     const std::string written = info ? p.unit : std::string();
     const double value = p.value;
     out.push_back({p.name, unit, value, param_step(value, unit), false,
-                   [shared, name = p.name, written, to_internal, value, which](
-                       double delta, runtime::Model& pm) {
+                   [shared, name = p.name, written, to_internal, value, which](double delta,
+                                                                               runtime::Model& pm) {
                      std::string why;
-                     auto ir = (*shared)(name, value_text(value + delta, written, to_internal),
-                                         why);
+                     auto ir =
+                         (*shared)(name, value_text(value + delta, written, to_internal), why);
                      if (!ir) return why;
                      pm = runtime::lower(*ir, which);
                      return std::string();

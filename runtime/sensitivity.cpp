@@ -94,13 +94,17 @@ std::string fix_contacts(const ir::Model& irm, const Model& m, Evaluator& ev, Ve
     const std::string& surface = irm.surfaces[static_cast<size_t>(m.contacts[c].surface)].name;
     if (!ws.contact_active[c]) {
       if (m.dof_count[node] > 0 && m.is_primary[node] && contact_gap(m, ws, c) < 4 * step)
-        return fmt::format("node `{}` touches `{}` without pressing on it: a contact switch, "
-                           "where the derivatives are one-sided", name, surface);
+        return fmt::format(
+            "node `{}` touches `{}` without pressing on it: a contact switch, "
+            "where the derivatives are one-sided",
+            name, surface);
       continue;
     }
     if (ws.contact_force[c] <= 1e-9 * scale)
-      return fmt::format("node `{}` presses on `{}` with ~0 N: a contact switch, where the "
-                         "derivatives are one-sided", name, surface);
+      return fmt::format(
+          "node `{}` presses on `{}` with ~0 N: a contact switch, where the "
+          "derivatives are one-sided",
+          name, surface);
     ev.active.push_back(c);
     forces.push_back(ws.contact_force[c]);
   }
@@ -149,6 +153,62 @@ void add_rows(SensitivityReport& rep, const std::vector<Output>& outs, const Vec
   }
 }
 
+/// dr/dz and dy/dz (k, yz: sized), a column per coordinate (central, h mm) and per contact
+/// force (forward: it enters linearly); a reason when a strand switches within a step.
+std::string jacobian(const ir::Model& irm, const Model& m, Evaluator& ev,
+                     const std::vector<uint8_t>& taut0, const VectorXd& z0, const VectorXd& r0,
+                     const VectorXd& y0, double h, MatrixXd& k, MatrixXd& yz) {
+  VectorXd rp, rm, yp, ym;
+  for (Index j = 0; j < z0.size(); ++j) {
+    const bool linear = j >= m.dof;
+    const double step = linear ? 1e-3 * std::max(1.0, std::abs(z0[j])) : h;
+    VectorXd z = z0;
+    z[j] += step;
+    ev(m, z, rp, yp);
+    int32_t e = switched(taut0, ev.taut(m));
+    rm = r0;
+    ym = y0;
+    if (!linear) {
+      z[j] = z0[j] - step;
+      ev(m, z, rm, ym);
+      if (e < 0) e = switched(taut0, ev.taut(m));
+    }
+    if (e >= 0)
+      return fmt::format(
+          "`{}` is at its slack length at the equilibrium: a switch, where the "
+          "derivatives are one-sided",
+          irm.elements[static_cast<size_t>(e)].name);
+    const double span = linear ? step : 2 * step;
+    k.col(j) = (rp - rm) / span;
+    yz.col(j) = (yp - ym) / span;
+  }
+  return {};
+}
+
+/// dy/dp for parameter p into dy (pm: scratch for the perturbed model), or why not.
+std::string derivative(const ir::Model& irm, const Model& m, Model& pm, Evaluator& ev,
+                       const std::vector<uint8_t>& taut0, const SensitivityParameter& p,
+                       const VectorXd& z0, const VectorXd& r0, const VectorXd& y0,
+                       const Eigen::FullPivLU<MatrixXd>& lu, const MatrixXd& yz, VectorXd& dy) {
+  VectorXd rp, rm = r0, yp, ym = y0;
+  for (double sign : {1.0, -1.0}) {
+    if (sign < 0 && p.linear) break;  // (r(p + h) - r(p)) / h is exact to rounding
+    pm = m;
+    std::string fail = p.perturb(sign * p.step, pm);
+    if (fail.empty() && !same_structure(m, pm)) fail = "it changes the network's shape";
+    if (!fail.empty()) return fail;
+    ev(pm, z0, sign > 0 ? rp : rm, sign > 0 ? yp : ym);
+    const int32_t e = switched(taut0, ev.taut(pm));
+    if (e >= 0)
+      return fmt::format("`{}` changes between slack and taut within the step",
+                         irm.elements[static_cast<size_t>(e)].name);
+  }
+  const double span = p.linear ? p.step : 2 * p.step;
+  dy = (yp - ym) / span;
+  if (z0.size() > 0) dy -= yz * lu.solve((rp - rm) / span);
+  return {};
+}
+
 }  // namespace
 
 std::string sensitivity_precondition(const CaseResult& result) {
@@ -183,32 +243,9 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
   if (why.empty() && r0.size() && r0.cwiseAbs().maxCoeff() > 1e-6 * force_scale)
     why = fmt::format("the result is not an equilibrium of this model (residual {:.3g} N)",
                       r0.cwiseAbs().maxCoeff());
-  // dr/dz and dy/dz, a column per coordinate (h mm) and per contact force (linear: 1e-3 N).
   const Index n = z0.size();
   MatrixXd k(n, n), yz(col(outs.size()), n);
-  VectorXd rp, rm, yp, ym;
-  for (Index j = 0; j < n && why.empty(); ++j) {
-    // A contact force enters linearly: a forward difference is exact to rounding.
-    const bool linear = j >= m.dof;
-    const double step = linear ? 1e-3 * std::max(1.0, std::abs(z0[j])) : h;
-    VectorXd z = z0;
-    z[j] += step;
-    ev(m, z, rp, yp);
-    int32_t e = switched(taut0, ev.taut(m));
-    rm = r0;
-    ym = y0;
-    if (!linear) {
-      z[j] = z0[j] - step;
-      ev(m, z, rm, ym);
-      if (e < 0) e = switched(taut0, ev.taut(m));
-    }
-    if (e >= 0)
-      why = fmt::format("`{}` is at its slack length at the equilibrium: a switch, where the "
-                        "derivatives are one-sided", irm.elements[static_cast<size_t>(e)].name);
-    const double span = linear ? step : 2 * step;
-    k.col(j) = (rp - rm) / span;
-    yz.col(j) = (yp - ym) / span;
-  }
+  if (why.empty()) why = jacobian(irm, m, ev, taut0, z0, r0, y0, h, k, yz);
   Eigen::FullPivLU<MatrixXd> lu;
   if (why.empty() && n > 0) {
     lu.compute(k);
@@ -220,30 +257,10 @@ SensitivityReport sensitivities(const ir::Model& irm, const Model& m, const Case
     return rep;
   }
   Model pm = m;
+  VectorXd dy;
   for (const SensitivityParameter& p : params) {
-    std::string fail;
-    rm = r0;
-    ym = y0;
-    for (double sign : {1.0, -1.0}) {
-      if (sign < 0 && p.linear) break;  // (r(p + h) - r(p)) / h is exact to rounding
-      pm = m;
-      if (fail.empty()) fail = p.perturb(sign * p.step, pm);
-      if (fail.empty() && !same_structure(m, pm)) fail = "it changes the network's shape";
-      if (!fail.empty()) break;
-      ev(pm, z0, sign > 0 ? rp : rm, sign > 0 ? yp : ym);
-      const int32_t e = switched(taut0, ev.taut(pm));
-      if (e >= 0)
-        fail = fmt::format("`{}` changes between slack and taut within the step",
-                           irm.elements[static_cast<size_t>(e)].name);
-    }
-    if (!fail.empty()) {
-      add_rows(rep, outs, y0, p, nullptr, fail);
-      continue;
-    }
-    const double span = p.linear ? p.step : 2 * p.step;
-    VectorXd dy = (yp - ym) / span;
-    if (n > 0) dy -= yz * lu.solve((rp - rm) / span);
-    add_rows(rep, outs, y0, p, &dy, {});
+    const std::string fail = derivative(irm, m, pm, ev, taut0, p, z0, r0, y0, lu, yz, dy);
+    add_rows(rep, outs, y0, p, fail.empty() ? &dy : nullptr, fail);
   }
   return rep;
 }

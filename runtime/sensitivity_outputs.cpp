@@ -29,8 +29,8 @@ Vector3d reaction(const Model& m, const Workspace& ws, size_t i) {
 bool has_modulus(const ir::Element& e) {
   using K = ir::LawKind;
   const K k = e.law.kind;
-  const bool law = k == K::linear || k == K::tension_linear || k == K::toe_linear ||
-                   k == K::length_actuator;
+  const bool law =
+      k == K::linear || k == K::tension_linear || k == K::toe_linear || k == K::length_actuator;
   if (!law || !(e.modulus > 0) || !(e.radius > 0)) return false;
   // EA from E pi r^2 (packed.cpp uses law.ea when set: the frontend sets it to that product).
   const double ea = e.modulus * std::numbers::pi * e.radius * e.radius;
@@ -84,11 +84,11 @@ std::vector<SensitivityParameter> input_parameters(const ir::Model& irm, const M
   for (size_t e = 0; e < m.elements(); ++e) {
     if (m.laws[e].kind != ir::LawKind::force_source) continue;
     const double f = m.laws[e].force;
-    out.push_back({"force:" + irm.elements[e].name, "N", f, linear_step(f), true,
-                   [e](double d, Model& pm) {
-                     pm.laws[e].force += d;
-                     return std::string();
-                   }});
+    out.push_back(
+        {"force:" + irm.elements[e].name, "N", f, linear_step(f), true, [e](double d, Model& pm) {
+           pm.laws[e].force += d;
+           return std::string();
+         }});
   }
   for (size_t e = 0; e < m.elements(); ++e) {
     const ir::Element& el = irm.elements[e];

@@ -2,6 +2,8 @@
 // tension against the closed-form derivatives in the load and the modulus, and every
 // derivative of wrapped models (sphere, cylinder) against central differences of full
 // re-solves.
+#include "runtime/sensitivity.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
@@ -9,7 +11,6 @@
 #include <numbers>
 
 #include "runtime/packed.hpp"
-#include "runtime/sensitivity.hpp"
 #include "test/runtime/build.hpp"
 
 namespace sinew::test {
@@ -155,7 +156,8 @@ void check_against_resolves(const ir::Model& m) {
   const auto s = sens_of(m);
   REQUIRE(s.note.empty());
   std::map<std::string, double> largest;
-  for (const auto& r : s.rows) largest[r.output] = std::max(largest[r.output], std::abs(*r.derivative));
+  for (const auto& r : s.rows)
+    largest[r.output] = std::max(largest[r.output], std::abs(*r.derivative));
   std::map<std::string, std::map<std::string, double>> fd;
   for (const auto& r : s.rows) {
     if (!fd.count(r.parameter)) {
@@ -173,8 +175,7 @@ void check_against_resolves(const ir::Model& m) {
 
 }  // namespace
 
-TEST_CASE("sensitivities over a sphere and a cylinder match re-solves",
-          "[runtime][sensitivity]") {
+TEST_CASE("sensitivities over a sphere and a cylinder match re-solves", "[runtime][sensitivity]") {
   for (auto kind : {ir::SurfaceKind::sphere, ir::SurfaceKind::cylinder}) {
     const ir::Model m = wrapped(kind);
     const auto r = solve(m, runtime::SolverKind::newton, tight());
@@ -185,8 +186,7 @@ TEST_CASE("sensitivities over a sphere and a cylinder match re-solves",
   }
 }
 
-TEST_CASE("sensitivities of a node pressed on a sphere match re-solves",
-          "[runtime][sensitivity]") {
+TEST_CASE("sensitivities of a node pressed on a sphere match re-solves", "[runtime][sensitivity]") {
   // M lies on the sphere, pushed on it by its load and held sideways by four strands: the
   // contact's normal force is an unknown of the derivative, its gap an equation.
   Builder b;
@@ -196,8 +196,8 @@ TEST_CASE("sensitivities of a node pressed on a sphere match re-solves",
   const ir::Vec3 ends[] = {{-30, 0, -2}, {30, 0, -2}, {0, 30, -2}, {0, -30, -2}};
   const double ea[] = {785, 600, 900, 500};
   for (int i = 0; i < 4; ++i)
-    by_modulus(b.m, b.tendon("S" + std::to_string(i), {b.ground("G" + std::to_string(i), ends[i]), m},
-                             ea[i], 28));
+    by_modulus(b.m, b.tendon("S" + std::to_string(i),
+                             {b.ground("G" + std::to_string(i), ends[i]), m}, ea[i], 28));
   b.load(m, {1, 0.5, -10});
   const auto r = solve(b.m, runtime::SolverKind::newton, tight());
   REQUIRE(r.report.converged());
@@ -206,8 +206,7 @@ TEST_CASE("sensitivities of a node pressed on a sphere match re-solves",
   check_against_resolves(b.m);
 }
 
-TEST_CASE("no sensitivities without an equilibrium",
-          "[runtime][sensitivity]") {
+TEST_CASE("no sensitivities without an equilibrium", "[runtime][sensitivity]") {
   // Not converged: a note, no rows.
   ir::Model m = v_cable(30, 40, 785, 20);
   runtime::SolverOptions o = tight();
