@@ -139,6 +139,22 @@ void Lowerer::variant(const Stmt& s) {
   model_.variants.push_back(std::move(v));
 }
 
+// The name of a case: `I`, or in a loop `w[i]` -> "w[2]" (`w[i][j]` too), as `J[i]` names a
+// node; not prefixed inside a submodel, as a plain case name is not.
+std::optional<std::string> Lowerer::case_name(const syntax::Expr& e) {
+  if (e.kind == syntax::ExprKind::name) return e.text;
+  if (e.kind != syntax::ExprKind::index) {
+    diags_.emit(Code::wrong_type, e.span, "a case name is a name or an indexed name like `w[i]`",
+                "not a case name");
+    return std::nullopt;
+  }
+  auto base = case_name(*e.operands[0]);
+  if (!base) return std::nullopt;
+  auto i = eval_.integer(*e.operands[1], "an index");
+  if (!i) return std::nullopt;
+  return *base + "[" + std::to_string(*i) + "]";
+}
+
 // case NAME { mode ..., force M F, length M L, activation M a, load J (fx, fy, fz) }
 void Lowerer::case_block(const Stmt& s) {
   if (current_case_ >= 0) {
@@ -146,14 +162,17 @@ void Lowerer::case_block(const Stmt& s) {
                 "nested case");
     return;
   }
-  for (const auto& c : model_.cases) {
-    if (c.name != s.name) continue;
-    diags_.emit(Code::duplicate_name, s.name_span, "case `" + s.name + "` is defined twice",
-                "again here");
+  auto name = s.target ? case_name(*s.target) : std::optional<std::string>(s.name);
+  if (!name) return;
+  support::Span at = s.target ? s.target->span : s.name_span;
+  auto [first, fresh] = case_spans_.emplace(*name, at);
+  if (!fresh) {
+    diags_.emit(Code::duplicate_name, at, "case `" + *name + "` is defined twice", "again here")
+        .label(first->second, "first defined here");
     return;
   }
   ir::LoadCase lc;
-  lc.name = s.name;
+  lc.name = *name;
   lc.prov = provenance(s.span);
   model_.cases.push_back(std::move(lc));
   current_case_ = static_cast<int32_t>(model_.cases.size() - 1);

@@ -107,6 +107,7 @@ class Lowerer {
   // language.cpp: the statements beyond the legacy netlist
   void variant(const syntax::Stmt& s);
   void case_block(const syntax::Stmt& s);
+  std::optional<std::string> case_name(const syntax::Expr& e);
   void command(const syntax::Stmt& s);
   void submodel_def(const syntax::Stmt& s);
   void instance(const syntax::Stmt& s, const NameRef& name);
@@ -179,6 +180,7 @@ class Lowerer {
   std::unordered_map<std::string, size_t> submodel_index_;  ///< into model_.submodels
   std::vector<std::string> instantiating_;  ///< submodels being instantiated, outermost first
   std::vector<MirrorRequest> mirrors_;
+  std::unordered_map<std::string, support::Span> case_spans_;  ///< where each case is named
   std::vector<std::pair<int32_t, NameRef>> bone_cylinders_;  ///< surface, bone
   std::vector<bool> variant_used_;
   int32_t current_case_ = -1;

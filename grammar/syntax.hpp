@@ -64,7 +64,7 @@ enum class StmtKind {
   variant,     ///< variant name = choices[0] | choices[1] ...
   for_loop,    ///< for name in from..to { body }
   if_block,    ///< if value { body } else { else_body }
-  case_block,  ///< case name { body }
+  case_block,  ///< case name { body }, case name[i] { body }
   submodel,    ///< submodel name(ports, params) { body }
 };
 
@@ -77,7 +77,7 @@ struct SubItem {  ///< a submodel port (value null) or a parameter with its defa
 struct Stmt {
   StmtKind kind = StmtKind::decl;
   Span span;         ///< the statement (for blocks: the header)
-  ExprPtr target;    ///< decl: the defined name (`J1`, `J[i]`)
+  ExprPtr target;    ///< decl: the defined name (`J1`, `J[i]`); case: an indexed name `w[i]`
   std::string head;  ///< decl: the kind word as written; command: the command word
   Span head_span;
   std::string name;  ///< let/param/variant/for/case/submodel

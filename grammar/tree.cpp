@@ -284,7 +284,9 @@ void TreeConverter::stmt(NodeRef n, syntax::Stmt& s) const {
     s.value = expr(n.child(0));
   } else if (n.is<rules::case_head>()) {
     s.kind = StmtKind::case_block;
-    set_name(s, n.child(0), *this);
+    NodeRef ref = n.child(0);
+    set_name(s, ref.child(0), *this);  // the base name; `target` has the indices
+    if (ref.child_count() > 1) s.target = name_ref(ref);
   } else if (n.is<rules::submodel_head>()) {
     s.kind = StmtKind::submodel;
     sub_items(n, s);

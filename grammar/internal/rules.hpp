@@ -123,7 +123,8 @@ struct if_head : seq<kw_if, pad, expr, pad, block_open> {};
 /// `} else {` or `} else if cond {` (the nested `if` closes with the same `}`).
 struct else_head : seq<kw_else, pad, sor<block_open, if_head>> {};
 struct block_close : seq<one<'}'>, opt<pad, else_head>> {};
-struct case_head : seq<kw_case, pad, stmt_name, pad, block_open> {};
+/// `case w {` or, inside a loop, `case w[i] {` (indexed like `J[i]`).
+struct case_head : seq<kw_case, pad, name_ref, pad, block_open> {};
 struct port : ident {};
 struct sub_param : seq<ident, pad, one<'='>, pad, expr> {};
 struct sub_item : sor<sub_param, port> {};
