@@ -163,6 +163,7 @@ std::string plan_json(const Plan& plan) {
                  {"under_relaxation", plan.under_relaxation},
                  {"tolerance_N", plan.tolerance},
                  {"max_iterations", plan.max_iterations}};
+  if (!plan.table.empty()) j["table"] = plan.table;  // absent: the tension table, as before
   return j.dump();
 }
 
@@ -199,6 +200,7 @@ std::optional<Plan> plan_from_json(const std::string& text) {
     plan.under_relaxation = s.at("under_relaxation").get<double>();
     plan.tolerance = s.value("tolerance_N", 1e-9);  // tables written before --tolerance
     plan.max_iterations = s.at("max_iterations").get<int>();
+    plan.table = j.value("table", std::string());
     return plan;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;

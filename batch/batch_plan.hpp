@@ -56,6 +56,9 @@ struct Plan {
   double under_relaxation = 0.5;  ///< relax
   double tolerance = 1e-9;        ///< N (newton)
   int max_iterations = 0;
+  /// `--table NAME`: a tidy table of `sinew run --csv-table NAME` (elements, nodes, joints,
+  /// ...), one row per run, case and entity; empty: the tension table.
+  std::string table;
 
   size_t param_points() const;
   size_t runs_of(size_t file) const;

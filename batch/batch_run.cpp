@@ -6,10 +6,11 @@
 #include <exception>
 
 #include "engine/pipeline.hpp"
-#include "report/results.hpp"
 #include "engine/session.hpp"
 #include "engine/solve_report.hpp"
+#include "report/csv_tables.hpp"
 #include "report/engine_names.hpp"
+#include "report/results.hpp"
 
 namespace sinew::cli::batch {
 namespace {
@@ -76,7 +77,31 @@ std::vector<std::pair<std::string, std::optional<ir::CaseId>>> cases_of(const ir
   return out;
 }
 
-void add_case_rows(const ir::Model& m, const runtime::CaseResult& c, RunOutcome& out) {
+Row converged_row(const runtime::CaseResult& c) {
+  Row row;
+  row.case_name = c.name;
+  row.converged = true;
+  row.residual = c.report.residual;
+  row.iterations = c.report.iterations;
+  row.status = "converged";
+  return row;
+}
+
+// `--table NAME`: one row per entity of that tidy table (a case with none has one empty row).
+void add_entity_rows(const Plan& plan, const ir::Model& m, const runtime::CaseResult& c,
+                     RunOutcome& out) {
+  auto rows = csv_table_rows(m, c, plan.table);
+  if (rows.empty()) rows.emplace_back();
+  for (auto& cells : rows) {
+    Row row = converged_row(c);
+    row.cells = std::move(cells);
+    out.rows.push_back(std::move(row));
+  }
+}
+
+void add_case_rows(const Plan& plan, const ir::Model& m, const runtime::CaseResult& c,
+                   RunOutcome& out) {
+  if (!plan.table.empty()) return add_entity_rows(plan, m, c, out);
   for (ir::ElementId id : reported_elements(m)) {
     const auto& r = c.elements.at(id.index());
     Row row;
@@ -118,7 +143,7 @@ void solve_cases(const Plan& plan, const ir::Model& model, Session& session, Run
     c.name = name;
     if (c.report.converged()) {
       const size_t first_row = out.rows.size();
-      add_case_rows(model, c, out);
+      add_case_rows(plan, model, c, out);
       // S7004 (exact tensions, undetermined positions), S7005 (stopped at the rounding floor),
       // S7010 / S7011 (a wrap ignored, a strand through a surface)
       if (!c.report.unloaded.empty() || c.report.floor > 0 || !c.surface_findings.empty()) {

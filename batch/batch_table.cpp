@@ -39,14 +39,54 @@ std::string csv_num(std::optional<double> v) {
 
 Json json_num(std::optional<double> v) { return v && std::isfinite(*v) ? Json(*v) : Json(nullptr); }
 
+// The entity columns of a `--table NAME` table: those of `sinew run --csv-table NAME`.
+std::vector<std::string> entity_columns(const Plan& plan) {
+  std::vector<std::string> cols;
+  std::string_view all = csv_table_columns(plan.table);
+  while (!all.empty()) {
+    size_t comma = std::min(all.find(','), all.size());
+    cols.emplace_back(all.substr(0, comma));
+    all.remove_prefix(std::min(comma + 1, all.size()));
+  }
+  return cols;
+}
+
 std::vector<std::string> columns(const Plan& plan) {
   std::vector<std::string> cols{"run", "file"};
   for (const auto& v : plan.variant_columns()) cols.push_back("variant." + v);
   for (const auto& p : plan.params) cols.push_back("param." + p.column());
-  for (const char* c : {"case", "element", "kind", "tension_N", "slack", "converged", "residual_N",
-                        "iterations", "status", "message", "run_rows"})
+  cols.emplace_back("case");
+  if (plan.table.empty()) {
+    for (const char* c : {"element", "kind", "tension_N", "slack"}) cols.emplace_back(c);
+  } else {
+    for (auto& c : entity_columns(plan)) cols.push_back(std::move(c));
+  }
+  for (const char* c : {"converged", "residual_N", "iterations", "status", "message", "run_rows"})
     cols.emplace_back(c);
   return cols;
+}
+
+Json json_cell(const Cell& cell) {
+  struct Visit {
+    Json operator()(std::monostate) const { return nullptr; }
+    Json operator()(double v) const { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+    Json operator()(long long v) const { return v; }
+    Json operator()(bool v) const { return v; }
+    Json operator()(const std::string& s) const { return one_line(s); }
+  };
+  return std::visit(Visit{}, cell);
+}
+
+// The entity fields of a `--table` row: its cells, or empty fields on a failure row.
+std::string csv_entity(const Plan& plan, const Row& r) {
+  std::string out;
+  const size_t n = entity_columns(plan).size();
+  for (size_t i = 0; i < n; ++i) {
+    const Cell* c = i < r.cells.size() ? &r.cells[i] : nullptr;
+    const auto* text = c ? std::get_if<std::string>(c) : nullptr;
+    out += "," + (text ? csv_text(*text) : c ? csv_cell(*c) : std::string());  // one line
+  }
+  return out;
 }
 
 // The variant columns of one run: its choice, or empty where its file has no such variant.
@@ -65,11 +105,16 @@ std::string csv_row(const Plan& plan, const RunKey& key, const Row& r, size_t ru
   std::string line = fmt::format("{},{}", key.run, csv_text(plan.files[key.file].path));
   for (const auto& cell : variant_cells(plan, key)) line += "," + csv_text(cell);
   for (double v : key.params) line += "," + csv_num(v);
-  line += fmt::format(",{},{},{},{},{},{},{},{},{},{},{}\n", csv_text(r.case_name),
-                      csv_text(r.element), r.kind, csv_num(r.tension),
-                      r.slack ? (*r.slack ? "true" : "false") : "", r.converged ? "true" : "false",
-                      csv_num(r.residual), r.iterations ? std::to_string(*r.iterations) : "",
-                      r.status, csv_text(r.message), run_rows);
+  line += "," + csv_text(r.case_name);
+  if (plan.table.empty()) {
+    line += fmt::format(",{},{},{},{}", csv_text(r.element), r.kind, csv_num(r.tension),
+                        r.slack ? (*r.slack ? "true" : "false") : "");
+  } else {
+    line += csv_entity(plan, r);
+  }
+  line += fmt::format(",{},{},{},{},{},{}\n", r.converged ? "true" : "false", csv_num(r.residual),
+                      r.iterations ? std::to_string(*r.iterations) : "", r.status,
+                      csv_text(r.message), run_rows);
   return line;
 }
 
@@ -86,10 +131,16 @@ std::string jsonl_row(const Plan& plan, const RunKey& key, const Row& r, size_t 
   j["variants"] = variants;
   j["params"] = params;
   j["case"] = r.case_name.empty() ? Json(nullptr) : Json(r.case_name);
-  j["element"] = r.element.empty() ? Json(nullptr) : Json(r.element);
-  j["kind"] = r.kind.empty() ? Json(nullptr) : Json(r.kind);
-  j["tension_N"] = json_num(r.tension);
-  j["slack"] = r.slack ? Json(*r.slack) : Json(nullptr);
+  if (plan.table.empty()) {
+    j["element"] = r.element.empty() ? Json(nullptr) : Json(r.element);
+    j["kind"] = r.kind.empty() ? Json(nullptr) : Json(r.kind);
+    j["tension_N"] = json_num(r.tension);
+    j["slack"] = r.slack ? Json(*r.slack) : Json(nullptr);
+  } else {
+    auto cols = entity_columns(plan);
+    for (size_t i = 0; i < cols.size(); ++i)
+      j[cols[i]] = i < r.cells.size() ? json_cell(r.cells[i]) : Json(nullptr);
+  }
   j["converged"] = r.converged;
   j["residual_N"] = json_num(r.residual);
   j["iterations"] = r.iterations ? Json(*r.iterations) : Json(nullptr);

@@ -1,4 +1,5 @@
-// The batch table: one header, then one row per (run, case, reported element). Two formats:
+// The batch table: one header, then one row per (run, case, reported element), or with
+// `--table NAME` per (run, case, entity) of that tidy table (nodes, joints, ...). Two formats:
 //   csv    line 1 `# sinew-batch {header JSON}`, line 2 the column names, then rows;
 //   jsonl  line 1 the header JSON object, then one JSON object per row.
 // Every row starts with its run number and ends with its run's row count, and each run's rows
@@ -11,6 +12,7 @@
 
 #include "batch/batch_params.hpp"
 #include "batch/batch_plan.hpp"
+#include "report/csv_tables.hpp"
 
 namespace sinew::cli::batch {
 
@@ -29,6 +31,8 @@ struct Row {
   std::optional<int> iterations;
   std::string status;   ///< converged, max_iterations, ..., compile_error
   std::string message;  ///< the diagnostic of a failure, one line
+  /// `--table NAME`: the entity's cells (Plan::table's columns); empty on a failure row.
+  std::vector<Cell> cells;
 };
 
 /// The header line(s) of a table: the plan, its hash, the total number of runs, the shard.

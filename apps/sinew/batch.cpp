@@ -12,12 +12,13 @@
 #include <thread>
 
 #include "apps/sinew/batch_command.hpp"
+#include "apps/sinew/commands.hpp"
 #include "batch/batch_output.hpp"
 #include "batch/batch_pool.hpp"
 #include "batch/batch_run.hpp"
 #include "batch/batch_spec.hpp"
-#include "apps/sinew/commands.hpp"
 #include "batch/progress.hpp"
+#include "report/csv_tables.hpp"
 #include "support/render.hpp"
 
 namespace sinew::cli {
@@ -216,6 +217,10 @@ CLI::App* add_batch(CLI::App& app, BatchArgs& args) {
       ->check(CLI::IsMember({"newton", "relax"}));
   sub->add_option("--format", args.format, "csv (default) or jsonl")
       ->check(CLI::IsMember({"csv", "jsonl"}));
+  sub->add_option("--table", args.table,
+                  "a row per run, case and entity of this table instead of the tensions: "
+                  "elements, nodes, joints, moment_arms, joint_torques, wraps (docs/batch.md)")
+      ->check(CLI::IsMember(csv_table_names()));
   sub->add_option("-o,--output", args.output, "the table (streamed run by run; default stdout)");
   sub->add_option("-j,--jobs", args.jobs, "threads (default: every core)");
   sub->add_option("--shard", args.shard, "K/N: run only the runs whose number is K modulo N");
@@ -236,7 +241,10 @@ int run_batch(BatchArgs& args) {
   Session session;
   int code = kUsage;
   if (auto request = build_request(args, session)) {
-    if (auto plan = make_plan(*request, session)) code = execute(args, *plan, session);
+    if (auto plan = make_plan(*request, session)) {
+      plan->table = args.table;
+      code = execute(args, *plan, session);
+    }
   }
   session.render(args.common);
   int from_diagnostics = session.exit_code();

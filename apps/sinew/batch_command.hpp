@@ -19,6 +19,7 @@ struct BatchArgs {
   std::vector<std::string> cases;
   std::string solver = "newton";
   std::string format = "csv";  ///< csv | jsonl
+  std::string table;           ///< --table NAME (a `run --csv-table` name); empty: tensions
   std::string output;          ///< empty or "-": stdout
   unsigned jobs = 0;           ///< 0: std::thread::hardware_concurrency()
   std::string shard;           ///< K/N

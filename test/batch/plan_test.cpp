@@ -125,6 +125,18 @@ TEST_CASE("the plan's JSON round-trips and its hash changes with the plan", "[ba
   CHECK_FALSE(plan_from_json("not json"));
 }
 
+TEST_CASE("--table is in the plan only when given, so default plans hash as before", "[batch]") {
+  Plan p = two_files();
+  CHECK(plan_json(p).find("\"table\"") == std::string::npos);
+  Plan t = p;
+  t.table = "nodes";
+  auto back = plan_from_json(plan_json(t));
+  REQUIRE(back);
+  CHECK(back->table == "nodes");
+  CHECK(plan_from_json(plan_json(p))->table.empty());
+  CHECK(plan_hash(t) != plan_hash(p));
+}
+
 TEST_CASE("override texts carry the unit", "[batch]") {
   CHECK(override_text(12.5, "mm") == "12.5 mm");
   CHECK(override_text(3, "") == "3");

@@ -154,3 +154,40 @@ TEST_CASE("what is not a batch table is refused with a reason", "[batch][table]"
   CHECK_FALSE(read_table(t, why));
   CHECK(why.find("line") != std::string::npos);
 }
+
+TEST_CASE("--table: the entity columns of the run table, typed cells, failure rows empty",
+          "[batch][table]") {
+  Plan p = plan();
+  p.table = "joints";
+  Row r;
+  r.case_name = "I";
+  r.converged = true;
+  r.iterations = 3;
+  r.status = "converged";
+  r.cells = {std::string("PIP"), std::string("P,1"), std::string("M"),  45.5, 40.0, 5.5,
+             sinew::cli::Cell(), sinew::cli::Cell(), sinew::cli::Cell()};
+  Row bad;
+  bad.status = "compile_error";
+  bad.message = "E0206 x";
+  std::string csv = header_text(p, Format::csv, Shard{}) +
+                    render_run(p, run_key(p, 0), {r}, Format::csv) +
+                    render_run(p, run_key(p, 2), {bad}, Format::csv);
+  CHECK(csv.find("\nrun,file,variant.topology,param.L_mm,case,joint,proximal,distal,flexion_deg,"
+                 "start_flexion_deg,change_deg,reaction_x_N,reaction_y_N,reaction_z_N,converged,"
+                 "residual_N,iterations,status,message,run_rows\n") != std::string::npos);
+  CHECK(csv.find("\n0,m.sinew,a,10,I,PIP,\"P,1\",M,45.5,40,5.5,,,,true,,3,converged,,1\n") !=
+        std::string::npos);
+  CHECK(csv.find("\n2,m.sinew,b,10,,,,,,,,,,,false,,,compile_error,E0206 x,1\n") !=
+        std::string::npos);
+  std::string why;
+  auto back = read_table(csv, why);
+  REQUIRE(back);
+  CHECK(back->plan.table == "joints");
+  CHECK(back->groups.size() == 2);
+  std::string jsonl = render_run(p, run_key(p, 0), {r}, Format::jsonl);
+  auto j = nlohmann::json::parse(jsonl);
+  CHECK(j["joint"] == "PIP");
+  CHECK(j["flexion_deg"] == 45.5);
+  CHECK(j["reaction_x_N"].is_null());
+  CHECK_FALSE(j.contains("tension_N"));
+}

@@ -60,3 +60,11 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.py
                    $<TARGET_FILE:sinew> ${CMAKE_CURRENT_BINARY_DIR}/completion)
 endif()
+
+# Issue 18's tables: `case w[i]` in loops, batch --table NAME against run --format json over a
+# family of models, sweep --format svg (well formed, its points the sweep's numbers).
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_tables
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tables_test.py
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tables)
+endif()

@@ -1,0 +1,207 @@
+#!/usr/bin/env python3
+"""Issue 18's tables: `case w[i]` in loops, `sinew batch --table NAME`.
+
+  tables_test.py SINEW ROOT WORK
+
+- case loop: test/golden/frontend/case_loop.sinew makes cases w[1..3] (a load of 10 i N at
+  the junction C of a V-cable); `--case 'w[2]'` selects one in run and batch, and each case's
+  tendon forces balance its own load.
+- batch --table: over a family of models, every table in csv and jsonl, each row's cells equal
+  the values `sinew run --format json` gives for the same run (a param run against `--set`);
+  the default table keeps its columns and its plan (no `table` key); a table of another
+  `--table` is not resumed; an unknown table is a usage error (exit 2).
+"""
+import csv
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+SINEW, ROOT, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
+CASE_LOOP = ROOT / "test/golden/frontend/case_loop.sinew"
+ARMS = ROOT / "test/golden/cli/moment_arms.sinew"
+FAMILY = [CASE_LOOP, ARMS, ROOT / "test/golden/cli/posture_joint.sinew",
+          ROOT / "examples/language/cases_variants.sinew", ROOT / "examples/legacy/v_cable.sinew",
+          ROOT / "examples/tutorial/2_pulley.sinew"]
+TABLES = ["elements", "nodes", "joints", "moment_arms", "joint_torques", "wraps"]
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+    return cond
+
+
+def sinew(*args):
+    return subprocess.run([str(SINEW), *map(os.fsdecode, args)], capture_output=True, text=True)
+
+
+def run_json(model, *extra):
+    p = sinew("run", model, "--format", "json", *extra)
+    check(p.returncode == 0, f"run {model.name} {extra}: exit {p.returncode} {p.stderr[-300:]}")
+    return json.loads(p.stdout)
+
+
+def expected_rows(case, table):
+    """A table's entity cells from one case of `run --format json`, in the table's order."""
+    def v3(v):
+        return list(v) if v is not None else [None, None, None]
+    if table == "elements":
+        return [[e["name"], e["kind"], e["tension_N"], e["length_mm"], e["rest_length_mm"],
+                 e["slack"]] for e in case["elements"]]
+    if table == "nodes":  # contact_*: not in the JSON; checked only to be there
+        return [[n["name"], n["kind"], *v3(n["position_mm"]), *v3(n["reaction_N"])]
+                for n in case["nodes"]]
+    if table == "joints":
+        return [[j["name"], *j["bones"], j["flexion_deg"], j["start_flexion_deg"],
+                 j["change_deg"], *v3(j["reaction_N"])] for j in case["joints"]]
+    if table == "moment_arms":
+        return [[a["element"], a["joint"], a["axis_name"], *a["axis"], a["moment_arm_mm"]]
+                for a in case["moment_arms"]]
+    if table == "joint_torques":
+        return [[t["joint"], t["axis_name"], *t["axis"], t["torque_Nmm"], t["other_torque_Nmm"],
+                 t["balance_Nmm"]] for t in case["joint_torques"]]
+    return [[w["element"], w["segment"], w["surface"], w["in_contact"], w["wrap_angle_rad"],
+             *w["tangent_in_mm"], *w["tangent_out_mm"]] for w in case["wraps"]]
+
+
+def csv_value(text, like):
+    """A CSV field read as the JSON value it should equal."""
+    if text == "":
+        return None
+    if isinstance(like, bool):
+        return {"true": True, "false": False}.get(text, text)
+    if isinstance(like, (int, float)):
+        return float(text)
+    return text
+
+
+def batch_table(model, table, fmt, *extra):
+    out = WORK / f"{model.stem}.{table}.{fmt}"
+    p = sinew("batch", model, "--table", table, "--format", fmt, "-o", out, "--no-progress",
+              *extra)
+    check(p.returncode == 0, f"batch {model.name} --table {table}: exit {p.returncode} "
+          f"{p.stderr[-300:]}")
+    lines = out.read_text().splitlines()
+    if fmt == "jsonl":
+        return json.loads(lines[0]), [json.loads(l) for l in lines[1:]]
+    return json.loads(lines[0][len("# sinew-batch "):]), list(csv.DictReader(lines[1:]))
+
+
+def compare(model, table, fmt, rows, doc, label):
+    columns = None
+    for case in doc["cases"]:
+        mine = [r for r in rows if r["case"] == case["name"]]
+        want = expected_rows(case, table)
+        if not want:  # a case with no such entity: one row, no cells
+            check(len(mine) == 1, f"{label} case {case['name']}: {len(mine)} rows for none")
+            continue
+        if not check(len(mine) == len(want), f"{label} case {case['name']}: {len(mine)} rows, "
+                     f"run json has {len(want)}"):
+            continue
+        for r, w in zip(mine, want):
+            columns = list(r)
+            i0 = columns.index("case") + 1
+            cells = [r[c] for c in columns[i0:i0 + len(w)]]
+            got = cells if fmt == "jsonl" else [csv_value(t, x) for t, x in zip(cells, w)]
+            exp = [float(x) if isinstance(x, (int, float)) and not isinstance(x, bool)
+                   and fmt == "csv" else x for x in w]
+            check(got == exp, f"{label} case {case['name']}: {got} != run json {exp}")
+            check(r["status"] == "converged" and str(r["converged"]).lower() == "true",
+                  f"{label}: status {r['status']}")
+
+
+def test_case_loop():
+    doc = run_json(CASE_LOOP)
+    names = [c["name"] for c in doc["cases"]]
+    check(names == ["w[1]", "w[2]", "w[3]"], f"case names {names}")
+    for i, case in enumerate(doc["cases"], 1):
+        c = next(n for n in case["nodes"] if n["name"] == "C")["position_mm"]
+        up = 0.0  # the tendons' pull on C, upwards: it must carry the case's load, 10 i N
+        for e in case["elements"]:
+            a = next(n for n in case["nodes"] if n["name"] == e["name"][0])["position_mm"]
+            d = [a[k] - c[k] for k in range(3)]
+            up += e["tension_N"] * d[1] / sum(x * x for x in d) ** 0.5
+        check(abs(up - 10 * i) < 1e-6, f"case w[{i}]: tendons carry {up} N, not {10 * i} N")
+    one = run_json(CASE_LOOP, "--case", "w[2]")
+    check([c["name"] for c in one["cases"]] == ["w[2]"] and
+          one["cases"][0]["elements"] == doc["cases"][1]["elements"], "--case 'w[2]'")
+    p = sinew("run", CASE_LOOP, "--case", "w[4]")
+    check(p.returncode == 2 and "E0005" in p.stderr, f"--case w[4]: exit {p.returncode}")
+    out = WORK / "case_loop.csv"
+    p = sinew("batch", CASE_LOOP, "--case", "w[3]", "-o", out, "--no-progress")
+    rows = list(csv.DictReader(out.read_text().splitlines()[1:]))
+    check(p.returncode == 0 and {r["case"] for r in rows} == {"w[3]"} and len(rows) == 2,
+          f"batch --case w[3]: exit {p.returncode}, rows {rows}")
+    p = sinew("check", ROOT / "test/golden/frontend/fail_case_duplicate.sinew")
+    check(p.returncode == 1 and "E0202" in p.stderr and "case `w[1]` is defined twice"
+          in p.stderr, f"duplicate case: exit {p.returncode} {p.stderr[:300]}")
+
+
+def test_batch_tables_equal_run_json():
+    for model in FAMILY:
+        doc = run_json(model)
+        for table in TABLES:
+            for fmt in ("csv", "jsonl"):
+                header, rows = batch_table(model, table, fmt)
+                check(header["plan"].get("table") == table, f"{model.name}: plan table")
+                compare(model, table, fmt, rows, doc, f"{model.name} --table {table} {fmt}")
+
+
+def test_batch_table_params():
+    # A param run's rows equal `run --set` of the same value.
+    model = ROOT / "examples/batch/rhombus.sinew"
+    _, rows = batch_table(model, "nodes", "csv", "--param", "tendon_L=43mm,45mm")
+    for run, value in (("0", "43mm"), ("1", "45mm")):
+        doc = run_json(model, "--set", f"tendon_L={value}")
+        compare(model, "nodes", "csv", [r for r in rows if r["run"] == run], doc,
+                f"rhombus nodes tendon_L={value}")
+        check(all(r["param.tendon_L_mm"] == value[:-2] for r in rows if r["run"] == run),
+              f"param column {value}")
+
+
+def test_batch_default_unchanged_and_resume():
+    out = WORK / "default.csv"
+    p = sinew("batch", ARMS, "-o", out, "--no-progress")
+    lines = out.read_text().splitlines()
+    header = json.loads(lines[0][len("# sinew-batch "):])
+    check(p.returncode == 0 and lines[1] == "run,file,case,element,kind,tension_N,slack,"
+          "converged,residual_N,iterations,status,message,run_rows" and
+          "table" not in header["plan"], f"default batch table: {lines[:2]}")
+    p = sinew("batch", ARMS, "--table", "nodes", "-o", out, "--resume", "--no-progress")
+    check(p.returncode == 2 and "E0023" in p.stderr, f"resume with another table: exit "
+          f"{p.returncode} {p.stderr[:300]}")
+    # A --table table is read back run by run like the default one: resumed, nothing rerun.
+    nodes = WORK / "nodes_resume.csv"
+    model = ROOT / "examples/batch/rhombus.sinew"
+    args = ["batch", model, "--param", "tendon_L=43mm,45mm", "--table", "nodes", "-o", nodes,
+            "--no-progress"]
+    p = sinew(*args)
+    first = nodes.read_text()
+    q = sinew(*args, "--resume")
+    check(p.returncode == 0 and q.returncode == 0 and nodes.read_text() == first and
+          "2 already there" in q.stderr, f"resume --table nodes: exit {q.returncode} "
+          f"{q.stderr[-300:]}")
+    p = sinew("batch", ARMS, "--table", "tendons", "--no-progress")
+    check(p.returncode == 2 and "--table" in p.stderr, f"--table tendons: exit {p.returncode}")
+
+
+def main():
+    WORK.mkdir(parents=True, exist_ok=True)
+    for name, t in [(k, v) for k, v in globals().items() if k.startswith("test_")]:
+        before = len(failures)
+        try:
+            t()
+        except Exception as e:  # a crash in one test must not hide the others
+            failures.append(f"{name}: {type(e).__name__}: {e}")
+        print(f"{'FAIL' if len(failures) > before else 'ok  '} {name}")
+    for f in failures[:40]:
+        print("  " + f)
+    print(f"{len(failures)} failure(s)")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
