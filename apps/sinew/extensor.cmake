@@ -3,6 +3,7 @@
 # sub-commands linked into the driver.
 sinew_library(NAME compare LAYER apps/sinew
   SOURCES compare_table.cpp compare_run.cpp svg_network.cpp svg_labels.cpp svg_chart.cpp
+          svg_sweep.cpp
   DEPS sinew::runtime sinew::ir sinew::support fmt::fmt)
 target_sources(sinew PRIVATE compare.cpp compare_robust.cpp svg_cmd.cpp)
 target_link_libraries(sinew PRIVATE sinew::compare)

@@ -1,12 +1,14 @@
 // SVG pictures drawn by the tool itself: a solved network over its bones (dorsal and lateral
-// projections, strands coloured and labelled by tension), and a bar chart of the comparison
-// table (both models against the paper). Pure functions: text out, nothing written.
+// projections, strands coloured and labelled by tension), a bar chart of the comparison
+// table (both models against the paper), and a posture sweep's moment arms and excursions
+// (`sinew sweep --format svg`). Pure functions: text out, nothing written.
 #pragma once
 #include <string>
 #include <string_view>
 
 #include "apps/sinew/compare_table.hpp"
 #include "ir/model.hpp"
+#include "runtime/excursion.hpp"
 #include "runtime/solve.hpp"
 
 namespace sinew::cli::svg {
@@ -22,6 +24,12 @@ std::string render_network(const ir::Model& model, const runtime::CaseResult& re
 /// The comparison table as grouped bars, one panel per case: for each element the simulated
 /// Model 1 and Model 2 tensions (solid) beside the published ones (hatched lighter), in N.
 std::string render_chart(const compare::Table& table, std::string_view title);
+
+/// A posture sweep (`sinew sweep --format svg`): moment arm (mm, top) and excursion (mm,
+/// bottom) against the flexion of `joint` (deg), a line and a legend entry per strand. Each
+/// point carries its numbers (`data-flexion-deg`, `data-value`), each panel its axis ranges.
+std::string render_sweep(const ir::Model& model, std::string_view joint,
+                         const std::vector<runtime::ExcursionRow>& rows, std::string_view title);
 
 /// Colour of a tension (N) on the scale 0..max: "#rrggbb".
 std::string tension_colour(double tension, double max_tension);

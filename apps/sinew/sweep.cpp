@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "apps/sinew/commands.hpp"
+#include "apps/sinew/svg_picture.hpp"
 #include "engine/pipeline.hpp"
 #include "report/output.hpp"
 #include "report/table.hpp"
@@ -69,6 +70,9 @@ std::string render(const SweepArgs& args, const ir::Model& m, const std::string&
     w.end_array().end_object();
     return w.take() + '\n';
   }
+  if (args.format == "svg")
+    return svg::render_sweep(
+        m, joint, rows, fmt::format("{}: moment arms and excursions about {}", m.source, joint));
   if (args.format == "csv") {
     std::string out = "joint,flexion_deg,element,length_mm,excursion_mm,moment_arm_mm\n";
     for (const auto& r : rows)
@@ -133,8 +137,9 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& args) {
   sub->add_option("FILE", args.file, "the model (.sinew)")->required();
   sub->add_option("--joint", args.joint, "NAME=FROM..TO:STEP, flexion angles in deg")->required();
   sub->add_option("--case", args.case_name, "the case whose posture is swept (default: first)");
-  sub->add_option("--format", args.format, "table (default), csv or json")
-      ->check(CLI::IsMember({"table", "csv", "json"}));
+  sub->add_option("--format", args.format,
+                  "table (default), csv, json or svg (moment arm and excursion against angle)")
+      ->check(CLI::IsMember({"table", "csv", "json", "svg"}));
   sub->add_option("-o,--output", args.output, "write results here (whole or not at all)");
   add_common_options(*sub, args.common);
   return sub;

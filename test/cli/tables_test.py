@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 18's tables: `case w[i]` in loops, `sinew batch --table NAME`.
+"""Issue 18's tables: `case w[i]` in loops, `sinew batch --table NAME`, `sinew sweep --format svg`.
 
   tables_test.py SINEW ROOT WORK
 
@@ -10,13 +10,18 @@
   the values `sinew run --format json` gives for the same run (a param run against `--set`);
   the default table keeps its columns and its plan (no `table` key); a table of another
   `--table` is not resumed; an unknown table is a usage error (exit 2).
+- sweep svg: well-formed XML; each plotted point carries the sweep CSV's numbers and sits
+  where its panel's axes put them; one legend entry per strand; the figures in docs/cli.md
+  are what their commands draw.
 """
 import csv
+import io
 import json
 import os
 import pathlib
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 
 SINEW, ROOT, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
 CASE_LOOP = ROOT / "test/golden/frontend/case_loop.sinew"
@@ -186,6 +191,63 @@ def test_batch_default_unchanged_and_resume():
           f"{q.stderr[-300:]}")
     p = sinew("batch", ARMS, "--table", "tendons", "--no-progress")
     check(p.returncode == 2 and "--table" in p.stderr, f"--table tendons: exit {p.returncode}")
+
+
+def test_sweep_svg():
+    args = ["sweep", ARMS, "--joint", "J=60..90deg:5deg"]
+    p = sinew(*args, "--format", "csv")
+    rows = list(csv.DictReader(io.StringIO(p.stdout)))
+    svg_path = WORK / "sweep.svg"
+    q = sinew(*args, "--format", "svg", "-o", svg_path)
+    if not check(p.returncode == 0 and q.returncode == 0, f"sweep: {p.stderr} {q.stderr}"):
+        return
+    ns = {"s": "http://www.w3.org/2000/svg"}
+    root = ET.parse(svg_path).getroot()  # raises if not well formed
+    panels = root.findall("s:g[@class='panel']", ns)
+    check([g.get("data-quantity") for g in panels] == ["moment_arm_mm", "excursion_mm"],
+          f"panels {[g.get('data-quantity') for g in panels]}")
+    elements = sorted({r["element"] for r in rows})
+    legend = sorted(t.text for t in root.findall("s:g[@class='legend']/s:text", ns))
+    check(legend == elements and len(elements) == 2, f"legend {legend} vs {elements}")
+    for g in panels:
+        q_name = g.get("data-quantity")
+        x0, x1, y0, y1 = (float(g.get(k)) for k in ("data-x-min", "data-x-max", "data-y-min",
+                                                     "data-y-max"))
+        left, top, w, h = (float(g.get(k)) for k in ("data-left", "data-top", "data-width",
+                                                      "data-height"))
+        series = g.findall("s:g[@class='series']", ns)
+        check(sorted(s.get("data-element") for s in series) == elements, f"{q_name} series")
+        for s in series:
+            want = [r for r in rows if r["element"] == s.get("data-element")]
+            dots = s.findall("s:circle", ns)
+            got = [(d.get("data-flexion-deg"), d.get("data-value")) for d in dots]
+            check(got == [(r["flexion_deg"], r[q_name]) for r in want],
+                  f"{q_name} {s.get('data-element')}: {got} vs csv")
+            line = s.find("s:polyline", ns).get("points").split()
+            check(line == [f"{d.get('cx')},{d.get('cy')}" for d in dots], "polyline != points")
+            for d in dots:
+                fx, v = float(d.get("data-flexion-deg")), float(d.get("data-value"))
+                cx = left + (fx - x0) / (x1 - x0) * w
+                cy = top + h - (v - y0) / (y1 - y0) * h
+                check(abs(float(d.get("cx")) - cx) < 1e-3 and abs(float(d.get("cy")) - cy) < 1e-3
+                      and left - 1e-3 <= cx <= left + w + 1e-3
+                      and top - 1e-3 <= cy <= top + h + 1e-3,
+                      f"{q_name} point ({fx}, {v}) drawn at ({d.get('cx')}, {d.get('cy')})")
+    texts = " ".join(t.text or "" for t in root.iter("{http://www.w3.org/2000/svg}text"))
+    for label in ("moment arm (mm)", "excursion (mm)", "flexion of J (deg)"):
+        check(label in texts, f"axis label {label!r} missing")
+
+
+def test_docs_sweep_figures_reproduce():
+    # docs/cli.md shows each figure beside its command: the command must still draw it.
+    for model, joint, image in (("test/golden/cli/moment_arms.sinew", "J=0..90deg:5deg",
+                                 "sweep_moment_arms.svg"),
+                                ("examples/extensor/finger.sinew", "MCP=0..70deg:5deg",
+                                 "sweep_finger_mcp.svg")):
+        p = subprocess.run([str(SINEW), "sweep", model, "--joint", joint, "--format", "svg"],
+                           capture_output=True, text=True, cwd=ROOT)
+        check(p.returncode == 0 and p.stdout == (ROOT / "docs/images" / image).read_text(),
+              f"docs/images/{image} is not what its command draws (exit {p.returncode})")
 
 
 def main():
