@@ -1,4 +1,4 @@
-// Every sensitivity of the extensor model (examples/extensor/finger.sinew, case I) against a
+// Every sensitivity of the extensor model (studies/extensor/finger.sinew, case I) against a
 // plain solve in the same process (issue 18 item 4: target < 3 solves' time). BM_Solve:
 // solve_case from the compiled IR. BM_SensitivitiesInputs: from the solved result, every
 // output against every muscle force, modulus and load component (one dense factorisation).
@@ -13,7 +13,7 @@
 
 namespace {
 
-const char* const kPath = SINEW_SOURCE_DIR "/examples/extensor/finger.sinew";
+const char* const kPath = SINEW_SOURCE_DIR "/studies/extensor/finger.sinew";
 
 struct Finger {
   sinew::ir::Model model;

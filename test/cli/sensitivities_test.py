@@ -14,7 +14,7 @@ import subprocess
 import sys
 
 SINEW, ROOT = (pathlib.Path(a).resolve() for a in sys.argv[1:3])
-MODEL = ROOT / "examples/extensor/finger.sinew"
+MODEL = ROOT / "studies/extensor/finger.sinew"
 failures = []
 
 
