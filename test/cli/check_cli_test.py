@@ -12,7 +12,6 @@ relative paths, as the goldens do.
 import json
 import math
 import os
-import pathlib
 import re
 import shutil
 import subprocess
@@ -20,25 +19,19 @@ import sys
 
 import jsonschema
 
-SINEW, ROOT, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
+import harness
+
+SINEW, ROOT, WORK = harness.setup(sys.argv)
 MODELS = "test/cli/models"
 SCHEMA = json.loads((ROOT / "test/schema/sarif-schema-2.1.0.json").read_text())
 VALIDATOR = jsonschema.Draft4Validator(SCHEMA)
 # RFC 3986 URI-reference characters, with `%` only as the start of an escape.
 URI = re.compile(r"^(?:[A-Za-z0-9\-._~/!$&'()*+,;=:@?#\[\]]|%[0-9A-F]{2})+$")
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-    return cond
+failures, check = harness.failures, harness.check
 
 
 def sinew(*args, env=None):
-    full_env = dict(os.environ, **(env or {}))
-    return subprocess.run([str(SINEW), *map(os.fsdecode, args)], cwd=ROOT, capture_output=True,
-                          env=full_env)
+    return harness.sinew(*args, text=False, env=env)  # bytes: UTF-8 validity is under test
 
 
 def parse(stream, what):
@@ -367,21 +360,6 @@ def test_sweep_excursions():
           f"unknown joint: exit {nojoint.returncode}: {nojoint.stderr}")
 
 
-def main():
-    WORK.mkdir(parents=True, exist_ok=True)
-    tests = [v for k, v in globals().items() if k.startswith("test_")]
-    for t in tests:
-        before = len(failures)
-        try:
-            t()
-        except Exception as e:  # a crash in one test must not hide the others
-            failures.append(f"{t.__name__}: {type(e).__name__}: {e}")
-        print(f"{'FAIL' if len(failures) > before else 'ok  '} {t.__name__}")
-    for f in failures:
-        print("  " + f)
-    return 1 if failures else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(harness.main(globals()))
 

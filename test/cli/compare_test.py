@@ -6,26 +6,14 @@ and every mistake in the findings file as E0032 at its place.
   compare_test.py SINEW ROOT WORK
 """
 import json
-import os
-import pathlib
-import subprocess
 import sys
 
-SINEW, ROOT, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
+import harness
+
+SINEW, ROOT, WORK = harness.setup(sys.argv)
 MODEL = ROOT / "examples" / "language" / "cases_variants.sinew"
 VARIANTS = ["--model1", "topology=winslow", "--model2", "topology=garcia_elias"]
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-    return cond
-
-
-def sinew(*args):
-    return subprocess.run([str(SINEW), *map(os.fsdecode, args)], cwd=ROOT, capture_output=True,
-                          text=True)
+failures, check, sinew = harness.failures, harness.check, harness.sinew
 
 
 def tensions(variant, case):
@@ -151,19 +139,5 @@ def test_robustness_counts_every_finding():
     check(bad.returncode == 2 and "p_unused" in bad.stderr, f"unknown param: {bad.stderr}")
 
 
-def main():
-    WORK.mkdir(parents=True, exist_ok=True)
-    for name, t in [(k, v) for k, v in globals().items() if k.startswith("test_")]:
-        before = len(failures)
-        try:
-            t()
-        except Exception as e:  # a crash in one test must not hide the others
-            failures.append(f"{name}: {type(e).__name__}: {e}")
-        print(f"{'FAIL' if len(failures) > before else 'ok  '} {name}")
-    for f in failures:
-        print("  " + f)
-    return 1 if failures else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(harness.main(globals()))

@@ -9,15 +9,11 @@ import re
 import shutil
 import subprocess
 import sys
-from pathlib import Path
 
-SINEW, WORK = Path(sys.argv[1]), Path(sys.argv[2])
-failures = []
+import harness
 
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
+SINEW, WORK = harness.setup(sys.argv, ("SINEW", "WORK"))
+failures, check = harness.failures, harness.check
 
 
 def run(*args, **kw):
@@ -83,9 +79,7 @@ def main():
     check(p.returncode == 0 and out.read_text() == scripts["man"].read_text(), "-o FILE")
     p = run(SINEW, "completion", "man", "-o", WORK / "no" / "such" / "dir" / "sinew.1")
     check(p.returncode == 2 and "E0006" in p.stderr, f"-o into a missing folder: {p.returncode}")
-    for f in failures:
-        print("FAIL:", f)
-    return 1 if failures else 0
+    return harness.report()
 
 
 if __name__ == "__main__":

@@ -19,23 +19,18 @@ the first line that would change, and `-` formats standard input to standard out
 """
 import json
 import os
-import pathlib
 import random
 import re
 import shutil
 import subprocess
 import sys
 
-SINEW, ROOT, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
+import harness
+
+SINEW, ROOT, WORK = harness.setup(sys.argv)
 SEEDS = int(sys.argv[4]) if len(sys.argv) > 4 else 3
 STRIDE = int(sys.argv[5]) if len(sys.argv) > 5 else 1
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-    return cond
+failures, check = harness.failures, harness.check
 
 
 def sinew(*args, stdin=None, cwd=None):
@@ -228,7 +223,4 @@ def main():
 
 if __name__ == "__main__":
     main()
-    for f in failures:
-        print("FAIL:", f)
-    print(f"{len(failures)} failure(s)")
-    sys.exit(1 if failures else 0)
+    sys.exit(harness.report())

@@ -9,19 +9,14 @@ against central differences of full re-solves with `--set NAME=VALUE` (1e-6 rela
 refused (exit 2); a case with unloaded nodes gets a note and no rows.
 """
 import json
-import pathlib
 import subprocess
 import sys
 
-SINEW, ROOT = (pathlib.Path(a).resolve() for a in sys.argv[1:3])
+import harness
+
+SINEW, ROOT = harness.setup(sys.argv, ("SINEW", "ROOT"))
 MODEL = ROOT / "studies/extensor/finger.sinew"
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-    return cond
+failures, check = harness.failures, harness.check
 
 
 def run(*args):
@@ -92,6 +87,4 @@ two = json.loads(run("--case", "II", "--format", "json", "--sensitivities").stdo
 check(two["sensitivities"] == [] and "carry no force" in two.get("sensitivities_note", ""),
       "case II (unloaded nodes): a note, no rows")
 
-for f in failures:
-    print("FAIL:", f)
-sys.exit(1 if failures else 0)
+sys.exit(harness.report())

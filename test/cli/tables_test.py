@@ -17,30 +17,19 @@
 import csv
 import io
 import json
-import os
-import pathlib
-import subprocess
 import sys
+
+import harness
 import xml.etree.ElementTree as ET
 
-SINEW, ROOT, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
+SINEW, ROOT, WORK = harness.setup(sys.argv)
 CASE_LOOP = ROOT / "test/golden/frontend/case_loop.sinew"
 ARMS = ROOT / "test/golden/cli/moment_arms.sinew"
 FAMILY = [CASE_LOOP, ARMS, ROOT / "test/golden/cli/posture_joint.sinew",
           ROOT / "examples/language/cases_variants.sinew", ROOT / "examples/legacy/v_cable.sinew",
           ROOT / "examples/tutorial/2_pulley.sinew"]
 TABLES = ["elements", "nodes", "joints", "moment_arms", "joint_torques", "wraps"]
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-    return cond
-
-
-def sinew(*args):
-    return subprocess.run([str(SINEW), *map(os.fsdecode, args)], capture_output=True, text=True)
+failures, check, sinew = harness.failures, harness.check, harness.sinew
 
 
 def run_json(model, *extra):
@@ -244,26 +233,10 @@ def test_docs_sweep_figures_reproduce():
                                  "sweep_moment_arms.svg"),
                                 ("studies/extensor/finger.sinew", "MCP=0..70deg:5deg",
                                  "sweep_finger_mcp.svg")):
-        p = subprocess.run([str(SINEW), "sweep", model, "--joint", joint, "--format", "svg"],
-                           capture_output=True, text=True, cwd=ROOT)
+        p = sinew("sweep", model, "--joint", joint, "--format", "svg")
         check(p.returncode == 0 and p.stdout == (ROOT / "docs/images" / image).read_text(),
               f"docs/images/{image} is not what its command draws (exit {p.returncode})")
 
 
-def main():
-    WORK.mkdir(parents=True, exist_ok=True)
-    for name, t in [(k, v) for k, v in globals().items() if k.startswith("test_")]:
-        before = len(failures)
-        try:
-            t()
-        except Exception as e:  # a crash in one test must not hide the others
-            failures.append(f"{name}: {type(e).__name__}: {e}")
-        print(f"{'FAIL' if len(failures) > before else 'ok  '} {name}")
-    for f in failures[:40]:
-        print("  " + f)
-    print(f"{len(failures)} failure(s)")
-    sys.exit(1 if failures else 0)
-
-
 if __name__ == "__main__":
-    main()
+    sys.exit(harness.main(globals()))

@@ -10,25 +10,17 @@ tolerances are usage errors (exit 2); a batch spec's `tolerance_N` is checked th
 """
 import csv
 import json
-import os
-import pathlib
 import re
-import subprocess
 import sys
 
-SINEW, ROOT, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
+import harness
+
+SINEW, ROOT, WORK = harness.setup(sys.argv)
 MODEL = ROOT / "test/cli/tolerance/floor_chain.sinew"
-failures = []
+failures, check = harness.failures, harness.check
 
 
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-    return cond
-
-
-def sinew(*args):
-    return subprocess.run([str(SINEW), *map(os.fsdecode, args)], capture_output=True, text=True)
+sinew = harness.sinew
 
 
 def run_json(*extra):
@@ -107,7 +99,4 @@ def main():
 
 if __name__ == "__main__":
     main()
-    for f in failures:
-        print("FAIL:", f)
-    print(f"{len(failures)} failure(s)")
-    sys.exit(1 if failures else 0)
+    sys.exit(harness.report())
