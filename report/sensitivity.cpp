@@ -25,8 +25,10 @@ double rank(const runtime::Sensitivity& s) {
   return s.derivative ? std::abs(*s.derivative * s.parameter_value) : -1;
 }
 
+/// `+ 0.0` turns -0 (an exact zero derivative times a negative value) into 0: a table that
+/// prints `-0` reads as a sign the model does not have.
 std::string number(const std::optional<double>& v) {
-  return v && std::isfinite(*v) ? fmt::format("{:.4g}", *v) : std::string("-");
+  return v && std::isfinite(*v) ? fmt::format("{:.4g}", *v + 0.0) : std::string("-");
 }
 
 }  // namespace

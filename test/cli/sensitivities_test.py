@@ -87,4 +87,10 @@ two = json.loads(run("--case", "II", "--format", "json", "--sensitivities").stdo
 check(two["sensitivities"] == [] and "carry no force" in two.get("sensitivities_note", ""),
       "case II (unloaded nodes): a note, no rows")
 
+# exact zeros times negative values (v_cable's grounded A at x = -30 mm) print as 0, not -0
+cable = subprocess.run([str(SINEW), "run", str(ROOT / "examples/legacy/v_cable.sinew"),
+                        "--sensitivities"], capture_output=True, text=True)
+check(cable.returncode == 0 and "position:A.x" in cable.stdout, "v_cable sensitivities table")
+check(not any(cell == "-0" for cell in cable.stdout.split()), "a -0 in the sensitivities table")
+
 sys.exit(harness.report())
