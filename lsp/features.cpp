@@ -8,8 +8,8 @@
 #include <optional>
 #include <set>
 
-#include "engine/format.hpp"
 #include "frontend/compile.hpp"
+#include "lsp/format_range.hpp"
 #include "lsp/positions.hpp"
 #include "lsp/server.hpp"
 
@@ -310,12 +310,10 @@ Json Server::formatting(const Json& params) {
   Analysis& a = analysis(params);
   if (!a.checked.file.valid()) return Json::array();
   const auto& file = a.checked.session->sources().file(a.checked.file);
-  engine::Session session;
-  const support::FileId id = session.sources().add(file.path(), std::string(file.text()));
-  std::optional<std::string> laid_out = engine::format_file(id, session);
-  if (!laid_out || *laid_out == file.text()) return Json::array();
+  std::optional<std::string> layout = laid_out(file);
+  if (!layout || *layout == file.text()) return Json::array();
   const auto size = static_cast<uint32_t>(file.text().size());
-  return Json::array({{{"range", range_of(file, 0, size)}, {"newText", *laid_out}}});
+  return Json::array({{{"range", range_of(file, 0, size)}, {"newText", *layout}}});
 }
 
 }  // namespace sinew::lsp

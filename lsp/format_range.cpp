@@ -4,6 +4,7 @@
 
 #include "engine/format.hpp"
 #include "lsp/server.hpp"
+#include "support/source.hpp"
 
 namespace sinew::lsp {
 namespace {
@@ -31,6 +32,12 @@ std::vector<Line> lines_of(std::string_view text) {
 }
 
 }  // namespace
+
+std::optional<std::string> laid_out(const support::SourceFile& file) {
+  engine::Session session;
+  const support::FileId id = session.sources().add(file.path(), std::string(file.text()));
+  return engine::format_file(id, session);
+}
 
 std::optional<std::vector<TextEdit>> range_edits(std::string_view original,
                                                  std::string_view laid_out, uint32_t first_line,
@@ -71,15 +78,13 @@ Json Server::range_formatting(const Json& params) {
   Analysis& a = analysis(params);
   if (!a.checked.file.valid()) return Json::array();
   const auto& file = a.checked.session->sources().file(a.checked.file);
-  engine::Session session;
-  const support::FileId id = session.sources().add(file.path(), std::string(file.text()));
-  std::optional<std::string> laid_out = engine::format_file(id, session);
-  if (!laid_out) return Json::array();  // does not parse: its diagnostics say why
+  std::optional<std::string> layout = laid_out(file);
+  if (!layout) return Json::array();  // does not parse: its diagnostics say why
   const Json& range = params.at("range");
   auto first = range.at("start").at("line").get<uint32_t>();
   auto last = range.at("end").at("line").get<uint32_t>();
   if (last > first && range.at("end").at("character").get<uint32_t>() == 0) --last;
-  auto edits = range_edits(file.text(), *laid_out, first, std::max(first, last));
+  auto edits = range_edits(file.text(), *layout, first, std::max(first, last));
   Json out = Json::array();
   for (const TextEdit& e : edits.value_or(std::vector<TextEdit>{}))
     out.push_back({{"range", range_of(file, e.begin, e.end)}, {"newText", e.text}});
