@@ -4,7 +4,7 @@
 # symbols are visible; everything below it is linked in statically (position-independent).
 sinew_library(NAME engine
   SOURCES session.cpp pipeline.cpp warning_flags.cpp solve_report.cpp surface_report.cpp
-          documents.cpp document_index.cpp describe.cpp
+          documents.cpp document_index.cpp name_uses.cpp describe.cpp
           lint_config.cpp format.cpp sensitivity_params.cpp
   DEPS sinew::frontend sinew::lint sinew::runtime sinew::ir sinew::support
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

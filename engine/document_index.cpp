@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "engine/name_uses.hpp"
 #include "grammar/syntax.hpp"
 
 namespace sinew::engine {
@@ -77,7 +78,9 @@ class Collector {
       NameDef p;
       p.name = p.written = item.name;
       p.kind = item.value ? NameKind::parameter : NameKind::port;
-      p.name_span = p.stmt_span = p.full_span = item.span;
+      p.stmt_span = p.full_span = item.span;  // `L = 10 mm`: the name is its start
+      p.name_span = {item.span.file, item.span.begin,
+                     item.span.begin + static_cast<uint32_t>(item.name.size())};
       d.children.push_back(std::move(p));
     }
     stmts(s.body, d.children);
@@ -197,15 +200,22 @@ std::string_view to_string(NameKind k) {
 
 DocumentIndex::DocumentIndex(CheckedDocument& checked, const frontend::CompileOptions& options)
     : checked_(checked) {
-  if (checked.file.valid()) index_file(checked.file, options);
+  if (!checked.file.valid()) return;
+  index_file(checked.file, options);
+  std::vector<IndexedTree> trees;
+  for (size_t i = 0; i < files_.size(); ++i) trees.push_back({trees_[i].get(), &files_[i].defs});
+  uses_ = resolve_uses(trees);
 }
+
+DocumentIndex::~DocumentIndex() = default;
 
 void DocumentIndex::index_file(support::FileId file, const frontend::CompileOptions& options) {
   for (const auto& f : files_)
     if (f.file == file) return;
   support::SourceManager& sm = checked_.session->sources();
   support::DiagnosticEngine scratch(sm);  // the check reported them already
-  syntax::File tree;
+  auto owned = std::make_unique<syntax::File>();
+  syntax::File& tree = *owned;
   grammar::parse(file, sm, scratch, tree);
   IndexedFile out;
   out.file = file;
@@ -222,6 +232,7 @@ void DocumentIndex::index_file(support::FileId file, const frontend::CompileOpti
   }
   std::vector<std::string> imports = out.imports;
   files_.push_back(std::move(out));
+  trees_.push_back(std::move(owned));
   for (const auto& path : imports) {
     support::LoadError error = support::LoadError::none;
     support::FileId f = sm.load(path, &error);
@@ -251,6 +262,34 @@ std::vector<support::Span> DocumentIndex::occurrences(std::string_view name) con
       if (text.substr(b, e - b) == name) out.push_back({f.file, b, e});
     });
   }
+  return out;
+}
+
+std::vector<const NameDef*> DocumentIndex::defs_at(support::FileId file, uint32_t offset) const {
+  auto within = [&](support::Span s) {
+    return s.file == file && s.begin <= offset && offset <= s.end;
+  };
+  std::vector<const NameDef*> out;
+  for (const NameDef* d : all())
+    if (within(d->name_span)) out.push_back(d);
+  if (!out.empty()) return out;
+  for (const NameUse& u : uses_)
+    if (within(u.span)) out.push_back(u.def);
+  return out;
+}
+
+std::vector<support::Span> DocumentIndex::references(const NameDef& def) const {
+  std::vector<support::Span> out{def.name_span};
+  for (const NameUse& u : uses_)
+    if (u.def == &def) out.push_back(u.span);
+  std::sort(out.begin(), out.end(), [](const support::Span& a, const support::Span& b) {
+    return std::pair(a.file.value, a.begin) < std::pair(b.file.value, b.begin);
+  });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const support::Span& a, const support::Span& b) {
+                          return a.file == b.file && a.begin == b.begin;
+                        }),
+            out.end());
   return out;
 }
 

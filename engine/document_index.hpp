@@ -1,16 +1,21 @@
 // What an editor asks of a checked document: the names its files define (an outline, with
 // nesting), where an identifier is defined and where it occurs, and what a name is. Built
 // from the syntax trees of the document and of the files it imports (transitively), and from
-// the document's verified IR for values. Occurrences are a lexical scan of identifiers
-// (outside comments and strings): the frontend does not record uses, so a scan cannot tell a
-// joint `J1` from a bone `J1`, nor one scope's `i` from another's.
+// the document's verified IR for values. Uses are resolved by the language's scopes on the
+// syntax trees (engine/name_uses.hpp): two loops' `i` are two names, `radial.M` is the `M` of
+// `radial`'s submodel. Occurrences are the older lexical scan, for names defined nowhere.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "engine/documents.hpp"
+
+namespace sinew::syntax {
+struct File;
+}
 
 namespace sinew::engine {
 
@@ -48,11 +53,17 @@ struct IndexedFile {
   std::vector<std::string> imports;  ///< canonical paths, as the frontend resolves them
 };
 
+struct NameUse {
+  support::Span span;            ///< the identifier where it is used
+  const NameDef* def = nullptr;  ///< what it names
+};
+
 class DocumentIndex {
  public:
   /// Parses the document of `checked` and, transitively, what it imports (read through the
   /// checked session's sources, so open buffers win over the disk).
   DocumentIndex(CheckedDocument& checked, const frontend::CompileOptions& options = {});
+  ~DocumentIndex();
 
   /// files()[0] is the document (empty when it could not be read).
   const std::vector<IndexedFile>& files() const { return files_; }
@@ -62,6 +73,11 @@ class DocumentIndex {
   std::vector<const NameDef*> all() const;
   /// Every identifier `name` in the indexed files outside comments, strings and `/FLAG`s.
   std::vector<support::Span> occurrences(std::string_view name) const;
+  /// What the identifier at byte `offset` of `file` names: the definition it is, else what
+  /// the use there resolves to; empty when it is neither (a keyword, an unknown name).
+  std::vector<const NameDef*> defs_at(support::FileId file, uint32_t offset) const;
+  /// `def`'s name and every use that resolves to it, in file and byte order.
+  std::vector<support::Span> references(const NameDef& def) const;
   /// The hover text (Markdown) of `def`: what it is, its value from the IR where it has one,
   /// its statement and where it is defined.
   std::string describe(const NameDef& def, std::string_view written_at_use = {}) const;
@@ -70,6 +86,8 @@ class DocumentIndex {
   void index_file(support::FileId file, const frontend::CompileOptions& options);
   const CheckedDocument& checked_;
   std::vector<IndexedFile> files_;
+  std::vector<std::unique_ptr<syntax::File>> trees_;  ///< parallel to files_
+  std::vector<NameUse> uses_;
 };
 
 /// The identifier (byte range [first, second)) that `offset` of `text` is in or just after.

@@ -66,6 +66,16 @@ engine::DocumentIndex& Server::index(Analysis& a) {
   return *a.index;
 }
 
+// What the identifier [id.first, id.second) of the document names, by its scopes; where the
+// resolver knows no use there (a name in a statement that did not parse), every definition of
+// the spelling, as before scopes.
+std::vector<const NameDef*> Server::defs_here(Analysis& a, std::pair<uint32_t, uint32_t> id) {
+  auto defs = index(a).defs_at(a.checked.file, id.first);
+  if (!defs.empty()) return defs;
+  std::string_view text = a.checked.session->sources().file(a.checked.file).text();
+  return index(a).find(text.substr(id.first, id.second - id.first));
+}
+
 uint32_t Server::offset(Analysis& a, const Json& params) {
   const Json& p = params.at("position");
   if (!a.checked.file.valid()) return 0;
@@ -79,8 +89,7 @@ Json Server::hover(const Json& params) {
   const auto& file = a.checked.session->sources().file(a.checked.file);
   auto id = engine::identifier_at(file.text(), offset(a, params));
   if (!id) return nullptr;
-  std::string name(file.text().substr(id->first, id->second - id->first));
-  auto defs = index(a).find(name);
+  auto defs = defs_here(a, *id);
   if (defs.empty()) return nullptr;
   std::string written = engine::written_name_at(file.text(), id->first, id->second);
   std::string text;
@@ -126,8 +135,7 @@ Json Server::definition(const Json& params) {
   }
   auto id = engine::identifier_at(text, at);
   if (!id) return out;
-  for (const NameDef* d : index(a).find(text.substr(id->first, id->second - id->first)))
-    out.push_back(location(d->name_span, sm));
+  for (const NameDef* d : defs_here(a, *id)) out.push_back(location(d->name_span, sm));
   return out;
 }
 
@@ -142,11 +150,18 @@ Json Server::references(const Json& params) {
   std::string_view name = text.substr(id->first, id->second - id->first);
   const bool declarations =
       params.value("context", Json::object()).value("includeDeclaration", true);
-  std::set<std::pair<int32_t, uint32_t>> defined;
-  for (const NameDef* d : index(a).find(name))
+  const auto defs = defs_here(a, *id);
+  std::set<std::pair<int32_t, uint32_t>> defined, seen;
+  std::vector<support::Span> spans;
+  for (const NameDef* d : defs) {
     defined.insert({d->name_span.file.value, d->name_span.begin});
-  for (const auto& span : index(a).occurrences(name))
-    if (declarations || !defined.count({span.file.value, span.begin}))
+    for (const auto& s : index(a).references(*d)) spans.push_back(s);
+  }
+  // A name no scope defines (a variant's choice) keeps the lexical scan's occurrences.
+  if (defs.empty() && index(a).find(name).empty()) spans = index(a).occurrences(name);
+  for (const auto& span : spans)
+    if ((declarations || !defined.count({span.file.value, span.begin})) &&
+        seen.insert({span.file.value, span.begin}).second)
       out.push_back(location(span, sm));
   return out;
 }

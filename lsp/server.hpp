@@ -85,6 +85,7 @@ class Server {
   /// The analysis of params.textDocument.uri; InvalidParams when it is not open.
   Analysis& analysis(const Json& params);
   engine::DocumentIndex& index(Analysis& a);
+  std::vector<const engine::NameDef*> defs_here(Analysis& a, std::pair<uint32_t, uint32_t> id);
   /// The byte offset of params.position in the analysed document.
   uint32_t offset(Analysis& a, const Json& params);
   std::string uri_of(support::FileId file, const support::SourceManager& sm) const;

@@ -14,7 +14,7 @@ endif()
 # The protocol pieces without a process: framing, UTF-16 positions, URIs; serve() over a whole
 # session and over mutated ones.
 sinew_test(NAME lsp_tests
-  SOURCES transport_test.cpp positions_test.cpp serve_test.cpp document_index_test.cpp
+  SOURCES transport_test.cpp positions_test.cpp serve_test.cpp document_index_test.cpp name_uses_test.cpp
           format_range_test.cpp
   DEPS sinew::lsp)
 

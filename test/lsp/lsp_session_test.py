@@ -347,12 +347,49 @@ def main():
         "context": {"diagnostics": []}})["result"]
     check(elsewhere == [], f"a code action away from the typo: {elsewhere}")
 
+    # rename follows scopes: the first loop's `i` is renamed, the second loop's is not; a
+    # submodel's `K` is renamed with `radial.K`, the file's `K` is left alone.
+    loops_uri = (work / "loops.sinew").resolve().as_uri()
+    c.notify("textDocument/didOpen", {"textDocument": {
+        "uri": loops_uri, "languageId": "sinew", "version": 1, "text": LOOPS}})
+    check(errors(c.diagnostics(loops_uri)) == [], "loops.sinew compiles")
+    renamed = c.request("textDocument/rename", {"textDocument": {"uri": loops_uri},
+                                                "position": pos(LOOPS, "i in"), "newName": "k"})
+    got = apply_edits(LOOPS, renamed["result"]["changes"][loops_uri])
+    check(got == LOOPS.replace("i in 0..2 {\n  A[i] = JOINT i", "k in 0..2 {\n  A[k] = JOINT k"),
+          f"rename of the first loop's i: {got}")
+    renamed = c.request("textDocument/rename", {"textDocument": {"uri": loops_uri},
+                                                "position": pos(LOOPS, "K = JOINT 20 8"),
+                                                "newName": "Knot"})
+    got = apply_edits(LOOPS, renamed["result"]["changes"][loops_uri])
+    want = (LOOPS.replace("K = JOINT 20 8", "Knot = JOINT 20 8").replace("TENDON P K", "TENDON P Knot")
+            .replace("radial.K", "radial.Knot"))
+    check(got == want, f"rename of the submodel's K: {got}")
+    c.notify("textDocument/didClose", {"textDocument": {"uri": loops_uri}})
+
     c.notify("textDocument/didClose", {"textDocument": {"uri": main_uri}})
     check(c.request("shutdown")["result"] is None, "shutdown")
     c.notify("exit")
     rc = c.proc.wait(timeout=30)
     check(rc == 0, f"exit after shutdown: {rc}")
     print("lsp session: ok")
+
+
+LOOPS = """for i in 0..2 {
+  A[i] = JOINT i 0 0 1 /GROUNDED
+}
+for i in 0..2 {
+  B[i] = JOINT i 5 0 1
+  T[i] = TENDON A[i] B[i] 4 1e9 0.5
+}
+submodel Side(P) {
+  K = JOINT 20 8 5 0.5
+  S = TENDON P K 21 1e9 0.5
+}
+K = JOINT 20 0 0 0.5 /GROUNDED
+radial = Side K
+M = MUSCLE radial.K K 15 1e9 0.5
+"""
 
 
 FLOATING = """% nothing is grounded: the solve fails at C
