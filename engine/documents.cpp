@@ -40,10 +40,23 @@ const Document* DocumentStore::find(const std::string& path) const {
 namespace {
 
 // check.cpp's check_one: compile + verify, then lint.
-void check(CheckedDocument& out, const std::string& path, const frontend::CompileOptions& given) {
+void check(CheckedDocument& out, const std::string& path, const frontend::CompileOptions& given,
+           const Overrides& overrides) {
   Session& session = *out.session;
   frontend::CompileOptions options = given;
   options.let_values = &out.let_values;
+  // One at a time: a malformed text (E0005) is left out, the others still apply.
+  for (const auto& s : overrides.sets) {
+    CommonOptions one;
+    one.sets = {s};
+    if (auto parsed = compile_options(one, session)) options.sets.push_back(parsed->sets[0]);
+  }
+  for (const auto& v : overrides.variants) {
+    CommonOptions one;
+    one.variants = {v};
+    if (auto parsed = compile_options(one, session))
+      options.variants.push_back(parsed->variants[0]);
+  }
   LintConfigs configs;
   session.diags().set_policy(configs.policy_for(path, {}, session.sources(), session.diags()));
   if (auto id = session.sources().find(path)) {
@@ -59,7 +72,8 @@ void check(CheckedDocument& out, const std::string& path, const frontend::Compil
 }  // namespace
 
 CheckedDocument check_document(const DocumentStore& store, const std::string& path,
-                               const frontend::CompileOptions& options) {
+                               const frontend::CompileOptions& options,
+                               const Overrides& overrides) {
   CheckedDocument out;
   out.session = std::make_unique<Session>();
   // Open buffers first: SourceManager::load returns a path already held, so the frontend's
@@ -68,7 +82,7 @@ CheckedDocument check_document(const DocumentStore& store, const std::string& pa
   const std::string k = DocumentStore::key(path);
   std::string what;
   try {
-    check(out, k, options);
+    check(out, k, options, overrides);
   } catch (const std::bad_alloc&) {
     what = "out of memory";
   } catch (const std::exception& e) {

@@ -54,8 +54,15 @@ struct CheckedDocument {
 /// Compiles, verifies and lints `path` as `sinew check` does (under the nearest
 /// `.sinew-lint.json`), reading every document open in `store` from its buffer. An internal
 /// error is E0009 among the diagnostics, never an exception.
+/// `overrides` are `--set` / `--variant` texts (`NAME=VALUE`) from the editor's settings;
+/// a malformed one is E0005 and an unknown name E0311, in a `<command line>` buffer of the
+/// document's session as on the command line.
+struct Overrides {
+  std::vector<std::string> sets, variants;
+};
 CheckedDocument check_document(const DocumentStore& store, const std::string& path,
-                               const frontend::CompileOptions& options = {});
+                               const frontend::CompileOptions& options = {},
+                               const Overrides& overrides = {});
 
 /// Solves every case of a checked document that compiled without errors (the model as
 /// written when it has no cases) as `sinew run` does, and adds what the solves report at the

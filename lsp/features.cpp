@@ -260,7 +260,7 @@ void Server::check_rename(const Json& changes, const std::string& uri,
     edited.open(path, apply_edits(std::move(text), edits), open ? open->version : 0);
   }
   const size_t before = error_count(analyses_.at(uri).checked.diagnostics);
-  engine::CheckedDocument after = engine::check_document(edited, path_for_uri(uri));
+  engine::CheckedDocument after = engine::check_document(edited, path_for_uri(uri), {}, overrides_);
   if (error_count(after.diagnostics) <= before) return;
   for (const auto& d : after.diagnostics) {
     if (d.severity != support::Severity::error) continue;

@@ -1,7 +1,9 @@
 #include "lsp/server.hpp"
 
+#include <cmath>
 #include <exception>
 #include <new>
+#include <tuple>
 
 #include "engine/session.hpp"
 #include "lsp/positions.hpp"
@@ -114,20 +116,71 @@ void Server::notification(const std::string& method, const Json& params) {
   // initialized, $/cancelRequest, $/setTrace, didSave, other workspace/...: nothing to do.
 }
 
-// Options, from initializationOptions or settings.sinew: {"solve": true} adds the solve of
-// every case (S7xxx) to the diagnostics of each check (docs/lsp.md). Other keys are ignored.
+// Options, from initializationOptions or settings.sinew (docs/lsp.md "Options"): "solve"
+// adds the solve of every case (S7xxx) to each check's diagnostics; "set" and "variant"
+// ({"NAME": value}) are `--set` / `--variant`; "solver" ("newton" | "relax"), "tolerance" and
+// "threshold" (N) are run's. A value of the wrong kind is refused with a warning message and
+// the option keeps its value; unknown keys are ignored.
 void Server::set_options(const Json& options) {
   if (!options.is_object()) return;
-  const auto it = options.find("solve");
-  if (it != options.end() && it->is_boolean()) solve_ = it->get<bool>();
+  auto refuse = [&](const std::string& key, const std::string& want) {
+    send({{"jsonrpc", "2.0"},
+          {"method", "window/showMessage"},
+          {"params",
+           {{"type", 2},
+            {"message", "sinew: option `" + key + "` must be " + want + "; ignored"}}}});
+  };
+  if (auto it = options.find("solve"); it != options.end()) {
+    if (it->is_boolean())
+      solve_ = it->get<bool>();
+    else
+      refuse("solve", "true or false");
+  }
+  for (auto [key, target] :
+       {std::pair{"set", &overrides_.sets}, {"variant", &overrides_.variants}}) {
+    auto it = options.find(key);
+    if (it == options.end()) continue;
+    if (!it->is_object()) {
+      refuse(key, "an object of NAME: value");
+      continue;
+    }
+    std::vector<std::string> texts;
+    for (const auto& [name, value] : it->items()) {
+      if (value.is_string())
+        texts.push_back(name + "=" + value.get<std::string>());
+      else if (value.is_number())
+        texts.push_back(name + "=" + value.dump());  // a bare number: the param's own unit
+      else
+        refuse(std::string(key) + "." + name, "a string or a number");
+    }
+    *target = std::move(texts);
+  }
+  if (auto it = options.find("solver"); it != options.end()) {
+    if (it->is_string() && (*it == "newton" || *it == "relax"))
+      solver_.solver = *it == "newton" ? runtime::SolverKind::newton : runtime::SolverKind::relax;
+    else
+      refuse("solver", "\"newton\" or \"relax\"");
+  }
+  for (auto [key, target] :
+       {std::pair{"tolerance", &solver_.tolerance}, {"threshold", &solver_.threshold}}) {
+    auto it = options.find(key);
+    if (it == options.end()) continue;
+    if (it->is_number() && std::isfinite(it->get<double>()) && it->get<double>() > 0)
+      *target = it->get<double>();
+    else
+      refuse(key, "a positive number of newtons");
+  }
 }
 
 void Server::did_change_configuration(const Json& params) {
   const Json settings = params.value("settings", Json::object());
   if (!settings.is_object()) return;
-  const bool before = solve_;
+  const auto before = std::tuple(solve_, overrides_.sets, overrides_.variants, solver_.solver,
+                                 solver_.tolerance, solver_.threshold);
   set_options(settings.value("sinew", Json::object()));
-  if (solve_ == before) return;
+  if (before == std::tuple(solve_, overrides_.sets, overrides_.variants, solver_.solver,
+                           solver_.tolerance, solver_.threshold))
+    return;
   std::vector<std::string> open;
   for (const auto& [uri, a] : analyses_) open.push_back(uri);
   for (const auto& uri : open) check_one(uri);

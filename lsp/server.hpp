@@ -97,7 +97,9 @@ class Server {
   std::map<std::string, Analysis> analyses_;       ///< by URI
   std::map<std::string, std::string> uri_by_key_;  ///< canonical path -> the client's URI
   bool initialized_ = false, shutdown_ = false;
-  bool solve_ = false;  ///< also solve each checked document's cases (option "solve")
+  bool solve_ = false;             ///< also solve each checked document's cases (option "solve")
+  engine::Overrides overrides_;    ///< options "set" and "variant"
+  runtime::SolverOptions solver_;  ///< options "solver", "tolerance", "threshold"
 };
 
 /// Reads messages from `in` until `exit` or the end of the input; the exit code.

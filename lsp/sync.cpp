@@ -104,8 +104,8 @@ void Server::check(const std::string& uri) {
 
 void Server::check_one(const std::string& uri) {
   Analysis fresh;
-  fresh.checked = engine::check_document(store_, path_for_uri(uri));
-  if (solve_) engine::solve_document(fresh.checked);
+  fresh.checked = engine::check_document(store_, path_for_uri(uri), {}, overrides_);
+  if (solve_) engine::solve_document(fresh.checked, solver_);
   auto it = analyses_.find(uri);
   if (it != analyses_.end()) fresh.published = std::move(it->second.published);
   Analysis& a = analyses_[uri] = std::move(fresh);
@@ -147,6 +147,16 @@ void Server::publish(Analysis& a, const std::string& uri) {
   for (const auto& d : a.checked.diagnostics) {
     const support::Label* primary = d.primary();
     const bool placed = primary && primary->span.valid();
+    if (placed && sm.file(primary->span.file).path() == "<command line>") {
+      // A setting's mistake (an unknown `set` name): on the document, naming the setting.
+      Json shown = diagnostic(d, sm);
+      shown["message"] = "in the settings (`" + std::string(sm.file(primary->span.file).text()) +
+                         "`): " + shown["message"].get<std::string>();
+      shown["range"] = {{"start", {{"line", 0}, {"character", 0}}},
+                        {"end", {{"line", 0}, {"character", 0}}}};
+      by_uri[uri].push_back(std::move(shown));
+      continue;
+    }
     by_uri[placed ? uri_of(primary->span.file, sm) : uri].push_back(diagnostic(d, sm));
   }
   a.published.clear();

@@ -14,8 +14,9 @@ function activate(context) {
     { run: server, debug: server },
     {
       documentSelector: [{ scheme: "file", language: "sinew" }],
-      // `sinew.solve` at start, and settings.sinew on every change of the `sinew` section.
-      initializationOptions: { solve: vscode.workspace.getConfiguration("sinew").get("solve") },
+      // The `sinew` section at start (the server ignores `path`), and settings.sinew on
+      // every change of it: solve, set, variant, solver, tolerance, threshold (docs/lsp.md).
+      initializationOptions: vscode.workspace.getConfiguration("sinew"),
       synchronize: { configurationSection: "sinew" },
     }
   );

@@ -446,9 +446,44 @@ def solve_option(binary, work):
     shown = hover["contents"]["value"]
     want = f"case `I`: tension {ac['tension_N']:.6g} N, length {ac['length_mm']:.6g} mm"
     check(want in shown, f"hover of AC: {want!r} in {shown!r}")
+    # The client's params and solver (settings.sinew set / solver / threshold) are run's
+    # --set / --solver / --threshold: the hover shows what `sinew run` gives with them.
+    loaded = grounded.replace("load C (0, -10, 0) N", "load C (0 N, -w, 0 N)").replace(
+        "case I {", "param w = 10 N\ncase I {")
+    c.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 3},
+                                        "contentChanges": [{"text": loaded}]})
+    check(solve_codes(c.diagnostics(uri)) == [], "the param model solves")
+    c.notify("workspace/didChangeConfiguration", {"settings": {"sinew": {
+        "solve": True, "set": {"w": "20 N"}, "solver": "relax", "threshold": 0.01}}})
+    check(errors(c.diagnostics(uri)) == [], "settings applied without an error")
+    (work / "loaded.sinew").write_text(loaded, encoding="utf-8")
+    for settings, args in ((None, ["--set", "w=20N", "--solver", "relax", "--threshold", "0.01"]),
+                           ({"solve": True, "set": {"w": 30}, "solver": "newton"},
+                            ["--set", "w=30"])):
+        if settings:
+            c.notify("workspace/didChangeConfiguration", {"settings": {"sinew": settings}})
+            c.diagnostics(uri)
+        run = subprocess.run([binary, "run", str(work / "loaded.sinew"), "--format", "json", *args],
+                             capture_output=True, text=True, check=True)
+        ac = next(e for e in json.loads(run.stdout)["cases"][0]["elements"] if e["name"] == "AC")
+        shown = c.request("textDocument/hover", {"textDocument": {"uri": uri}, "position": pos(
+            loaded, "AC =")})["result"]["contents"]["value"]
+        want = f"case `I`: tension {ac['tension_N']:.6g} N"
+        check(want in shown, f"hover of AC with {args}: {want!r} in {shown!r}")
+    # a setting's mistake is a diagnostic on the document that names it; a wrong kind a message
+    c.notify("workspace/didChangeConfiguration", {"settings": {"sinew": {"set": {"wx": 1}}}})
+    unknown = c.diagnostics(uri)["diagnostics"]
+    check(any(d["code"] == "E0311" and "in the settings (`--set wx=1`)" in d["message"] and
+              d["range"]["start"] == {"line": 0, "character": 0} for d in unknown),
+          f"an unknown param in the settings: {unknown}")
+    c.notify("workspace/didChangeConfiguration", {"settings": {"sinew": {
+        "set": {}, "solver": "fast"}}})
+    shown = c.wait(lambda m: m.get("method") == "window/showMessage")["params"]
+    check(shown["type"] == 2 and "`solver`" in shown["message"], f"a bad solver: {shown}")
+    c.diagnostics(uri)  # the re-check without `set`
     # A model with an error is not solved.
     broken = FLOATING.replace("load C", "load Q")
-    c.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 3},
+    c.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 4},
                                         "contentChanges": [{"text": broken}]})
     bad = c.diagnostics(uri)
     check(solve_codes(bad) == [] and any(d["code"] == "E0201" for d in bad["diagnostics"]),
