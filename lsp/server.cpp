@@ -34,8 +34,13 @@ void Server::protocol_error(int code, const std::string& message) {
   send(error_response(nullptr, code, message));
 }
 
-bool Server::handle(const std::string& body) {
-  Json msg = Json::parse(body, nullptr, false);
+bool Server::handle(const std::string& body) { return handle(Json::parse(body, nullptr, false)); }
+
+void Server::cancelled(const Json& id) {
+  send(error_response(id, kRequestCancelled, "cancelled by the client before it was computed"));
+}
+
+bool Server::handle(Json msg) {
   if (msg.is_discarded()) {
     protocol_error(kParseError, "the message is not JSON");
     return true;
@@ -207,31 +212,6 @@ Json Server::initialize(const Json& params) {
   };
   return {{"capabilities", caps},
           {"serverInfo", {{"name", "sinew"}, {"version", std::string(engine::version())}}}};
-}
-
-int serve(std::istream& in, std::ostream& out) {
-  Server server(out);
-  Reader reader(in);
-  for (;;) {
-    if (!out) return 1;  // the client is gone (a closed pipe)
-    Incoming m = reader.next();
-    switch (m.kind) {
-      case Incoming::eof:
-        return server.exit_code();
-      case Incoming::too_large:
-        server.protocol_error(kInvalidRequest, "a message of " + std::to_string(m.length) +
-                                                   " bytes is over the limit of " +
-                                                   std::to_string(kMaxMessageBytes) +
-                                                   " bytes; skipped");
-        break;
-      case Incoming::bad_header:
-        server.protocol_error(kParseError, "unreadable message header: " + m.error);
-        break;
-      case Incoming::message:
-        if (!server.handle(m.body)) return server.exit_code();
-        break;
-    }
-  }
 }
 
 }  // namespace sinew::lsp

@@ -25,6 +25,7 @@ enum ErrorCode : int {
   kInvalidParams = -32602,
   kInternalError = -32603,
   kServerNotInitialized = -32002,
+  kRequestCancelled = -32800,
 };
 
 /// Thrown by a request handler: answered as an error response.
@@ -39,6 +40,12 @@ class Server {
 
   /// Handles one message body. false once `exit` was received.
   bool handle(const std::string& body);
+  /// The same, for a body already parsed (discarded: not JSON).
+  bool handle(Json msg);
+  /// Answers request `id` with RequestCancelled instead of computing it ($/cancelRequest).
+  void cancelled(const Json& id);
+  /// Applies a `didChange` notification to the document's text without checking it.
+  void change_unchecked(const Json& msg);
   /// An error response with a null id (a message that could not be read).
   void protocol_error(int code, const std::string& message);
   /// 0 after `shutdown`, else 1 (LSP's exit codes).
@@ -56,7 +63,7 @@ class Server {
   void notification(const std::string& method, const Json& params);
   Json initialize(const Json& params);
   void did_open(const Json& params);
-  void did_change(const Json& params);
+  void did_change(const Json& params, bool check_it = true);
   void did_close(const Json& params);
   void did_change_configuration(const Json& params);
   void set_options(const Json& options);

@@ -64,7 +64,7 @@ void Server::did_open(const Json& params) {
   check(uri);
 }
 
-void Server::did_change(const Json& params) {
+void Server::did_change(const Json& params, bool check_it) {
   const Json& doc = params.at("textDocument");
   const std::string uri = doc.at("uri");
   const engine::Document* open = store_.find(path_for_uri(uri));
@@ -72,7 +72,15 @@ void Server::did_change(const Json& params) {
   std::string text = open->text;
   for (const auto& change : params.at("contentChanges")) apply_change(text, change);
   store_.change(open->path, std::move(text), doc.value("version", open->version + 1));
-  check(uri);
+  if (check_it) check(uri);
+}
+
+void Server::change_unchecked(const Json& msg) {
+  try {
+    if (initialized_ && !shutdown_) did_change(msg.value("params", Json::object()), false);
+  } catch (const std::exception&) {
+    // as any notification: a malformed one is dropped
+  }
 }
 
 void Server::did_close(const Json& params) {

@@ -86,3 +86,49 @@ TEST_CASE("mutated sessions end cleanly") {
     CHECK((rc == 0 || rc == 1));
   }
 }
+
+TEST_CASE(
+    "read ahead: a change followed by a change is not checked; a cancelled request is "
+    "not computed") {
+  using sinew::lsp::test::frame;
+  const std::string uri = R"("file:///nonexistent/lsp/ahead.sinew")";
+  auto change = [&](int version, const std::string& text) {
+    return frame(R"({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {)"
+                 R"("textDocument": {"uri": )" +
+                 uri + R"(, "version": )" + std::to_string(version) +
+                 R"(}, "contentChanges": [{"text": ")" + text + R"("}]}})");
+  };
+  auto hover = [&](int id) {
+    return frame(R"({"jsonrpc": "2.0", "id": )" + std::to_string(id) +
+                 R"(, "method": "textDocument/hover", "params": {"textDocument": {"uri": )" + uri +
+                 R"(}, "position": {"line": 0, "character": 0}}})");
+  };
+  const std::string session =
+      frame(
+          R"({"jsonrpc": "2.0", "id": 1, "method": "initialize", "params": {"capabilities": {}}})") +
+      frame(R"({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {"textDocument": {)"
+            R"("uri": )" +
+            uri + R"(, "version": 1, "text": "A = JOINT 0 0 0 1 /GROUNDED\n"}}})") +
+      change(2, "A = JOINT 0 0 0 1 /GROUNDED\\nB = JOINT 1 0 0 nope\\n") +  // never checked
+      change(3, "A = JOINT 0 0 0 1 /GROUNDED\\n") +                         // checked
+      hover(4) + frame(R"({"jsonrpc": "2.0", "method": "$/cancelRequest", "params": {"id": 4}})") +
+      hover(5) + change(6, "A = JOINT 0 0 0 1 /GROUNDED\\nC = JOINT 1 0 0 nope\\n") + hover(7) +
+      frame(R"({"jsonrpc": "2.0", "id": 8, "method": "shutdown"})") +
+      frame(R"({"jsonrpc": "2.0", "method": "exit"})");
+  std::istringstream in(session);
+  std::ostringstream out;
+  CHECK(sinew::lsp::serve(in, out) == 0);
+  const auto all = messages(out.str());
+  std::vector<int64_t> published;
+  for (const auto& m : all)
+    if (m.value("method", "") == "textDocument/publishDiagnostics")
+      published.push_back(m["params"].value("version", int64_t{-1}));
+  CHECK(published == std::vector<int64_t>{1, 3, 6});
+  REQUIRE(response(all, 4));
+  CHECK((*response(all, 4))["error"]["code"] == -32800);
+  REQUIRE(response(all, 5));
+  CHECK((*response(all, 5))["result"]["contents"]["value"].get<std::string>().find("node") !=
+        std::string::npos);
+  REQUIRE(response(all, 7));  // a change with a request after it is checked before it
+  CHECK(response(all, 7)->contains("result"));
+}
