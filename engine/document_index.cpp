@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 
 #include "engine/name_uses.hpp"
 #include "grammar/syntax.hpp"
@@ -279,9 +280,21 @@ std::vector<const NameDef*> DocumentIndex::defs_at(support::FileId file, uint32_
 }
 
 std::vector<support::Span> DocumentIndex::references(const NameDef& def) const {
-  std::vector<support::Span> out{def.name_span};
+  // A use that may name several definitions (`radial` made in both branches of an `if`)
+  // joins them: renaming one must rename the others, or the branch not taken keeps the name.
+  std::set<const NameDef*> defs{&def};
+  std::set<std::pair<int32_t, uint32_t>> spans;
+  for (size_t before = 0; before != defs.size();) {
+    before = defs.size();
+    for (const NameUse& u : uses_)
+      if (defs.count(u.def)) spans.insert({u.span.file.value, u.span.begin});
+    for (const NameUse& u : uses_)
+      if (spans.count({u.span.file.value, u.span.begin})) defs.insert(u.def);
+  }
+  std::vector<support::Span> out;
+  for (const NameDef* d : defs) out.push_back(d->name_span);
   for (const NameUse& u : uses_)
-    if (u.def == &def) out.push_back(u.span);
+    if (defs.count(u.def)) out.push_back(u.span);
   std::sort(out.begin(), out.end(), [](const support::Span& a, const support::Span& b) {
     return std::pair(a.file.value, a.begin) < std::pair(b.file.value, b.begin);
   });

@@ -76,7 +76,8 @@ class DocumentIndex {
   /// What the identifier at byte `offset` of `file` names: the definition it is, else what
   /// the use there resolves to; empty when it is neither (a keyword, an unknown name).
   std::vector<const NameDef*> defs_at(support::FileId file, uint32_t offset) const;
-  /// `def`'s name and every use that resolves to it, in file and byte order.
+  /// `def`'s name and every use that resolves to it, in file and byte order; with the other
+  /// definitions a use of it may also name (the same instance made in two branches).
   std::vector<support::Span> references(const NameDef& def) const;
   /// The hover text (Markdown) of `def`: what it is, its value from the IR where it has one,
   /// its statement and where it is defined.

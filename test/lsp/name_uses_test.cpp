@@ -117,3 +117,22 @@ TEST_CASE("references: lets of sibling scopes, and values against nodes of one s
   CHECK(m.refs("s", 2) == Refs{"9:7", "10:24"});
   CHECK(m.refs("w", 0) == Refs{"1:7", "5:4", "7:28", "10:28"});
 }
+
+TEST_CASE("references: one name made in both branches of an `if` is one name") {
+  Indexed m(
+      "submodel Side(A) {\n"
+      "  K = JOINT 20 8 5 0.5\n"
+      "  S = TENDON A K 21 1e9 0.5\n"
+      "}\n"
+      "variant v = one | two\n"
+      "P = JOINT 0 0 0 1 /GROUNDED\n"
+      "if v == \"one\" {\n"
+      "  r = Side P\n"
+      "} else {\n"
+      "  r = Side P\n"
+      "}\n"
+      "M = MUSCLE r.K P 15 1e9 0.5\n");
+  REQUIRE(m.checked.model);
+  CHECK(m.refs("r", 0) == Refs{"8:3", "10:3", "12:12"});
+  CHECK(m.refs("r", 1) == m.refs("r", 0));
+}
