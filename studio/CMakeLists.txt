@@ -4,6 +4,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 sinew_library(NAME studio
-  SOURCES guard.cpp files.cpp api.cpp server.cpp
+  SOURCES guard.cpp files.cpp api.cpp move.cpp server.cpp
   DEPS sinew::report sinew::engine
   PRIVATE_DEPS PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json)

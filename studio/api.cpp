@@ -8,9 +8,11 @@
 #include "engine/documents.hpp"
 #include "engine/pipeline.hpp"
 #include "frontend/units.hpp"
+#include "grammar/syntax.hpp"
 #include "ir/json.hpp"
 #include "report/output.hpp"
 #include "report/results.hpp"
+#include "studio/move.hpp"
 #include "support/render.hpp"
 
 namespace sinew::studio {
@@ -86,6 +88,40 @@ std::string solve_result(const ir::Model& model, const json& request, const Comm
   return cli::render_json(model, results);
 }
 
+// The request's text compiled as `sinew run --set ... --variant ...` compiles it.
+struct Compiled {
+  Session session;
+  support::FileId file;
+  CommonOptions common;
+  std::optional<ir::Model> model;
+};
+
+void compile_request(const json& request, const std::string& key, Compiled& out) {
+  out.file = out.session.sources().add(key, text_of(request, "text"));
+  out.common.sets = assignments(request, "sets");
+  out.common.variants = assignments(request, "variants");
+  if (auto options = engine::command_options(out.common, out.session))
+    out.model = engine::compile_and_verify(out.file, *options, out.session);
+}
+
+std::optional<ir::Vec3> vec_of(const json& j, const char* key) {
+  auto it = j.find(key);
+  if (it == j.end() || !it->is_array() || it->size() != 3) return std::nullopt;
+  ir::Vec3 v{};
+  for (size_t i = 0; i < 3; ++i) {
+    if (!(*it)[i].is_number()) return std::nullopt;
+    v[i] = (*it)[i].get<double>();
+  }
+  return v;
+}
+
+// An edit as the page applies it: 1-based lines and columns in code points (docs/cli.md).
+json edit_json(const TextEdit& e, const support::SourceFile& f) {
+  auto a = f.line_col(e.span.begin), b = f.line_col(e.span.end);
+  return json{{"line_start", a.line},   {"column_start", a.column},     {"line_end", b.line},
+              {"column_end", b.column}, {"replacement", e.replacement}, {"param", e.param}};
+}
+
 }  // namespace
 
 Reply error_reply(int status, const std::string& message) {
@@ -129,23 +165,39 @@ Reply Api::solve(const std::string& body) const {
   if (!request) return error_reply(400, "the body is not a JSON object");
   auto key = files_.allowed(text_of(*request, "path"), Access::write);
   if (!key) return error_reply(403, "refused: the path is not a file given to the studio");
-  Session session;
-  const support::FileId file = session.sources().add(*key, text_of(*request, "text"));
-  CommonOptions common;
-  common.sets = assignments(*request, "sets");
-  common.variants = assignments(*request, "variants");
-  std::optional<ir::Model> model;
-  std::string result = "null";
-  if (auto options = engine::command_options(common, session)) {
-    model = engine::compile_and_verify(file, *options, session);
-    if (model) result = solve_result(*model, *request, common, session);
-  }
+  Compiled c;
+  compile_request(*request, *key, c);
+  Session& session = c.session;
+  const std::optional<ir::Model>& model = c.model;
+  const std::string result = model ? solve_result(*model, *request, c.common, session) : "null";
   files_.note_imports(session.sources());
   const auto diagnostics = session.diags().sorted();
   return Reply{200, "{\"result\":" + result +
                         ",\"diagnostics\":" + support::render_json(diagnostics, session.sources()) +
                         ",\"ir\":" + ir_json(model, session.sources()) +
                         ",\"params\":" + params_json(model) + "}"};
+}
+
+Reply Api::move(const std::string& body) const {
+  auto request = parse(body);
+  if (!request) return error_reply(400, "the body is not a JSON object");
+  auto key = files_.allowed(text_of(*request, "path"), Access::write);
+  if (!key) return error_reply(403, "refused: the path is not a file given to the studio");
+  auto to = vec_of(*request, "position_mm");
+  if (!to) return error_reply(400, "position_mm is not 3 numbers");
+  Compiled c;
+  compile_request(*request, *key, c);
+  files_.note_imports(c.session.sources());
+  if (!c.model)
+    return Reply{200,
+                 json{{"edits", json::array()}, {"refusal", "the model does not compile"}}.dump()};
+  syntax::File tree;
+  grammar::parse(c.file, c.session.sources(), c.session.diags(), tree);
+  const MovePlan plan = plan_move(tree, *c.model, text_of(*request, "node"), *to);
+  json edits = json::array();
+  for (const TextEdit& e : plan.edits)
+    edits.push_back(edit_json(e, c.session.sources().file(c.file)));
+  return Reply{200, json{{"edits", edits}, {"refusal", plan.refusal}}.dump()};
 }
 
 Reply Api::save(const std::string& body) const {

@@ -8,6 +8,9 @@
 //   POST /api/check  {path, text}                        {"diagnostics", "ir", "params"}
 //   POST /api/solve  {path, text, case, solver, variants: {NAME: CHOICE}, sets: {NAME: "VALUE"}}
 //                                              {"result", "diagnostics", "ir", "params"}
+//   POST /api/move   {path, text, node, position_mm: [x, y, z], variants, sets}
+//                                              {"edits": [{line/column span, replacement, param}],
+//                                              "refusal"}
 //   POST /api/save   {path, text}                        {"saved": PATH}
 #pragma once
 #include <string>
@@ -31,6 +34,9 @@ class Api {
   Reply check(const std::string& request) const;
   /// `sinew run --format json --case CASE` of the text, with --variant and --set.
   Reply solve(const std::string& request) const;
+  /// The text edits that give a node a new start position (studio/move.hpp): the literal of
+  /// its statement or the param default it names; a refusal with the reason otherwise.
+  Reply move(const std::string& request) const;
   /// Writes the text to a given file, whole or not at all (temporary file, then rename).
   Reply save(const std::string& request) const;
 

@@ -101,6 +101,9 @@ void add_routes(Server::Impl& s) {
   s.http.Post("/api/solve", [&s](const httplib::Request& req, httplib::Response& res) {
     send(res, s.api.solve(req.body));
   });
+  s.http.Post("/api/move", [&s](const httplib::Request& req, httplib::Response& res) {
+    send(res, s.api.move(req.body));
+  });
   s.http.Post("/api/save", [&s](const httplib::Request& req, httplib::Response& res) {
     send(res, s.api.save(req.body));
   });

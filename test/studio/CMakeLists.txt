@@ -1,6 +1,6 @@
 # `sinew studio`: the request guard without a server; the server's refusals over HTTP
 # (Python, standard library only); and the page in headless Chromium (node + puppeteer-core).
-sinew_test(NAME studio_tests SOURCES guard_test.cpp DEPS sinew::studio)
+sinew_test(NAME studio_tests SOURCES guard_test.cpp move_test.cpp DEPS sinew::studio)
 
 find_package(Python3 COMPONENTS Interpreter)
 if(TARGET sinew AND Python3_Interpreter_FOUND)

@@ -95,6 +95,15 @@ def main():
                request(port, "POST", "/api/check", tok, {"path": str(other), "text": "x"})[0] == 403)
         expect("solve of a file not given: 403",
                request(port, "POST", "/api/solve", tok, {"path": "/etc/passwd", "text": "x"})[0] == 403)
+        expect("move in a file not given: 403",
+               request(port, "POST", "/api/move", tok,
+                       {"path": str(other), "text": "x", "node": "A", "position_mm": [0, 0, 0]})[0] == 403)
+        status, _, body = request(port, "POST", "/api/move", tok,
+                               {"path": str(model), "text": model.read_text(), "node": "MC0",
+                                "position_mm": [1, 2, 3]})
+        expect("move of a computed node: 200, refused with the reason, no edits",
+               status == 200 and "cannot be moved" in json.loads(body)["refusal"]
+               and json.loads(body)["edits"] == [])
         expect("a page file outside web/: 404",
                request(port, "GET", "/..%2F..%2Fetc%2Fpasswd", tok)[0] in (400, 404))
         expect("other.sinew is untouched", other.read_text() == "% not given to the studio\n")
