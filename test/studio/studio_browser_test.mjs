@@ -75,6 +75,111 @@ async function settle(page, action, want = "solved") {
   expect(`state is ${want}`, state === want, `it is ${state}`);
 }
 
+const currentText = (page) => page.evaluate(() => window.studio.editor.state.doc.toString());
+const lineOf = (text, prefix) => text.split("\n").find((l) => l.startsWith(prefix)) || "";
+
+// The editor's text solved by the CLI with `args`, compared with the page's tensions.
+async function compareText(page, what, args) {
+  const file = join(work, "construct.sinew");
+  writeFileSync(file, await currentText(page));
+  const expected = cliTensions(file, args);
+  compare(what, await pageTensions(page), expected);
+  return expected;
+}
+
+// Drags node `name`'s sphere in the view by (dx, dy) pixels with the mouse.
+async function dragNode(page, name, dx, dy) {
+  await showView(page);
+  const at = await page.evaluate((n) => window.studio.view.screenOf(n), name);
+  await page.mouse.move(at.x, at.y);
+  await page.mouse.down();
+  await page.mouse.move(at.x + dx / 2, at.y + dy / 2, { steps: 4 });
+  await page.mouse.move(at.x + dx, at.y + dy, { steps: 4 });
+  await page.mouse.up();
+}
+
+// Picking rows of the tables below may have scrolled the view away: bring it back.
+const showView = (page) => page.evaluate(() => document.getElementById("view").scrollIntoView({ block: "nearest" }));
+
+// The point at fractions (fx, fy) of the view, in client pixels, the view scrolled into sight.
+async function viewPoint(page, fx, fy) {
+  await showView(page);
+  return page.$eval("#view", (e, fx, fy) => {
+    const r = e.getBoundingClientRect();
+    return { x: r.left + r.width * fx, y: r.top + r.height * fy };
+  }, fx, fy);
+}
+
+const differs = (a, b) => [...a].some(([name, t]) => Math.abs(t - b.get(name)) > 1e-6);
+
+// Interactive construction: a computed node refuses to move; + node, + strand to it, a drag
+// of it rewrites its literal coordinates; undo and redo; + surface. Each step's text is
+// solved by the CLI and compared with the page.
+async function construction(page, shot, args) {
+  const before = await currentText(page);
+  await page.evaluate(() => { document.getElementById("notice").textContent = ""; });
+  await dragNode(page, "MC0", 40, -30);
+  await page.waitForFunction(() => /cannot be moved/.test(document.getElementById("notice").textContent), { timeout: 30000 });
+  const refusal = await page.$eval("#notice", (e) => e.textContent);
+  expect(`drag of MC0 (at p_base, a let) refused in the page: ${refusal}`,
+    /`MC0` cannot be moved in the text: its position is computed/.test(refusal));
+  expect("the refused drag left the text alone", (await currentText(page)) === before);
+  await shot("7-drag-refused");
+
+  await page.click("#add-node");
+  const box = await viewPoint(page, 0.3, 0.3);
+  await settle(page, () => page.mouse.click(box.x, box.y));
+  const node = lineOf(await currentText(page), "N1 = ");
+  expect(`+ node added \`${node}\``, /^N1 = JOINT \(-?[0-9.]+, -?[0-9.]+, -?[0-9.]+\) mm 1 mm \/GROUNDED/.test(node));
+  const withNode = await compareText(page, "with N1", args);
+
+  await page.click("#add-strand");
+  await page.click('#nodes tr[data-node="N1"]');
+  await settle(page, () => page.click('#nodes tr[data-node="radial.F"]'));
+  const strand = lineOf(await currentText(page), "S2 = ");
+  expect(`+ strand added \`${strand}\``, /^S2 = TENDON N1 radial\.F [0-9.]+ mm 1 GPa 0\.5 mm/.test(strand));
+  const withStrand = await compareText(page, "with S2 = N1 -> radial.F", args);
+
+  // The drag: in the lateral view (along -y) the node moves in x and z, its y is kept.
+  // Away from radial.F on the screen, so that S2 is stretched rather than slack.
+  const beforeDrag = await currentText(page);
+  const [n1, f] = await page.evaluate(() => ["N1", "radial.F"].map((n) => window.studio.view.screenOf(n)));
+  const away = Math.hypot(n1.x - f.x, n1.y - f.y) || 1;
+  await settle(page, () => dragNode(page, "N1", (60 * (n1.x - f.x)) / away, (60 * (n1.y - f.y)) / away));
+  const dragged = lineOf(await currentText(page), "N1 = ");
+  const xyz = (l) => (/\(([^)]*)\)/.exec(l) || ["", ""])[1].split(",").map(Number);
+  const [p0, p1] = [xyz(node), xyz(dragged)];
+  expect(`drag of N1 rewrote its literal: \`${dragged}\``, dragged.endsWith(" mm 1 mm /GROUNDED  % added in the studio") &&
+    p1.length === 3 && p1[0] !== p0[0] && p1[2] !== p0[2] && p1[1] === p0[1]);
+  const notice = await page.$eval("#notice", (e) => e.textContent);
+  expect(`the page says what moved: ${notice}`, notice.startsWith("moved N1 to ("));
+  const afterDrag = await compareText(page, "N1 dragged", args);
+  expect("the drag changed the tensions (S2 stretched)", differs(afterDrag, withStrand));
+  await shot("8-dragged-node");
+
+  await settle(page, () => page.click("#undo"));
+  expect("undo restored the text before the drag", (await currentText(page)) === beforeDrag);
+  compare("undone", await pageTensions(page), withStrand);
+  await settle(page, () => page.click("#redo"));
+  expect("redo brought the drag back", lineOf(await currentText(page), "N1 = ") === dragged);
+
+  await page.select("#surface-kind", "sphere");
+  await page.click("#add-surface");
+  const at = await viewPoint(page, 0.4, 0.4);
+  await settle(page, () => page.mouse.click(at.x, at.y));
+  const sphere = lineOf(await currentText(page), "SP1 = ");
+  expect(`+ surface added \`${sphere}\``, /^SP1 = SPHERE \(-?[0-9.]+, -?[0-9.]+, -?[0-9.]+\) mm 3 mm/.test(sphere));
+  await compareText(page, "with SP1", args);
+  await shot("9-added-surface");
+  expect("N1 alone changes nothing it is not tied to", !differs(withNode, cliTensions(addedFileOf(before), args)));
+}
+
+function addedFileOf(text) {
+  const file = join(work, "before-construction.sinew");
+  writeFileSync(file, text);
+  return file;
+}
+
 function startStudio() {
   const proc = spawn(sinew, ["studio", model, "--port", "0", "--no-open"], { stdio: ["ignore", "pipe", "inherit"] });
   return new Promise((resolve, reject) => {
@@ -165,6 +270,8 @@ async function run(page, url) {
   compare("with S1, case II", await pageTensions(page),
     cliTensions(addedFile, ["--case", "II", "--variant", "topology=winslow", "--set", "shift_F=1.5 mm"]));
   await shot("5b-added-strand");
+
+  await construction(page, shot, ["--case", "II", "--variant", "topology=winslow", "--set", "shift_F=1.5 mm"]);
 
   // Save: the text on disk is the editor's, and a reload gets the same model back.
   await settle(page, async () => {

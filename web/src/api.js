@@ -16,4 +16,5 @@ export const listFiles = () => call("GET", "/api/files");
 export const readFile = (path) => call("GET", `/api/file?path=${encodeURIComponent(path)}`);
 export const check = (path, text) => call("POST", "/api/check", { path, text });
 export const solve = (request) => call("POST", "/api/solve", request);
+export const move = (request) => call("POST", "/api/move", request);
 export const save = (path, text) => call("POST", "/api/save", { path, text });

@@ -5,6 +5,8 @@ import * as api from "./api.js";
 import { createEditor, showDiagnostics, goToLine } from "./editor.js";
 import * as panels from "./panels.js";
 import { View } from "./view3d.js";
+import * as construct from "./construct.js";
+import { undo, redo } from "@codemirror/commands";
 
 const $ = (id) => document.getElementById(id);
 const state = { path: "", case: "", variants: {}, sets: {}, solver: "newton", checkIr: null, solveIr: null };
@@ -36,35 +38,56 @@ function pick(name) {
   if (line) goToLine(editor, line);
 }
 
-// The toolbar's `+ strand`: two picked nodes become a TENDON statement in the text, before
-// the first top-level `case` (or at the end), its rest length their start distance (mm), the
-// finger model's string (1 GPa, r 0.5 mm). The edit is an ordinary one: undo takes it back.
+// The toolbar: `+ strand` picks two nodes; `+ node` and `+ surface` take the next click in the
+// view as a point on the plane through the orbit centre facing the camera. Each becomes one
+// statement in the text (construct.js), an ordinary edit: checked, solved, undone.
 let picking = null;
+
+function notice(message) {
+  $("notice").textContent = message;
+}
+
+const modelIr = () => state.solveIr || state.checkIr;
 
 function startAddStrand() {
   picking = [];
   $("status").textContent = "+ strand: pick two nodes (in the view or the node table)";
 }
 
+function startPlace(what, statement) {
+  if (!view || !view.renderer) return notice(`${what}: the 3D view is unavailable`);
+  $("status").textContent = `${what}: click in the view to place it`;
+  view.onPlace = (p) => construct.insertStatement(editor, statement(modelIr(), p));
+}
+
 function insertStrand(a, b) {
-  const ir = state.solveIr || state.checkIr;
-  const at = (name) => ir.nodes.find((n) => n.name === name).position_mm;
-  const length = Math.hypot(...at(a).map((x, i) => x - at(b)[i]));
-  const names = new Set(ir.elements.map((e) => e.name));
-  let k = 1;
-  while (names.has(`S${k}`)) ++k;
-  const statement = `S${k} = TENDON ${a} ${b} ${length.toFixed(3)} mm 1 GPa 0.5 mm  % added in the studio`;
-  const doc = editor.state.doc;
-  let from = doc.length;
-  let insert = `\n${statement}\n`;
-  for (let i = 1; i <= doc.lines; ++i) {
-    if (/^case\s/.test(doc.line(i).text)) {
-      from = doc.line(i).from;
-      insert = `${statement}\n`;
-      break;
-    }
+  construct.insertStatement(editor, construct.strandStatement(modelIr(), a, b));
+}
+
+// A node dragged by `delta` (mm, in its view plane): the server finds the literal (or the
+// param default) that writes its start position and returns the edits, or why there are none.
+async function dragNode(name, delta) {
+  const ir = modelIr();
+  const node = ir && ir.nodes.find((n) => n.name === name);
+  if (!node) return;
+  const sent = text();
+  const position_mm = node.position_mm.map((x, i) => x + delta[i]);
+  let reply;
+  try {
+    reply = await api.move({ path: state.path, text: sent, node: name, position_mm, variants: state.variants, sets: state.sets });
+  } catch (e) {
+    reply = { edits: [], refusal: e.message };
   }
-  editor.dispatch({ changes: { from, insert }, selection: { anchor: from }, scrollIntoView: true });
+  if (text() !== sent) return;  // edited meanwhile: the answer is for an older text
+  if (reply.refusal || !reply.edits.length) {
+    notice(reply.refusal || `${name}: nothing to change`);
+    view.show(state.solveIr, state.result);  // the sphere goes back where the text has it
+    return;
+  }
+  for (const e of reply.edits) if (e.param) delete state.sets[e.param];  // the new default holds
+  notice(`moved ${name} to (${position_mm.map(construct.mm).join(", ")}) mm` +
+    reply.edits.filter((e) => e.param).map((e) => `, param ${e.param} = ${e.replacement}`).join(""));
+  construct.applyEdits(editor, reply.edits);
 }
 
 function pickNode(name) {
@@ -100,6 +123,7 @@ async function solveNow() {
   if (seq !== solveSeq) return;
   window.studio.solves += 1;  // tests wait for the next finished solve
   state.solveIr = reply.ir;
+  state.result = reply.result;
   const runtime = reply.diagnostics.diagnostics.filter((d) => !checkDiagnostics.some((c) => c.rendered === d.rendered));
   showAllDiagnostics(runtime);
   const c = reply.result && reply.result.cases[0];
@@ -171,6 +195,12 @@ function wire() {
   $("solver").addEventListener("change", () => { state.solver = $("solver").value; solveNow(); });
   $("save").addEventListener("click", saveNow);
   $("add-strand").addEventListener("click", startAddStrand);
+  $("add-node").addEventListener("click", () =>
+    startPlace("+ node", (ir, p) => construct.nodeStatement(ir, p, $("node-kind").value)));
+  $("add-surface").addEventListener("click", () =>
+    startPlace("+ surface", (ir, p) => construct.surfaceStatement(ir, p, $("surface-kind").value)));
+  $("undo").addEventListener("click", () => undo(editor));
+  $("redo").addEventListener("click", () => redo(editor));
   $("file").addEventListener("change", () => open($("file").value));
   $("view-dorsal").addEventListener("click", () => view && view.look("dorsal"));
   $("view-lateral").addEventListener("click", () => view && view.look("lateral"));
@@ -179,7 +209,8 @@ function wire() {
 async function main() {
   window.studio = { state, solves: 0, timings: [] };
   wire();
-  view = new View($("view"), pick, pickNode);
+  view = new View($("view"), pick, pickNode, dragNode);
+  window.studio.view = view;
   const { files } = await api.listFiles();
   $("file").replaceChildren(...files.map((f) => Object.assign(document.createElement("option"), { value: f.path, textContent: f.path })));
   if (!files.length) return setState("failed", "no file given: run `sinew studio FILE`");

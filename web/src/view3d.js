@@ -37,10 +37,14 @@ function arcPoints(p, q, center) {
 }
 
 export class View {
-  constructor(parent, onPick, onPickNode) {
+  // onDragNode(name, delta_mm): a node's sphere was dragged by delta (in its view plane).
+  // onPlace, when set, takes the next click as a point (mm) and is cleared (+ node, + surface).
+  constructor(parent, onPick, onPickNode, onDragNode) {
     this.parent = parent;
     this.onPick = onPick;
     this.onPickNode = onPickNode;
+    this.onDragNode = onDragNode;
+    this.onPlace = null;
     try {
       this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     } catch (e) {
@@ -60,6 +64,8 @@ export class View {
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.5, 5000);
     this.camera.up.copy(Z_UP);
     this.camera.position.set(60, -200, 80);
+    // Before OrbitControls' own listener: a press on a node disables the orbit first.
+    this.renderer.domElement.addEventListener("pointerdown", (ev) => this.dragStart(ev));
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.addEventListener("change", () => this.render());
     this.group = new THREE.Group();
@@ -67,6 +73,8 @@ export class View {
     this.center = new THREE.Vector3();
     this.radius = 100;
     this.renderer.domElement.addEventListener("click", (ev) => this.pick(ev));
+    this.renderer.domElement.addEventListener("pointermove", (ev) => this.dragMove(ev));
+    this.renderer.domElement.addEventListener("pointerup", (ev) => this.dragEnd(ev));
     new ResizeObserver(() => this.resize()).observe(parent);
     this.resize();
   }
@@ -225,11 +233,74 @@ export class View {
     this.render();
   }
 
-  pick(ev) {
+  ray(ev) {
     const rect = this.renderer.domElement.getBoundingClientRect();
     const mouse = new THREE.Vector2(((ev.clientX - rect.left) / rect.width) * 2 - 1, -((ev.clientY - rect.top) / rect.height) * 2 + 1);
     const ray = new THREE.Raycaster();
     ray.setFromCamera(mouse, this.camera);
+    return ray;
+  }
+
+  // The plane through `point` facing the camera: drags and placed points stay in it, so a
+  // drag in the lateral view leaves y alone.
+  viewPlane(point) {
+    const normal = this.camera.getWorldDirection(new THREE.Vector3());
+    return new THREE.Plane().setFromNormalAndCoplanarPoint(normal, point);
+  }
+
+  planePoint(ev, plane) {
+    return this.ray(ev).ray.intersectPlane(plane, new THREE.Vector3());
+  }
+
+  // Where node `name` is drawn, in client pixels (for scripts and tests), or null.
+  screenOf(name) {
+    const mesh = this.group.children.find((o) => o.userData.node === name);
+    if (!mesh) return null;
+    const p = mesh.position.clone().project(this.camera);
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
+  }
+
+  dragStart(ev) {
+    if (this.onPlace || ev.button !== 0) return;
+    const hit = this.ray(ev).intersectObjects(this.group.children, false).find((h) => h.object.userData.node);
+    if (!hit) return;
+    const mesh = hit.object;
+    this.drag = { mesh, from: mesh.position.clone(), plane: this.viewPlane(mesh.position), moved: false };
+    this.controls.enabled = false;  // the drag moves the node, not the camera
+    this.renderer.domElement.setPointerCapture(ev.pointerId);
+  }
+
+  dragMove(ev) {
+    if (!this.drag) return;
+    const p = this.planePoint(ev, this.drag.plane);
+    if (!p) return;
+    this.drag.mesh.position.copy(p);
+    this.drag.moved = true;
+    this.render();
+  }
+
+  dragEnd(ev) {
+    const drag = this.drag;
+    if (!drag) return;
+    this.drag = null;
+    this.controls.enabled = true;
+    const delta = drag.mesh.position.clone().sub(drag.from);
+    if (!drag.moved || delta.length() < 1e-3) return;
+    this.suppressClick = true;  // the click that ends a drag picks nothing
+    this.onDragNode(drag.mesh.userData.node, delta.toArray());
+  }
+
+  pick(ev) {
+    if (this.suppressClick) { this.suppressClick = false; return; }
+    if (this.onPlace) {
+      const place = this.onPlace;
+      this.onPlace = null;
+      const p = this.planePoint(ev, this.viewPlane(this.controls.target));
+      if (p) place(p.toArray());
+      return;
+    }
+    const ray = this.ray(ev);
     const hit = ray.intersectObjects(this.group.children, false).find((h) => h.object.userData.element || h.object.userData.node);
     if (hit && hit.object.userData.node) this.onPickNode(hit.object.userData.node);
     else if (hit) this.onPick(hit.object.userData.element);
