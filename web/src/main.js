@@ -45,6 +45,7 @@ let picking = null;
 
 function notice(message) {
   $("notice").textContent = message;
+  $("notice").title = message;  // the header may cut it short
 }
 
 const modelIr = () => state.solveIr || state.checkIr;
