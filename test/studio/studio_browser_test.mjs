@@ -163,6 +163,26 @@ async function construction(page, shot, args) {
   await settle(page, () => page.click("#redo"));
   expect("redo brought the drag back", lineOf(await currentText(page), "N1 = ") === dragged);
 
+  // A coordinate that names a param: the drag rewrites the param's default instead.
+  await settle(page, () => page.evaluate(() => {
+    const editor = window.studio.editor;
+    const doc = editor.state.doc.toString();
+    const line = doc.indexOf("N1 = JOINT (");
+    const from = line + "N1 = JOINT (".length;
+    const to = doc.indexOf(",", from);
+    editor.dispatch({ changes: [{ from: line, insert: `param n1_x = ${doc.slice(from, to)}\n` }, { from, to, insert: "n1_x" }] });
+  }));
+  const paramBefore = lineOf(await currentText(page), "param n1_x = ");
+  const [n1p, fp] = await page.evaluate(() => ["N1", "radial.F"].map((n) => window.studio.view.screenOf(n)));
+  const awayp = Math.hypot(n1p.x - fp.x, n1p.y - fp.y) || 1;
+  await settle(page, () => dragNode(page, "N1", (40 * (n1p.x - fp.x)) / awayp, (40 * (n1p.y - fp.y)) / awayp));
+  const paramAfter = lineOf(await currentText(page), "param n1_x = ");
+  const nodeAfter = lineOf(await currentText(page), "N1 = ");
+  expect(`drag of N1 at (n1_x, ...) rewrote the param's default: \`${paramBefore}\` -> \`${paramAfter}\`, \`${nodeAfter}\``,
+    /^param n1_x = [0-9.]+$/.test(paramAfter) && paramAfter !== paramBefore && nodeAfter.startsWith("N1 = JOINT (n1_x, 0, "));
+  expect("the page names the param it rewrote", (await page.$eval("#notice", (e) => e.textContent)).includes("param n1_x = "));
+  await compareText(page, "N1 dragged through param n1_x", args);
+
   await page.select("#surface-kind", "sphere");
   await page.click("#add-surface");
   const at = await viewPoint(page, 0.4, 0.4);
