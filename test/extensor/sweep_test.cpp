@@ -4,7 +4,10 @@
 // agree with relax run to 1e-6 N within 1e-4 N on every strand of every case.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <map>
+#include <sstream>
+#include <string>
 #include <tuple>
 
 #include "test/common/run_sinew.hpp"
@@ -133,4 +136,64 @@ TEST_CASE("extensor Model 2 at wide offsets: no false mechanism at a contact nod
     CHECK(r.exit == 0);
     CHECK(r.err.find("S7002") == std::string::npos);
   }
+}
+
+// The slack/taut kink reproducer (Model 2, Case III, +-10 mm): the interossei at 0 N leave G
+// and I held only by strands ending at their rest length (a few 1e-12 N). newton's direct
+// solve converges (28 iterations when measured) and agrees with relax run to 1e-6 N within
+// 1e-5 N on every element (1.7e-7 N measured).
+TEST_CASE("extensor Model 2 Case III with strands at their rest length: newton agrees with relax",
+          "[extensor][sweep]") {
+  const std::string args = "run '" + kModel +
+                           "' --variant topology=garcia_elias --case III --format csv --set "
+                           "shift_F=5.257703mm --set shift_G=-2.619661mm --set "
+                           "shift_B=-9.748480mm --set shift_I=-2.206231mm";
+  const auto newton = run(args);
+  INFO(newton.err);
+  REQUIRE(newton.exit == 0);
+  const auto relax = run(args + " --solver relax --threshold 1e-6");
+  INFO(relax.err);
+  REQUIRE(relax.exit == 0);
+  auto by_element = [](const std::string& csv) {
+    std::map<std::string, double> out;
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    const auto head = split_csv(line);
+    const auto at = [&](const char* name) {
+      return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+    };
+    const size_t element = at("element"), tension = at("tension_N");
+    REQUIRE(tension < head.size());
+    while (std::getline(in, line)) {
+      const auto cells = split_csv(line);
+      out[cells.at(element)] = std::stod(cells.at(tension));
+    }
+    return out;
+  };
+  const auto a = by_element(newton.out), b = by_element(relax.out);
+  REQUIRE(a.size() == b.size());
+  REQUIRE(a.size() >= 20);
+  double worst = 0;
+  for (const auto& [name, t] : a) worst = std::max(worst, std::abs(t - b.at(name)));
+  INFO("largest difference " << worst << " N");
+  CHECK(worst < 1e-5);
+}
+
+// The topology study's family at +-10 mm (docs/physics.md, "Stalls at +-10 mm"): of 150 seeded
+// samples (seed 22) two fail when measured (samples 100, Case III, and 133, Case II: S7001,
+// never a wrong answer). The count may fall, not rise.
+TEST_CASE("compare --samples 150 at +-10 mm (seed 22): at most 2 samples fail",
+          "[extensor][sweep]") {
+  const auto r =
+      run("compare '" + kModel + "' --reference '" + kTable +
+          "' --model1 topology=winslow --model2 topology=garcia_elias --solver newton "
+          "--samples 150 --amplitude 10 --seed 22 --perturb shift_F --perturb shift_G "
+          "--perturb shift_B --perturb shift_I --format json");
+  INFO(r.err);
+  const auto at = r.out.find("\"failed\": ");
+  REQUIRE(at != std::string::npos);
+  const int failed = std::stoi(r.out.substr(at + 10));
+  CHECK(failed <= 2);
+  CHECK((failed == 0) == (r.exit == 0));
 }
