@@ -46,7 +46,7 @@ struct Pending {
   NameRef ref;
   int32_t owner = -1;  ///< element / node / surface / case index
   int32_t index = -1;  ///< position inside the owner's list
-  std::shared_ptr<const std::vector<support::Child>> context;
+  ir::Frames context;  ///< the frames it was made in, innermost first (shared, see frames.hpp)
 };
 
 /// The positional arguments of a statement, in order; the usual few are stored inline (no
@@ -78,7 +78,6 @@ struct MirrorRequest {
   /// `swap=(P, Q, ...)`: outside nodes paired as each other's images (P <-> Q, ...).
   std::vector<NameRef> swaps;
   support::Span span;
-  std::vector<support::Child> prov_frames;
 };
 
 /// The canonical form of a path, or its lexical normal form when it has none (imports.cpp).
@@ -157,13 +156,22 @@ class Lowerer {
   Positional positional(const syntax::Stmt& s) const { return Positional(s); }
   const syntax::Arg* keyword(const syntax::Stmt& s, std::string_view key) const;
   void push_context(support::Child frame);
+  /// Re-enters `frames` (outermost first) as the diagnostics' context; pop each after.
+  void push_frames(const ir::Frames& frames);
   void pop_context();
   bool count_generated(support::Span where);
   /// Charges `bytes` of model against opt_.memory_limit; false (reported at `where`, with the
   /// instance chain) once it is exceeded, which ends elaboration.
   bool charge(size_t bytes, support::Span where);
-  /// The bytes an entity named `name` with `frames` provenance frames costs.
-  static size_t entity_bytes(const std::string& name, const std::vector<ir::Frame>& frames);
+  /// The frames of the current context (innermost first), its links built on first use and
+  /// charged then: a loop iteration that makes no entity allocates none.
+  const ir::Frames& current_frames(support::Span where);
+  /// The bytes an entity (node, element, surface) with a name of `name_length` characters
+  /// really takes while the model is built (calibrated against peak RSS: docs/robustness.md).
+  static size_t entity_bytes(size_t name_length);
+  /// Whether entities made now are generated (inside a loop, an instance or a mirror) and so
+  /// count towards the memory limit; written ones are bounded by the file size limit.
+  bool generating() const { return !loop_names_.empty() || !instantiating_.empty(); }
 
   support::SourceManager& sm_;
   support::DiagnosticEngine& diags_;
@@ -181,7 +189,7 @@ class Lowerer {
   std::vector<std::string> instantiating_;  ///< submodels being instantiated, outermost first
   std::vector<MirrorRequest> mirrors_;
   std::unordered_map<std::string, support::Span> case_spans_;  ///< where each case is named
-  std::vector<std::pair<int32_t, NameRef>> bone_cylinders_;  ///< surface, bone
+  std::vector<std::pair<int32_t, NameRef>> bone_cylinders_;    ///< surface, bone
   std::vector<bool> variant_used_;
   int32_t current_case_ = -1;
   std::vector<support::FileId> file_stack_;   ///< the importing chain, root first
@@ -191,7 +199,8 @@ class Lowerer {
   std::string prefix_;  ///< instance path of the submodel body being elaborated (`radial.`)
   std::vector<std::unordered_map<std::string, NameRef>> port_frames_;
   std::vector<support::Child> context_;  ///< outermost first
-  std::shared_ptr<const std::vector<support::Child>> context_snapshot_;
+  /// chain_[i]: the frames of context_[0..i] once built (empty until an entity needs them).
+  std::vector<ir::Frames> chain_;
   size_t generated_ = 0;  ///< statements executed, against opt_.expansion_limit
   size_t charged_ = 0;    ///< bytes of entities made, against opt_.memory_limit
   std::unordered_map<std::string, size_t> mirror_depth_;  ///< image -> mirrors of mirrors

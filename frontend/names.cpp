@@ -6,6 +6,7 @@
 
 #include "frontend/lower.hpp"
 #include "frontend/units.hpp"
+#include "ir/heap.hpp"
 
 namespace sinew::frontend {
 
@@ -58,34 +59,50 @@ bool Lowerer::define(std::unordered_map<std::string, Defined>& ns, const NameRef
 }
 
 ir::ProvId Lowerer::provenance(support::Span span) {
-  size_t bytes = 256 + sizeof(ir::Provenance) + prefix_.size();
-  for (const auto& c : context_) bytes += sizeof(ir::Frame) + c.message.size();
-  charge(bytes, span);  // past the limit: this entity is still made, elaboration stops
   ir::Provenance p;
   p.span = span;
-  p.frames.reserve(context_.size());
-  for (auto it = context_.rbegin(); it != context_.rend(); ++it)
-    p.frames.push_back(ir::Frame{it->message, it->span.value_or(support::Span{})});
+  // The entity's name is the instance path and a local name (`J[12]`: ~8 characters).
+  if (generating()) charge(entity_bytes(prefix_.size() + 8), span);  // past it: made, then stop
+  p.frames = current_frames(span);
   model_.provenance.push_back(std::move(p));
   return ir::ProvId(static_cast<int32_t>(model_.provenance.size() - 1));
+}
+
+const ir::Frames& Lowerer::current_frames(support::Span where) {
+  static const ir::Frames kNone;
+  if (chain_.empty()) return kNone;
+  size_t built = chain_.size();
+  while (built > 0 && chain_[built - 1].empty()) --built;
+  for (size_t i = built; i < chain_.size(); ++i) {
+    const ir::Frames& outer = i == 0 ? kNone : chain_[i - 1];
+    chain_[i] =
+        outer.within(ir::Frame{context_[i].message, context_[i].span.value_or(support::Span{})});
+    if (generating()) charge(ir::Frames::link_bytes(chain_[i].front()), where);
+  }
+  return chain_.back();
 }
 
 void Lowerer::push_context(support::Child frame) {
   diags_.push_context(frame);
   context_.push_back(std::move(frame));
-  context_snapshot_.reset();
+  chain_.emplace_back();
+}
+
+void Lowerer::push_frames(const ir::Frames& frames) {
+  for (ir::Frame& f : frames.outermost_first())
+    diags_.push_context({support::Severity::note, std::move(f.what),
+                         f.span.valid() ? std::optional(f.span) : std::nullopt});
 }
 
 void Lowerer::pop_context() {
   diags_.pop_context();
   context_.pop_back();
-  context_snapshot_.reset();
+  chain_.pop_back();
 }
 
 void Lowerer::defer(Pending::Slot slot, NameRef ref, int32_t owner, int32_t index) {
-  if (!context_snapshot_)
-    context_snapshot_ = std::make_shared<const std::vector<support::Child>>(context_);
-  pending_.push_back(Pending{slot, std::move(ref), owner, index, context_snapshot_});
+  if (generating()) charge(sizeof(Pending) + ir::string_heap(ref.key.size()), ref.span);
+  pending_.push_back(Pending{slot, std::move(ref), owner, index, current_frames(ref.span)});
 }
 
 Positional::Positional(const syntax::Stmt& s) {

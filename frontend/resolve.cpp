@@ -50,7 +50,7 @@ void Lowerer::resolve(const Pending& p) {
   if (it == ns.end() && broken(p.ref.key)) return;  // its definition's error says it all
   if (it == ns.end()) {
     // Re-enter the frames the reference was made in, so the error says how it was reached.
-    for (const auto& f : *p.context) diags_.push_context(f);
+    push_frames(p.context);
     const char* what = want_element ? "element" : want_surface ? "surface" : "joint";
     Code code = want_element || want_surface ? Code::unknown_name : Code::unknown_joint;
     auto b = diags_.emit(code, p.ref.span, std::string("unknown ") + what + " `" + p.ref.key + "`",
@@ -66,7 +66,7 @@ void Lowerer::resolve(const Pending& p) {
         b.fix_if(p.ref.span, p.ref.key, *close, "did you mean `" + *close + "`?");
     }
     b.commit();
-    for (size_t i = 0; i < p.context->size(); ++i) diags_.pop_context();
+    for (size_t i = 0; i < p.context.size(); ++i) diags_.pop_context();
     return;
   }
   int32_t id = it->second.id;
@@ -236,8 +236,7 @@ void Lowerer::finish() {
           static_cast<size_t>(e.path[i].value) >= model_.nodes.size())
         continue;
       const auto& prov = model_.prov(e.prov);
-      for (auto it = prov.frames.rbegin(); it != prov.frames.rend(); ++it)
-        diags_.push_context({support::Severity::note, it->what, it->span});
+      push_frames(prov.frames);
       diags_
           .emit(Code::self_loop, prov.span,
                 "`" + e.name + "` joins joint `" + model_.node(e.path[i]).name + "` to itself",

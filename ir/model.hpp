@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ir/frames.hpp"
 #include "support/source.hpp"
 
 namespace sinew::ir {
@@ -32,15 +33,11 @@ using ProvId = Id<struct ProvTag>;
 
 using Vec3 = std::array<double, 3>;
 
-/// Where an entity was written and how it was reached (innermost frame first), e.g.
-/// {"in instance `ulnar` (mirror of `radial`)", span of the instantiation}, {"loop `i = 3`", ...}.
-struct Frame {
-  std::string what;
-  support::Span span;
-};
+/// Where an entity was written and how it was reached (innermost frame first, shared with
+/// the other entities of its context: see frames.hpp).
 struct Provenance {
   support::Span span;  ///< the statement that created the entity
-  std::vector<Frame> frames;
+  Frames frames;
 };
 
 enum class NodeKind : uint8_t {
