@@ -67,7 +67,11 @@ bool parse_only(support::FileId file, support::SourceManager& sm, support::Diagn
 }
 
 bool full_compile(support::FileId file, support::SourceManager& sm, support::DiagnosticEngine& d) {
-  return frontend::compile(file, sm, d).has_value();
+  // 10^6 generated tendons with their joints need ~0.9 GB: past the default memory limit of
+  // elaboration (512 MiB), which a model this large raises.
+  frontend::CompileOptions opt;
+  opt.memory_limit = size_t{2} << 30;
+  return frontend::compile(file, sm, d, opt).has_value();
 }
 
 void BM_ParseLegacy(benchmark::State& state) {

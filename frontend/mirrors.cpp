@@ -10,6 +10,7 @@
 
 #include "frontend/direction.hpp"
 #include "frontend/lower.hpp"
+#include "ir/heap.hpp"
 
 namespace sinew::frontend {
 
@@ -100,7 +101,6 @@ void Lowerer::mirror(const Stmt& s, const NameRef& name) {
   r.normal = *unit;
   r.point = point;
   r.span = s.span;
-  r.prov_frames = context_;
   mirrors_.push_back(std::move(r));
 }
 
@@ -139,10 +139,19 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
   record.plane_point = r.point;
   record.plane_normal = r.normal;
   std::string frame = "in instance `" + r.image.key + "` (mirror of `" + r.source.key + "`)";
+  // The images of one context share their frames as the sources do: one copy per chain.
+  std::unordered_map<const void*, ir::Frames> image_frames;
   auto image_prov = [&](ir::ProvId src) {
     ir::Provenance p = model_.prov(src);
-    charge(entity_bytes(to, p.frames) + frame.size(), r.span);
-    p.frames.push_back(ir::Frame{frame, r.span});
+    // The entity and its entry in the source-to-image map (a hash node and a bucket).
+    charge(entity_bytes(to.size() + 8) + ir::heap_chunk(24) + 8, r.span);
+    auto [it, fresh] = image_frames.try_emplace(p.frames.identity());
+    if (fresh) {
+      it->second = p.frames;
+      it->second.push_back(ir::Frame{frame, r.span});
+      for (const ir::Frame& f : it->second) charge(ir::Frames::link_bytes(f), r.span);
+    }
+    p.frames = it->second;
     model_.provenance.push_back(std::move(p));
     return ir::ProvId(static_cast<int32_t>(model_.provenance.size() - 1));
   };
@@ -236,6 +245,7 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
         }
       }
     }
+    charge(sizeof(Pending) + ir::string_heap(p.ref.key), r.span);
     pending_.push_back(std::move(p));
   }
   record_swaps(r, swap_used, record);

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "frontend/lower.hpp"
+#include "ir/heap.hpp"
 
 namespace sinew::frontend {
 
@@ -57,7 +58,6 @@ void collect_value_names(const std::vector<Stmt>& body,
 Lowerer::Lowerer(support::SourceManager& sm, support::DiagnosticEngine& diags,
                  const CompileOptions& opt, ir::Model& model)
     : sm_(sm), diags_(diags), opt_(opt), model_(model), eval_(diags, scopes_) {
-  context_snapshot_ = std::make_shared<const std::vector<support::Child>>();
   eval_.set_usage(&model_.params, &model_.variants);
 }
 
@@ -107,11 +107,18 @@ bool Lowerer::count_generated(support::Span where) {
   return false;
 }
 
-size_t Lowerer::entity_bytes(const std::string& name, const std::vector<ir::Frame>& frames) {
-  // The entity's record (a node is ~200 bytes), its name, and each frame with its text.
-  size_t bytes = 256 + name.size() + sizeof(ir::Provenance);
-  for (const ir::Frame& f : frames) bytes += sizeof(ir::Frame) + f.what.size();
-  return bytes;
+size_t Lowerer::entity_bytes(size_t name_length) {
+  // Calibrated against peak RSS (test/mutation/memory_test.py): the record (the mean of a
+  // node's and an element's: a link is made per joint in the usual netlist) and its
+  // provenance in their arrays, the name twice (the entity's and the name table's key), the
+  // table's node and bucket, an element's two ends. The arrays grow by doubling but are
+  // regrown one at a time, so the peak holds about one copy of each.
+  constexpr size_t kRecord = (sizeof(ir::Node) + sizeof(ir::Element)) / 2;
+  constexpr size_t kTableNode =
+      ir::heap_chunk(2 * sizeof(void*) + sizeof(std::string) + sizeof(Defined));
+  constexpr size_t kPath = ir::heap_chunk(2 * sizeof(ir::NodeId));
+  return kRecord + sizeof(ir::Provenance) + 2 * ir::string_heap(name_length) + kTableNode +
+         2 * sizeof(void*) + kPath;
 }
 
 bool Lowerer::charge(size_t bytes, support::Span where) {
