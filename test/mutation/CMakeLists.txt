@@ -10,7 +10,7 @@ if(NOT Python3_Interpreter_FOUND)
 endif()
 
 # The time limit is generous: a generated submodel tree runs into the memory limit of
-# elaboration (1 GiB of entities) after ~20 s on the loaded 2-core machine.
+# elaboration (512 MiB of entities) after a few seconds, more on the loaded 2-core machine.
 # A sanitizer build is ~10x slower and its shadow memory defeats RLIMIT_AS: fewer mutants, a
 # longer time limit, no address-space limit (run_mutants.py --asan).
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
@@ -38,3 +38,11 @@ add_test(NAME mutation_limits
                  $<TARGET_FILE:sinew> ${CMAKE_CURRENT_BINARY_DIR}/limits
                  $<$<BOOL:${sinew_mutation_asan}>:--asan>)
 set_tests_properties(mutation_limits PROPERTIES TIMEOUT 600 LABELS mutation)
+
+# The elaboration memory limit against real peak RSS (wide loops, submodel trees, mirrors of
+# mirrors, under and past the limit): E0320 exactly when past it, the peak within 25 % of it.
+add_test(NAME mutation_memory
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/memory_test.py
+                 $<TARGET_FILE:sinew> ${CMAKE_CURRENT_BINARY_DIR}/memory
+                 $<$<BOOL:${sinew_mutation_asan}>:--asan>)
+set_tests_properties(mutation_memory PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS mutation)
