@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/parsed_pipeline.hpp"
 #include "engine/solve_report.hpp"
 #include "engine/surface_report.hpp"
 #include "engine/warning_flags.hpp"
@@ -77,6 +78,17 @@ std::optional<ir::Model> compile_and_verify(support::FileId file,
   size_t errors_before = session.diags().error_count();
   std::optional<ir::Model> model =
       frontend::compile(file, session.sources(), session.diags(), options);
+  if (!model || session.diags().error_count() > errors_before) return std::nullopt;
+  if (!ir::verify(*model, session.diags())) return std::nullopt;
+  return model;
+}
+
+std::optional<ir::Model> compile_and_verify(const frontend::ParsedFile& parsed,
+                                            const frontend::CompileOptions& options,
+                                            Session& session) {
+  size_t errors_before = session.diags().error_count();
+  std::optional<ir::Model> model =
+      frontend::compile_parsed(parsed, session.sources(), session.diags(), options);
   if (!model || session.diags().error_count() > errors_before) return std::nullopt;
   if (!ir::verify(*model, session.diags())) return std::nullopt;
   return model;
