@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "engine/parsed_pipeline.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/session.hpp"
 #include "engine/solve_report.hpp"
@@ -184,12 +185,27 @@ std::string first_diagnostic(Session& session, support::Severity severity) {
   return "failed without a diagnostic";
 }
 
-RunOutcome execute_run(const Plan& plan, const RunKey& key) {
+namespace {
+
+// The run's model: from the cache's parsed file when it has one, else read and parsed here.
+std::optional<ir::Model> compile_run(const Plan& plan, const RunKey& key, RunCache* cache,
+                                     Session& session) {
+  frontend::CompileOptions options = run_overrides(plan, key, session);
+  const std::string& path = plan.files.at(key.file).path;
+  // The file comes after the run's override buffers, so its number is their count.
+  const support::FileId id{static_cast<int32_t>(session.sources().size())};
+  if (auto parsed = cache ? cache->parsed(path, id) : nullptr)
+    return compile_and_verify(*parsed, options, session);
+  return compile_and_verify(path, options, session);
+}
+
+}  // namespace
+
+RunOutcome execute_run(const Plan& plan, const RunKey& key, RunCache* cache) {
   RunOutcome out;
   try {
     Session session;
-    frontend::CompileOptions options = run_overrides(plan, key, session);
-    auto model = compile_and_verify(plan.files.at(key.file).path, options, session);
+    auto model = compile_run(plan, key, cache, session);
     if (!model) {
       std::string msg = first_diagnostic(session);
       out.rows.push_back(failure_row("", "compile_error", msg));

@@ -7,6 +7,7 @@
 
 #include "batch/batch_plan.hpp"
 #include "batch/batch_table.hpp"
+#include "batch/run_cache.hpp"
 #include "engine/session.hpp"
 #include "report/engine_names.hpp"
 
@@ -24,6 +25,8 @@ std::string first_diagnostic(Session& session,
                              support::Severity severity = support::Severity::error);
 
 /// Executes run `key` of `plan`. Never throws: an exception becomes an `internal_error` row.
-RunOutcome execute_run(const Plan& plan, const RunKey& key);
+/// With `cache` (shared by the plan's runs, any thread) the model file is not read or parsed
+/// again; the rows are the same either way (nullptr: the per-run path, for tests to compare).
+RunOutcome execute_run(const Plan& plan, const RunKey& key, RunCache* cache = nullptr);
 
 }  // namespace sinew::cli::batch

@@ -159,12 +159,13 @@ int execute(BatchArgs& a, const Plan& plan, Session& s) {
   catch_interrupts();
   bool write_failed = false;
   Counts counts;
+  RunCache cache;  // each file parsed once for all runs (batch/run_cache.hpp)
   // A run already in the table is an empty outcome, skipped at once by the sink.
   std::function<std::optional<RunOutcome>(size_t)> work =
       [&](size_t i) -> std::optional<RunOutcome> {
     size_t run = run_of(i);
     if (resumed.has(run)) return std::nullopt;
-    return execute_run(plan, run_key(plan, run));
+    return execute_run(plan, run_key(plan, run), &cache);
   };
   std::function<void(size_t, std::optional<RunOutcome> &&)> sink =
       [&](size_t i, std::optional<RunOutcome>&& o) {

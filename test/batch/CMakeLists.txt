@@ -4,6 +4,11 @@ sinew_test(NAME batch_unit_tests
   SOURCES plan_test.cpp params_test.cpp table_test.cpp pool_test.cpp
   DEPS sinew::batch)
 
+# The run cache (each file parsed once) against the per-run compile: every row identical.
+sinew_test(NAME batch_cache_tests
+  SOURCES cache_test.cpp
+  DEPS sinew::batch)
+
 # The sinew binary end to end: determinism across --jobs, failures kept, resume, shards + merge.
 if(TARGET sinew)
   sinew_test(NAME batch_cli_tests
