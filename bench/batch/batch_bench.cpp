@@ -2,6 +2,9 @@
 // (compile + verify + solve every case, rows rendered) through the batch's ordered thread
 // pool with 1 or 2 threads. Models: studies/extensor/*.sinew if present, else
 // examples/legacy/*.sinew. Run: build-x/bench/batch/bench_batch (from any directory).
+// `extensor_params/cached:0|1`: the issue-19 measure, case solves per second on one core of a
+// plan that moves the extensor's nodes (a param per run, every case), with the run cache
+// (the CLI's path) and without it (every run reads and parses the file), in one process.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -53,6 +56,32 @@ void run_batch(benchmark::State& state, const fs::path& model) {
       static_cast<double>(bytes) / static_cast<double>(state.iterations() * kRuns);
 }
 
+// 64 runs of finger.sinew, t_B (where B sits on the proximal phalanx) changed every run.
+void extensor_params(benchmark::State& state) {
+  Plan plan;
+  plan.files.push_back(FilePlan{SINEW_SOURCE_DIR "/studies/extensor/finger.sinew", {}, {}});
+  ParamAxis axis{"t_B", "", {}, Dist::none, 0, 0};
+  for (int i = 0; i < 64; ++i) axis.values.push_back(0.30 + 0.001 * i);
+  plan.params.push_back(axis);
+  const bool cached = state.range(0) != 0;
+  size_t failed = 0, solves = 0;
+  for (auto _ : state) {
+    RunCache cache;  // a new batch each iteration: its first run parses
+    for (size_t run = 0; run < plan.total(); ++run) {
+      RunOutcome o = execute_run(plan, run_key(plan, run), cached ? &cache : nullptr);
+      failed += o.failed;
+      std::string last;
+      for (const Row& r : o.rows)
+        if (r.case_name != last) ++solves, last = r.case_name;
+      benchmark::DoNotOptimize(render_run(plan, run_key(plan, run), o.rows, Format::csv));
+    }
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(solves));  // case solves per second
+  state.counters["failed_runs"] = static_cast<double>(failed);
+  state.counters["solves_per_run"] =
+      static_cast<double>(solves) / static_cast<double>(state.iterations() * plan.total());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,6 +91,12 @@ int main(int argc, char** argv) {
         ->Arg(1)
         ->Arg(2)
         ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
+  if (std::filesystem::exists(SINEW_SOURCE_DIR "/studies/extensor/finger.sinew"))
+    benchmark::RegisterBenchmark("batch/extensor_params", extensor_params)
+        ->ArgName("cached")
+        ->Arg(0)
+        ->Arg(1)
         ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
