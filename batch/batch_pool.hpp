@@ -23,8 +23,8 @@ namespace sinew::cli::batch {
 
 /// `work` must not throw. When `*stop` turns true (it may be set by `sink`), no new item
 /// starts; items already running finish and the finished prefix is still flushed. Returns the
-/// number of items flushed. `tick(flushed)` runs on the calling thread after each flush and
-/// about every 100 ms.
+/// number of items flushed. `tick(flushed)` runs on the calling thread at the start, after
+/// each flush and about every 100 ms.
 template <class T>
 size_t run_ordered(size_t count, unsigned jobs, const std::function<T(size_t)>& work,
                    const std::function<void(size_t, T&&)>& sink,
@@ -58,13 +58,18 @@ size_t run_ordered(size_t count, unsigned jobs, const std::function<T(size_t)>& 
   };
   std::vector<std::thread> threads;
   for (unsigned t = 0; t < n; ++t) threads.emplace_back(worker);
+  tick(0);  // at once, before the first item is done (a progress log shows the batch started)
   for (;;) {
     std::optional<T> item;
     size_t index = 0;
     {
       std::unique_lock lock(mutex);
+      // Wake for the next item in order, or for the end (nothing running, nothing to start).
+      // Not for "nothing running" alone: between a worker's items that holds too, and on a
+      // busy machine the worker may wait long for a core while this thread spins.
       ready.wait_for(lock, std::chrono::milliseconds(100), [&] {
-        return (!done.empty() && done.begin()->first == flushed) || finished == next;
+        return (!done.empty() && done.begin()->first == flushed) ||
+               (finished == next && (next >= count || stopped()));
       });
       if (!done.empty() && done.begin()->first == flushed) {
         index = flushed;
