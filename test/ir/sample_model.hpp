@@ -12,7 +12,8 @@ inline ir::Model sample_model(support::SourceManager& sm) {
   Model m;
   m.source = "m.sinew";
   m.provenance.push_back({support::Span{f, 0, 1}, {}});
-  m.provenance.push_back({support::Span{f, 28, 29}, {{"loop `i = 3`", support::Span{f, 30, 31}}}});
+  m.provenance.push_back({support::Span{f, 28, 29}, {}});
+  m.provenance.back().frames.push_back({"loop `i = 3`", support::Span{f, 30, 31}});
   auto node = [&](std::string name, NodeKind k, Vec3 p) {
     Node n;
     n.name = std::move(name);
