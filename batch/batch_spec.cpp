@@ -1,12 +1,15 @@
 #include "batch/batch_spec.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <type_traits>
+
+#include "report/csv_tables.hpp"
 
 namespace sinew::cli::batch {
 namespace {
@@ -15,9 +18,10 @@ using Json = nlohmann::ordered_json;
 using support::Code;
 
 const std::vector<std::string> kKeys = {
-    "files",  "params",      "variants",         "sets",           "cases",  "sample", "seed",
-    "solver", "threshold_N", "under_relaxation", "max_iterations", "format", "output", "jobs",
-    "shard",  "tolerance_N"};
+    "files",          "params", "variants", "sets",        "cases",
+    "sample",         "seed",   "solver",   "threshold_N", "under_relaxation",
+    "max_iterations", "format", "output",   "jobs",        "shard",
+    "tolerance_N",    "table"};
 
 struct Reader {
   Session& session;
@@ -185,6 +189,12 @@ void read_key(const std::string& key, const Json& v, Reader& r, Request& req, Sp
     out.output = text_value(v, key, r);
   } else if (key == "shard") {
     out.shard = text_value(v, key, r);
+  } else if (key == "table") {
+    auto s = text_value(v, key, r);
+    const auto& names = csv_table_names();
+    if (s && std::find(names.begin(), names.end(), *s) == names.end())
+      r.error(key, fmt::format("`table` is one of {}", fmt::join(names, ", ")));
+    out.table = s;
   }
 }
 

@@ -3,7 +3,7 @@
 //    "variants": "all" | {"topology": "all" | ["a", "b"]}, "sets": {"k": "2 N/mm"},
 //    "cases": ["I"], "sample": 100, "seed": 7, "solver": "newton", "threshold_N": 0.25,
 //    "under_relaxation": 0.5, "max_iterations": 0, "format": "csv", "output": "out.csv",
-//    "jobs": 2, "shard": "0/4"}
+//    "jobs": 2, "shard": "0/4", "table": "nodes"}
 // Every key is optional. Relative file paths are read from the spec file's folder.
 #pragma once
 #include <optional>
@@ -16,6 +16,7 @@ namespace sinew::cli::batch {
 /// Settings that are not part of the plan.
 struct SpecSettings {
   std::optional<std::string> format, output, shard;
+  std::optional<std::string> table;  ///< a `run --csv-table` name (`--table`)
   std::optional<unsigned> jobs;
 };
 

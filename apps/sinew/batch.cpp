@@ -75,6 +75,7 @@ std::optional<Request> build_request(BatchArgs& a, Session& s) {
   if (spec.output && !given(a, "--output")) a.output = *spec.output;
   if (spec.shard && !given(a, "--shard")) a.shard = *spec.shard;
   if (spec.jobs && !given(a, "--jobs")) a.jobs = *spec.jobs;
+  if (spec.table && !given(a, "--table")) a.table = *spec.table;
   if (req.files.empty()) {
     s.diags()
         .emit_global(support::Code::bad_option_value, "`sinew batch` needs at least one FILE")
