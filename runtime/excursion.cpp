@@ -60,8 +60,14 @@ std::vector<ExcursionRow> excursion_sweep(const ir::Model& m, std::span<const ir
     ir::Model copy = m;
     const std::vector<ir::Vec3> xt = turned(copy, x, j, vec(axis), flexion - now);
     for (size_t k = 0; k < crossing.size(); ++k) {
-      ExcursionRow row{flexion, crossing[k], path_length(copy, xt, crossing[k]), 0,
-                       -length_rate(copy, xt, crossing[k], j, axis)};
+      ExcursionRow row{flexion,
+                       crossing[k],
+                       path_length(copy, xt, crossing[k]),
+                       0,
+                       -length_rate(copy, xt, crossing[k], j, axis),
+                       std::nullopt,
+                       false,
+                       true};
       if (first.size() < crossing.size()) first.push_back(row.length);
       row.excursion = row.length - first[k];
       rows.push_back(row);

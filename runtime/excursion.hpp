@@ -3,6 +3,7 @@
 // its wrapped path length, excursion and moment arm there. The network is not re-solved:
 // every node stays fixed in its bone's frame, as for the moment arms. Units: mm, rad.
 #pragma once
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -17,6 +18,13 @@ struct ExcursionRow {
   double length = 0;      ///< mm, wrapped path length
   double excursion = 0;   ///< mm, length minus its length at the sweep's first angle
   double moment_arm = 0;  ///< mm, -dL/dtheta about the flexion axis, exact
+  /// N, the strand's tension at this posture's equilibrium (re-solved sweeps only,
+  /// runtime/posture_sweep.hpp; a kinematic sweep has none)
+  std::optional<double> tension;
+  bool slack = false;  ///< re-solved sweeps: the strand is slack there
+  /// The strand crosses the joint (every row of a kinematic sweep); a re-solved sweep lists
+  /// every strand, and one that does not cross has moment arm 0.
+  bool crosses = true;
 };
 
 /// The flexion (rad) of `joint` at positions x: the angle between its bones' directions.

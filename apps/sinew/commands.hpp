@@ -34,6 +34,7 @@ struct SweepArgs {
   std::string case_name;  ///< empty: the first case
   std::string format = "table";
   std::string output;
+  bool solve = false;  ///< solve the case again at every angle (tensions per posture)
 };
 CLI::App* add_sweep(CLI::App& app, SweepArgs& args);
 int run_sweep(const SweepArgs& args);

@@ -3,6 +3,8 @@
 // table (both models against the paper), and a posture sweep's moment arms and excursions
 // (`sinew sweep --format svg`). Pure functions: text out, nothing written.
 #pragma once
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <string_view>
 
@@ -26,10 +28,17 @@ std::string render_network(const ir::Model& model, const runtime::CaseResult& re
 std::string render_chart(const compare::Table& table, std::string_view title);
 
 /// A posture sweep (`sinew sweep --format svg`): moment arm (mm, top) and excursion (mm,
-/// bottom) against the flexion of `joint` (deg), a line and a legend entry per strand. Each
+/// middle) and, for a re-solved sweep (rows with tensions), tension (N, bottom) against the
+/// flexion of `joint` (deg), a line and a legend entry per strand. Each
 /// point carries its numbers (`data-flexion-deg`, `data-value`), each panel its axis ranges.
 std::string render_sweep(const ir::Model& model, std::string_view joint,
                          const std::vector<runtime::ExcursionRow>& rows, std::string_view title);
+
+/// A sweep's flexion (rad) in deg, rounded to 1e-9 deg: the angles the user wrote (`30`, not
+/// `29.999999999999996`, the round trip through radians).
+inline double sweep_degrees(double rad) {
+  return std::round(rad * (180 / std::numbers::pi) * 1e9) / 1e9;
+}
 
 /// Colour of a tension (N) on the scale 0..max: "#rrggbb".
 std::string tension_colour(double tension, double max_tension);

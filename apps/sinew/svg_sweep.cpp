@@ -12,7 +12,6 @@
 namespace sinew::cli::svg {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kLeft = 70, kPlotW = 520, kPlotH = 230, kTop = 60, kGap = 70;
 const char* const kColours[] = {"#1f5fa8", "#c0392b", "#27ae60", "#8e44ad", "#e67e22",
                                 "#16a085", "#7f8c8d", "#d35400", "#2c3e50", "#b7950b"};
@@ -59,8 +58,13 @@ std::vector<Strand> strands_of(const std::vector<runtime::ExcursionRow>& rows) {
 struct Panel {
   const char* quantity;  ///< data attribute and axis label
   const char* label;
-  double runtime::ExcursionRow::*value;
+  double (*value)(const runtime::ExcursionRow&);
+  bool crossing_only;  ///< plot only the rows of strands that cross the joint
 };
+
+double moment_arm_of(const runtime::ExcursionRow& r) { return r.moment_arm; }
+double excursion_of(const runtime::ExcursionRow& r) { return r.excursion; }
+double tension_of(const runtime::ExcursionRow& r) { return r.tension.value_or(0); }
 
 void axes(std::string& out, const Axis& x, const Axis& y, double y0, const Panel& p,
           std::string_view joint) {
@@ -96,23 +100,27 @@ void axes(std::string& out, const Axis& x, const Axis& y, double y0, const Panel
 
 void series(std::string& out, const ir::Model& m, const Strand& s, const char* colour,
             const Axis& x, const Axis& y, double y0, const Panel& p) {
-  std::string points;
+  std::vector<const runtime::ExcursionRow*> rows;
   for (const auto* r : s.rows)
+    if (r->crosses || !p.crossing_only) rows.push_back(r);
+  if (rows.empty()) return;
+  std::string points;
+  for (const auto* r : rows)
     points += fmt::format("{}{:.3f},{:.3f}", points.empty() ? "" : " ",
-                          x.at(r->flexion / kDeg, kLeft, kPlotW),
-                          y.at(r->*p.value, y0 + kPlotH, -kPlotH));
+                          x.at(sweep_degrees(r->flexion), kLeft, kPlotW),
+                          y.at(p.value(*r), y0 + kPlotH, -kPlotH));
   out += fmt::format(R"~(<g class="series" data-element="{}">)~"
                      "\n"
                      R"~(<polyline points="{}" fill="none" stroke="{}" stroke-width="1.8"/>)~"
                      "\n",
                      escape(m.element(s.element).name), points, colour);
   // The numbers themselves beside the drawn points, so a reader (or a test) gets them back.
-  for (const auto* r : s.rows)
+  for (const auto* r : rows)
     out += fmt::format(
         R"~(<circle cx="{:.3f}" cy="{:.3f}" r="2.2" fill="{}" data-flexion-deg="{}" data-value="{}"/>)~"
         "\n",
-        x.at(r->flexion / kDeg, kLeft, kPlotW), y.at(r->*p.value, y0 + kPlotH, -kPlotH), colour,
-        r->flexion / kDeg, r->*p.value);
+        x.at(sweep_degrees(r->flexion), kLeft, kPlotW), y.at(p.value(*r), y0 + kPlotH, -kPlotH),
+        colour, sweep_degrees(r->flexion), p.value(*r));
   out += "</g>\n";
 }
 
@@ -120,21 +128,24 @@ void series(std::string& out, const ir::Model& m, const Strand& s, const char* c
 
 std::string render_sweep(const ir::Model& model, std::string_view joint,
                          const std::vector<runtime::ExcursionRow>& rows, std::string_view title) {
-  const Panel panels[] = {{"moment_arm_mm", "moment arm (mm)", &runtime::ExcursionRow::moment_arm},
-                          {"excursion_mm", "excursion (mm)", &runtime::ExcursionRow::excursion}};
+  std::vector<Panel> panels = {{"moment_arm_mm", "moment arm (mm)", &moment_arm_of, true},
+                               {"excursion_mm", "excursion (mm)", &excursion_of, false}};
+  const bool solved =
+      std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.tension; });
+  if (solved) panels.push_back({"tension_N", "tension (N)", &tension_of, false});
   const auto strands = strands_of(rows);
   double fmin = 0, fmax = 0;
   if (!rows.empty()) {
-    fmin = fmax = rows.front().flexion / kDeg;
+    fmin = fmax = sweep_degrees(rows.front().flexion);
     for (const auto& r : rows) {
-      fmin = std::min(fmin, r.flexion / kDeg);
-      fmax = std::max(fmax, r.flexion / kDeg);
+      fmin = std::min(fmin, sweep_degrees(r.flexion));
+      fmax = std::max(fmax, sweep_degrees(r.flexion));
     }
   }
   const Axis x = nice_axis(fmin, fmax);
   const double legend_w = 150;
   const double width = kLeft + kPlotW + legend_w + 20;
-  const double height = kTop + 2 * (kPlotH + kGap);
+  const double height = kTop + static_cast<double>(panels.size()) * (kPlotH + kGap);
   std::string out = fmt::format(
       R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{0:.0f}" height="{1:.0f}" viewBox="0 0 {0:.0f} {1:.0f}">)~"
       "\n<style>.t{{font:bold 15px sans-serif}}.a{{font:11px sans-serif;fill:#333}}</style>\n"
@@ -143,12 +154,12 @@ std::string render_sweep(const ir::Model& model, std::string_view joint,
       R"~(<text x="{2}" y="24" class="t">{3}</text>)~"
       "\n",
       width, height, kLeft, escape(title));
-  for (size_t k = 0; k < 2; ++k) {
+  for (size_t k = 0; k < panels.size(); ++k) {
     const Panel& p = panels[k];
     double lo = 0, hi = 0;  // 0 is always on the axis: the sign of a moment arm matters
     for (const auto& r : rows) {
-      lo = std::min(lo, r.*p.value);
-      hi = std::max(hi, r.*p.value);
+      lo = std::min(lo, p.value(r));
+      hi = std::max(hi, p.value(r));
     }
     const Axis y = nice_axis(lo, hi);
     const double y0 = kTop + static_cast<double>(k) * (kPlotH + kGap);

@@ -1,7 +1,8 @@
 // `sinew sweep FILE --joint NAME=FROM..TO:STEP`: solve one case for its posture, then turn
 // that joint's distal side rigidly through the flexion angles FROM, FROM + STEP, ..., TO (deg)
 // and tabulate every strand that crosses it: length, excursion and moment arm at each angle
-// (kinematic: the network is not re-solved; docs/physics.md, "Excursions").
+// (kinematic: the network is not re-solved; docs/physics.md, "Excursions"). With --solve the
+// case is solved again at each angle and the tensions join the rows (sweep_solved.cpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "apps/sinew/commands.hpp"
 #include "apps/sinew/svg_picture.hpp"
+#include "apps/sinew/sweep_solved.hpp"
 #include "engine/pipeline.hpp"
 #include "report/output.hpp"
 #include "report/table.hpp"
@@ -61,7 +63,7 @@ std::string render(const SweepArgs& args, const ir::Model& m, const std::string&
     w.field("joint", joint).key("rows").begin_array();
     for (const auto& r : rows)
       w.begin_object()
-          .field("flexion_deg", r.flexion / kDeg)
+          .field("flexion_deg", svg::sweep_degrees(r.flexion))
           .field("element", m.element(r.element).name)
           .field("length_mm", r.length)
           .field("excursion_mm", r.excursion)
@@ -76,16 +78,17 @@ std::string render(const SweepArgs& args, const ir::Model& m, const std::string&
   if (args.format == "csv") {
     std::string out = "joint,flexion_deg,element,length_mm,excursion_mm,moment_arm_mm\n";
     for (const auto& r : rows)
-      out += fmt::format("{},{},{},{},{},{}\n", csv_text(joint), csv_num(r.flexion / kDeg),
-                         csv_text(m.element(r.element).name), csv_num(r.length),
-                         csv_num(r.excursion), csv_num(r.moment_arm));
+      out +=
+          fmt::format("{},{},{},{},{},{}\n", csv_text(joint),
+                      csv_num(svg::sweep_degrees(r.flexion)), csv_text(m.element(r.element).name),
+                      csv_num(r.length), csv_num(r.excursion), csv_num(r.moment_arm));
     return out;
   }
   Table t({"flexion (deg)", "element", "length (mm)", "excursion (mm)", "moment arm (mm)"},
           {true, false, true, true, true});
   for (const auto& r : rows)
-    t.add({fixed(r.flexion / kDeg), m.element(r.element).name, fixed(r.length), fixed(r.excursion),
-           fixed(r.moment_arm)});
+    t.add({fixed(svg::sweep_degrees(r.flexion)), m.element(r.element).name, fixed(r.length),
+           fixed(r.excursion), fixed(r.moment_arm)});
   return fmt::format(
              "joint `{}` turned about its flexion axis (kinematic: the network is not "
              "re-solved)\n\n",
@@ -124,6 +127,7 @@ int sweep(const SweepArgs& args, const ir::Model& m, Session& session) {
   if (j == joints.end())
     return usage(fmt::format("`{}` has no joint `{}` (a node where exactly two bones end)",
                              m.source, range->joint));
+  if (args.solve) return solved_sweep(args, m, which, c, *j, range->flexions, session);
   const auto rows = runtime::excursion_sweep(m, x, *j, range->flexions);
   if (!write_output(render(args, m, range->joint, rows), args.output, session)) return kUsage;
   return kOk;
@@ -141,6 +145,9 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& args) {
                   "table (default), csv, json or svg (moment arm and excursion against angle)")
       ->check(CLI::IsMember({"table", "csv", "json", "svg"}));
   sub->add_option("-o,--output", args.output, "write results here (whole or not at all)");
+  sub->add_flag("--solve", args.solve,
+                "solve the case again at every angle: each strand's tension per posture "
+                "(default: kinematic, the network as solved once)");
   add_common_options(*sub, args.common);
   return sub;
 }

@@ -82,3 +82,11 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tables_test.py
                    $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tables)
 endif()
+
+# Issue 18's re-solved posture sweeps (`sinew sweep --solve`): closed forms over a pulley with
+# a slack strand and a free junction, the formats against each other, a posture not held.
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_sweep_solved
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_solved_test.py
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_solved)
+endif()

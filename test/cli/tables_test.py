@@ -182,6 +182,30 @@ def test_batch_default_unchanged_and_resume():
     check(p.returncode == 2 and "--table" in p.stderr, f"--table tendons: exit {p.returncode}")
 
 
+def test_batch_table_from_spec():
+    # The spec's "table" key is --table: the same table byte for byte; --table overrides it;
+    # an unknown name is E0021 with a caret in the spec.
+    model = ROOT / "examples/batch/rhombus.sinew"
+    spec = WORK / "table_spec.json"
+    spec.write_text(json.dumps({"files": [str(model)], "params": {"tendon_L": "43mm,45mm"},
+                                "table": "nodes"}))
+    a, b, c = WORK / "spec_nodes.csv", WORK / "flag_nodes.csv", WORK / "spec_joints.csv"
+    p = sinew("batch", "--spec", spec, "-o", a, "--no-progress")
+    q = sinew("batch", model, "--param", "tendon_L=43mm,45mm", "--table", "nodes", "-o", b,
+              "--no-progress")
+    check(p.returncode == 0 and q.returncode == 0 and
+          a.read_text().splitlines()[1:] == b.read_text().splitlines()[1:],
+          f"spec table: exit {p.returncode} {p.stderr[-300:]}")
+    r = sinew("batch", "--spec", spec, "--table", "joints", "-o", c, "--no-progress")
+    header = json.loads(c.read_text().splitlines()[0][len("# sinew-batch "):])
+    check(r.returncode == 0 and header["plan"].get("table") == "joints" and
+          ",joint,proximal,distal," in c.read_text().splitlines()[1], f"--table over spec: {r.returncode}")
+    spec.write_text(json.dumps({"files": [str(model)], "table": "tendons"}))
+    p = sinew("batch", "--spec", spec, "--no-progress")
+    check(p.returncode == 2 and "E0021" in p.stderr and "`table` is one of" in p.stderr
+          and "^" in p.stderr, f"bad spec table: exit {p.returncode} {p.stderr[-300:]}")
+
+
 def test_sweep_svg():
     args = ["sweep", ARMS, "--joint", "J=60..90deg:5deg"]
     p = sinew(*args, "--format", "csv")

@@ -1,0 +1,45 @@
+// Re-solved posture sweeps (docs/physics.md, "Posture sweeps"): turn one joint's distal side
+// (its held nodes, hinge and slider planes and fixed surfaces) to each flexion angle, solve
+// the case again there, warm-started from the previous posture, and tabulate every strand
+// (not bone): its tension, wrapped length, excursion and — when it crosses the joint — its
+// moment arm at that equilibrium. Point loads keep their direction in space. Units: mm, N, rad.
+#pragma once
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "ir/model.hpp"
+#include "runtime/arms.hpp"
+#include "runtime/excursion.hpp"
+#include "runtime/solve.hpp"
+
+namespace sinew::runtime {
+
+/// One posture: the angle asked for, the solve there and, when it converged and held the
+/// angle, one row per strand of PostureSweep::strands.
+struct Posture {
+  double flexion = 0;              ///< rad, asked for (0: bones in line)
+  double solved_flexion = 0;       ///< rad, the joint's flexion at the solved positions
+  ir::Model model;                 ///< the model turned to this posture (as solved)
+  CaseResult result;               ///< the solve at this posture (the model's ids)
+  bool held = false;               ///< converged, and the solved flexion is the one asked for
+  std::vector<ExcursionRow> rows;  ///< with tensions; empty unless `held`
+};
+
+struct PostureSweep {
+  std::vector<ir::ElementId> strands;  ///< every element but bones, in element order
+  std::vector<bool> crosses;           ///< per strand: crosses the joint at the first solve
+  std::vector<Posture> postures;       ///< one per angle, in the order asked
+};
+
+/// Sweeps `joint` (found at `solved`, the solve of case `which` of `model`) through
+/// `flexions` (rad, absolute), re-solving case `which` with `options` at each angle.
+/// The excursion of a strand is measured from the first posture that held.
+PostureSweep posture_sweep(const ir::Model& model, const CaseResult& solved,
+                           std::optional<ir::CaseId> which, const SolverOptions& options,
+                           const Joint& joint, std::span<const double> flexions);
+
+/// rad: how far a solved flexion may be from the one asked for and still count as held.
+inline constexpr double kPostureHeldTolerance = 1e-6;
+
+}  // namespace sinew::runtime
