@@ -130,6 +130,7 @@ class Lowerer {
   void joint(const syntax::Stmt& s, const NameRef& name);
   void link(const syntax::Stmt& s, const NameRef& name, ir::ElementKind kind);
   bool apply_node_flags(const syntax::Stmt& s, ir::Node& n);
+  bool apply_flexion(const syntax::Arg& a, bool insertion, ir::Node& n);
   // names.cpp
   std::optional<NameRef> name_of(const syntax::Expr& e);
   std::optional<NameRef> node_ref(const syntax::Expr& e, std::string_view what);

@@ -95,9 +95,31 @@ bool Lowerer::apply_node_flags(const Stmt& s, ir::Node& n) {
   return ok;
 }
 
+// `flexion=(x, y, z)`: the flexion axis of the ball joint at this node (its moment arms, torques
+// and sweeps); a hinge turns about its `axis`, a slider and an insertion are no joint's centre.
+bool Lowerer::apply_flexion(const syntax::Arg& a, bool insertion, ir::Node& n) {
+  auto v = eval_.vector(*a.value, dims::none, "", "a flexion axis");
+  if (!v) return false;
+  const std::optional<ir::Vec3> unit = unit_direction(*v);
+  if (!unit) {
+    diags_.emit(Code::non_positive, a.value->span, "a flexion axis must not be zero",
+                "zero vector");
+    return false;
+  }
+  if (insertion || n.kind == ir::NodeKind::hinge || n.kind == ir::NodeKind::slider) {
+    const std::string kind = insertion ? "an insertion" : "a " + std::string(ir::to_string(n.kind));
+    auto d = diags_.emit(Code::unknown_argument, a.key_span,
+                         "`flexion` declares a ball joint's axis", "this joint is " + kind);
+    if (n.kind == ir::NodeKind::hinge) d.help("a hinge turns about its `axis=`: remove `flexion`");
+    return false;
+  }
+  n.flexion = *unit;
+  return true;
+}
+
 // NAME = JOINT X Y Z R [/FLAGS] | NAME = JOINT (x, y, z) R — lengths in mm when bare.
 void Lowerer::joint(const Stmt& s, const NameRef& name) {
-  bool ok = check_args(s, 0, 4, {"axis", "bone", "t", "contact", "radius", "at"},
+  bool ok = check_args(s, 0, 4, {"axis", "flexion", "bone", "t", "contact", "radius", "at"},
                        "NAME = JOINT X Y Z R [/FLAGS]");
   auto pos = positional(s);
   ir::Node n;
@@ -149,6 +171,8 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
       ok = false;
     }
   }
+  if (const syntax::Arg* fx = keyword(s, "flexion"))
+    ok = apply_flexion(*fx, bone != nullptr, n) && ok;
   if ((n.kind == ir::NodeKind::hinge || n.kind == ir::NodeKind::slider) && !keyword(s, "axis")) {
     diags_.emit(Code::missing_argument, s.span, "a hinge or slider needs `axis=(x, y, z)`",
                 "no axis");

@@ -36,6 +36,7 @@ void node(JsonWriter& w, const Node& n) {
   vec(w, "position_mm", n.position);
   w.field("radius_mm", n.radius);
   vec(w, "axis", n.axis);
+  vec(w, "flexion_axis", n.flexion);
   opt_id(w, "bone", n.bone);
   w.field("t", n.t).key("contacts").begin_array();
   for (SurfaceId s : n.contacts) w.value(s.value);

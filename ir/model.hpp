@@ -54,6 +54,9 @@ struct Node {
   Vec3 position{};         ///< start position, mm
   double radius = 0;       ///< joint radius, mm (legacy `R`)
   Vec3 axis{};             ///< hinge normal or slider direction (unit); zero = derive from links
+  /// The flexion axis declared for a ball joint at this node (`flexion=(x, y, z)`, unit);
+  /// zero: derived from the bones (runtime/arms.hpp, docs/physics.md "Moment arms").
+  Vec3 flexion{};
   std::optional<ElementId> bone;      ///< insertion: the bone element
   double t = 0;            ///< insertion: parameter along the bone, 0..1
   std::vector<SurfaceId> contacts;  ///< surfaces this node may not enter (unilateral)

@@ -89,6 +89,8 @@ class Verifier {
     bool axial = n.kind == NodeKind::hinge || n.kind == NodeKind::slider;
     if (axial && !zero(n.axis) && !unit(n.axis))
       fail(n.prov, what + " has an axis that is not a unit vector");
+    if (!finite(n.flexion) || (!zero(n.flexion) && !unit(n.flexion)))
+      fail(n.prov, what + " has a flexion axis that is not a unit vector");
     for (SurfaceId s : n.contacts)
       if (!surface_ok(s))
         fail(n.prov, fmt::format("{} touches surface id {} out of range", what, s.value));

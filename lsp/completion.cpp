@@ -37,8 +37,9 @@ constexpr const char* kFunctions[] = {"sqrt", "abs",   "sin",   "cos",  "tan", "
                                       "ceil", "round", "hypot", "norm", "dot", "cross", "over"};
 constexpr const char* kLaws[] = {"linear",      "tension_linear", "length_actuator", "toe_linear",
                                  "exponential", "table",          "force_source",    "hill"};
-constexpr const char* kArguments[] = {"axis", "bone", "t",   "radius", "contact", "anchor",
-                                      "via",  "wrap", "law", "normal", "point",   "swap"};
+constexpr const char* kArguments[] = {"axis",    "flexion", "bone", "t",    "radius",
+                                      "contact", "anchor",  "via",  "wrap", "law",
+                                      "normal",  "point",   "swap"};
 
 bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 

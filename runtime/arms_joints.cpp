@@ -27,6 +27,10 @@ namespace {
 
 using Eigen::Vector3d;
 
+/// |n x v| below which a declared flexion axis n is taken as along the distal bone v (unusable:
+/// it would leave no abduction axis), and the derived axis is used instead.
+constexpr double kParallel = 1e-6;
+
 Vector3d vec(const ir::Vec3& v) { return {v[0], v[1], v[2]}; }
 ir::Vec3 arr(const Vector3d& v) { return {v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}; }  // no -0
 
@@ -198,6 +202,10 @@ std::vector<Joint> find_joints(const ir::Model& m, std::span<const ir::Vec3> x) 
     if (j.hinge && vec(node.axis).norm() > 0) {
       const Vector3d given = vec(node.axis).normalized();
       flex = given.dot(flex) < 0 ? Vector3d(-given) : given;  // positive = flexion
+    } else if (const Vector3d given = vec(node.flexion);
+               given.norm() > 0 && given.cross(v).norm() > kParallel) {
+      // declared (`flexion=`), signed like a hinge's axis when the bones bend
+      flex = bends[k].norm() > 0 && given.dot(bends[k]) < 0 ? Vector3d(-given) : given;
     }
     j.axes.push_back({"flexion", arr(flex)});
     if (!j.hinge) {

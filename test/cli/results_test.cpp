@@ -20,9 +20,9 @@ ir::Model two_strands(support::SourceManager& sm) {
   m.source = "v.sinew";
   m.provenance = {
       {support::Span{f, 0, 1}, {}}, {support::Span{f, 28, 29}, {}}, {support::Span{f, 47, 48}, {}}};
-  m.nodes = {{"A", ir::NodeKind::grounded, {0, 0, 0}, 1, {}, {}, 0, {}, ir::ProvId(0)},
-             {"B", ir::NodeKind::free, {10, 0, 0}, 1, {}, {}, 0, {}, ir::ProvId(1)},
-             {"C", ir::NodeKind::grounded, {20, 0, 0}, 1, {}, {}, 0, {}, ir::ProvId(2)}};
+  m.nodes = {{"A", ir::NodeKind::grounded, {0, 0, 0}, 1, {}, {}, {}, 0, {}, ir::ProvId(0)},
+             {"B", ir::NodeKind::free, {10, 0, 0}, 1, {}, {}, {}, 0, {}, ir::ProvId(1)},
+             {"C", ir::NodeKind::grounded, {20, 0, 0}, 1, {}, {}, {}, 0, {}, ir::ProvId(2)}};
   for (int i = 0; i < 2; ++i) {
     ir::Element e;
     e.name = i == 0 ? "AB" : "BC";

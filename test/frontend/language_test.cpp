@@ -323,3 +323,25 @@ TEST_CASE("laws from constructors and the stdlib") {
   CHECK(c.model->elements[1].law.points.size() == 2);
   CHECK(c.model->elements[2].law.params.at(0) == Approx(20));
 }
+
+TEST_CASE("a joint's declared flexion axis: a unit vector on a ball joint only") {
+  Compiled ok;
+  compile_text(
+      ok, "J = JOINT 0 0 0 1 /GROUNDED flexion=(0, 0, 2)\nK = JOINT 1 0 0 1 flexion=(3, 4, 0)\n");
+  REQUIRE(ok.model);
+  CHECK(ok.model->nodes[0].flexion == ir::Vec3{0, 0, 1});
+  CHECK(ok.model->nodes[1].flexion[0] == Approx(0.6));
+  CHECK(ok.model->nodes[1].flexion[1] == Approx(0.8));
+  Compiled zero;
+  compile_text(zero, "J = JOINT 0 0 0 1 /GROUNDED flexion=(0, 0, 0)\n");
+  CHECK(zero.has("E0206"));
+  CHECK(zero.text().find("a flexion axis must not be zero") != std::string::npos);
+  Compiled hinge;
+  compile_text(hinge, "J = JOINT 0 0 0 1 /HINGE axis=(0, 0, 1) flexion=(0, 1, 0)\n");
+  CHECK_FALSE(hinge.model);
+  CHECK(hinge.text().find("`flexion` declares a ball joint's axis") != std::string::npos);
+  CHECK(hinge.text().find("a hinge turns about its `axis=`") != std::string::npos);
+  Compiled unit;
+  compile_text(unit, "J = JOINT 0 0 0 1 /GROUNDED flexion=(1 mm, 0, 0)\n");
+  CHECK_FALSE(unit.model);
+}

@@ -17,7 +17,7 @@ TEST_CASE("IR JSON carries the version and every field", "[ir][json]") {
   REQUIRE(j["nodes"].size() == 4);
   const json& ins = j["nodes"][3];
   for (const char* key :
-       {"name", "kind", "position_mm", "radius_mm", "axis", "bone", "t", "contacts", "prov"})
+       {"name", "kind", "position_mm", "radius_mm", "axis", "flexion_axis", "bone", "t", "contacts", "prov"})
     CHECK(ins.contains(key));
   CHECK(ins["kind"] == "insertion");
   CHECK(ins["bone"] == 0);

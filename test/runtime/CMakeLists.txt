@@ -10,7 +10,7 @@ sinew_test(NAME runtime_alloc_tests
   DEPS sinew::runtime)
 # Moment arms and joint torques: closed forms and exact-vs-finite-difference (runtime/arms.hpp).
 sinew_test(NAME runtime_arms_tests
-  SOURCES arms_test.cpp arms_fd_test.cpp
+  SOURCES arms_test.cpp arms_fd_test.cpp arms_frame_test.cpp
   DEPS sinew::runtime Eigen3::Eigen)
 # Sensitivities: closed forms and against re-solves (runtime/sensitivity.hpp).
 sinew_test(NAME runtime_sensitivity_tests
