@@ -99,7 +99,8 @@ std::vector<ExcursionRow> rows_at(const ir::Model& pose, const CaseResult& c, co
 
 PostureSweep posture_sweep(const ir::Model& model, const CaseResult& solved,
                            std::optional<ir::CaseId> which, const SolverOptions& options,
-                           const Joint& joint, std::span<const double> flexions) {
+                           const Joint& joint, std::span<const double> flexions,
+                           const PostureVisitor& visit) {
   PostureSweep out;
   const std::vector<ir::Vec3> x0 = positions(solved);
   for (size_t i = 0; i < model.elements.size(); ++i) {
@@ -120,15 +121,13 @@ PostureSweep posture_sweep(const ir::Model& model, const CaseResult& solved,
     for (size_t k = 0; k < start.size(); ++k)
       if (joint.node_moves[k]) start[k] = step.point(start[k]);
     const Turn total{centre, Eigen::AngleAxisd(flexion - start_flexion, axis)};
-    Posture p{flexion, 0, posed(model, joint, placed, total, start), {}, false, {}};
-    const ir::Model& pose = p.model;
-    p.result = solve_case(pose, which, options);
-    const std::vector<ir::Vec3> x = positions(p.result);
-    p.solved_flexion = signed_flexion(pose, x, joint, axis);
-    p.held = p.result.report.converged() &&
-             std::abs(p.solved_flexion - flexion) <= kPostureHeldTolerance;
+    const ir::Model pose = posed(model, joint, placed, total, start);
+    const CaseResult result = solve_case(pose, which, options);
+    const std::vector<ir::Vec3> x = positions(result);
+    Posture p{flexion, signed_flexion(pose, x, joint, axis), result.report, false, {}};
+    p.held = p.report.converged() && std::abs(p.solved_flexion - flexion) <= kPostureHeldTolerance;
     if (p.held) {
-      p.rows = rows_at(pose, p.result, joint, out, flexion);
+      p.rows = rows_at(pose, result, joint, out, flexion);
       if (first_lengths.empty())
         for (const ExcursionRow& r : p.rows) first_lengths.push_back(r.length);
       for (size_t k = 0; k < p.rows.size(); ++k)
@@ -136,7 +135,9 @@ PostureSweep posture_sweep(const ir::Model& model, const CaseResult& solved,
       previous = x;
       previous_flexion = flexion;
     }
+    const bool go_on = !visit || visit(pose, result, p);
     out.postures.push_back(std::move(p));
+    if (!go_on) break;
   }
   return out;
 }

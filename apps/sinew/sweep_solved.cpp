@@ -21,12 +21,12 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 
 std::string status_of(const runtime::Posture& p) {
-  return std::string(runtime::to_string(p.result.report.status));
+  return std::string(runtime::to_string(p.report.status));
 }
 
 void json_posture(support::JsonWriter& w, const ir::Model& m, const runtime::Posture& p,
                   const runtime::PostureSweep& s) {
-  const runtime::SolveReport& r = p.result.report;
+  const runtime::SolveReport& r = p.report;
   w.begin_object()
       .field("flexion_deg", svg::sweep_degrees(p.flexion))
       .field("status", status_of(p));
@@ -126,27 +126,29 @@ int solved_sweep(const SweepArgs& args, const ir::Model& m, std::optional<ir::Ca
                  std::span<const double> flexions, Session& session) {
   const std::string name = m.node(joint.node).name;
   const runtime::SolverOptions options = engine::solver_options(args.common, "newton");
-  const runtime::PostureSweep s =
-      runtime::posture_sweep(m, solved, which, options, joint, flexions);
-  bool all_solved = true;
-  for (const auto& p : s.postures) {
+  bool all_solved = true, held = true;
+  const auto report = [&](const ir::Model& pose, const runtime::CaseResult& result,
+                          const runtime::Posture& p) {
     const support::ContextScope at(
         session.diags(),
         {support::Severity::note,
          fmt::format("at {} = {:g} deg of the posture sweep", name, svg::sweep_degrees(p.flexion)),
          std::nullopt});
-    engine::report_result(p.model, p.result, options, session.diags());
-    all_solved = all_solved && p.result.report.converged();
-    if (p.result.report.converged() && !p.held) {
+    engine::report_result(pose, result, options, session.diags());
+    all_solved = all_solved && p.report.converged();
+    held = !p.report.converged() || p.held;
+    if (!held)
       session.diags().emit_global(
           support::Code::bad_option_value,
           fmt::format("`--solve`: case `{}` does not hold `{}` where it is turned: solved at "
                       "{:.6g} deg for {:.6g} deg (its bones move; a case in `mode forces` holds "
                       "them)",
                       solved.name, name, p.solved_flexion / kDeg, svg::sweep_degrees(p.flexion)));
-      return kUsage;
-    }
-  }
+    return held;
+  };
+  const runtime::PostureSweep s =
+      runtime::posture_sweep(m, solved, which, options, joint, flexions, report);
+  if (!held) return kUsage;
   if (!write_output(render(args, m, name, solved.name, s), args.output, session)) return kUsage;
   return all_solved ? kOk : kNotConverged;
 }

@@ -102,6 +102,30 @@ def test_formats_agree():
         check("nan" not in out.lower() and "inf" not in out.lower(), "a non-finite number printed")
 
 
+def test_at_its_own_posture_it_is_run():
+    # A family: the finger's three joints, Models 1 and 2, perturbed placements, every case.
+    # Swept to the angle the case already has, the re-solve is `sinew run`'s solve: every
+    # strand's tension equal to run's within 1e-6 N (both solve to 1e-9 N from nearby starts).
+    finger = ROOT / "studies/extensor/finger.sinew"
+    for sets in ([], ["--set", "shift_B=1.5mm", "--set", "shift_F=-2mm"],
+                 ["--variant", "topology=garcia_elias"]):
+        doc = json.loads(sinew("run", finger, "--format", "json", *sets).stdout)
+        for case in doc["cases"]:
+            want = {e["name"]: e["tension_N"] for e in case["elements"] if e["kind"] != "bone"}
+            for joint in case["joints"]:
+                a = joint["flexion_deg"]
+                p = sinew("sweep", finger, "--joint", f"{joint['name']}={a}..{a}:1", "--solve",
+                          "--case", case["name"], "--format", "json", *sets)
+                what = f"{sets} case {case['name']} {joint['name']}={a}"
+                if not check(p.returncode in (0, 1), f"{what}: exit {p.returncode} {p.stderr[-300:]}"):
+                    continue
+                posture = json.loads(p.stdout)["postures"][0]
+                got = {r["element"]: r["tension_N"] for r in posture["rows"]}
+                check(posture["status"] == "converged" and sorted(got) == sorted(want), what)
+                worst = max(abs(got[k] - want[k]) for k in want)
+                check(worst < 1e-6, f"{what}: tensions differ from run by {worst} N")
+
+
 def test_posture_not_held():
     model = ROOT / "test/golden/cli/posture_joint.sinew"
     p = sinew("sweep", model, "--joint", "PIP=30..40deg:5deg", "--solve")
