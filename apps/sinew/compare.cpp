@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "apps/sinew/command_frame.hpp"
 #include "apps/sinew/commands.hpp"
 #include "apps/sinew/compare_commands.hpp"
 #include "apps/sinew/compare_findings.hpp"
@@ -227,10 +228,7 @@ int run_compare(const CompareArgs& args) {
     code = args.samples > 0 ? run_robustness(args, *ref, *findings, session)
                             : print_table(args, *ref, *findings, session);
   }
-  session.render(args.common);
-  int from_diagnostics = session.exit_code();
-  if (from_diagnostics == kUsage || code == kOk) return from_diagnostics;
-  return code;
+  return finish(session, args.common, code);
 }
 
 CLI::App* add_compare(CLI::App& app, CompareArgs& args) {

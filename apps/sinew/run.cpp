@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "apps/sinew/command_frame.hpp"
 #include "apps/sinew/commands.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/sensitivity_params.hpp"
@@ -131,11 +132,7 @@ int run_run(const RunArgs& args) {
       code = solve_and_print(args, *model, *options, session);
     }
   }
-  session.render(args.common);
-  // A usage or I/O error wins; then "not converged" (3) over the S7001 errors it reported.
-  int from_diagnostics = session.exit_code();
-  if (from_diagnostics == kUsage || code == kOk) return from_diagnostics;
-  return code;
+  return finish(session, args.common, code);
 }
 
 }  // namespace sinew::cli

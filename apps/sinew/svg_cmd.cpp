@@ -1,9 +1,10 @@
 // `sinew svg FILE [--case NAME]`: solve one case and draw the network over its bones.
 #include <fmt/format.h>
 
+#include "apps/sinew/command_frame.hpp"
 #include "apps/sinew/commands.hpp"
-#include "apps/sinew/compare_run.hpp"
 #include "apps/sinew/compare_commands.hpp"
+#include "apps/sinew/compare_run.hpp"
 #include "apps/sinew/svg_picture.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/solve_report.hpp"
@@ -56,26 +57,19 @@ CLI::App* add_svg(CLI::App& app, SvgArgs& args) {
 }
 
 int run_svg(const SvgArgs& args) {
-  Session session;
-  int code = kOk;
-  if (auto options = command_options(args.common, session)) {
-    auto model = compile_and_verify(args.file, *options, session);
-    auto which = model ? pick_case(args, *model, session) : std::nullopt;
-    if (model && which) {
-      runtime::SolverOptions solver = solver_options(args.common, args.solver);
-      runtime::CaseResult result = solve_and_report(*model, *which, solver, session.diags());
-      std::string title =
-          args.title.empty() ? fmt::format("{} - case {}", model->source, result.name) : args.title;
-      if (!write_output(svg::render_network(*model, result, title), args.output, session))
-        code = kUsage;
-      else if (!result.report.converged())
-        code = kNotConverged;
-    }
-  }
-  session.render(args.common);
-  int from_diagnostics = session.exit_code();
-  if (from_diagnostics == kUsage || code == kOk) return from_diagnostics;
-  return code;
+  return on_compiled_model(
+      args.common, args.file, [&](ir::Model& model, const auto&, Session& session) {
+        const auto which = pick_case(args, model, session);
+        if (!which) return kOk;  // (reported)
+        runtime::SolverOptions solver = solver_options(args.common, args.solver);
+        runtime::CaseResult result = solve_and_report(model, *which, solver, session.diags());
+        std::string title = args.title.empty()
+                                ? fmt::format("{} - case {}", model.source, result.name)
+                                : args.title;
+        if (!write_output(svg::render_network(model, result, title), args.output, session))
+          return kUsage;
+        return result.report.converged() ? kOk : kNotConverged;
+      });
 }
 
 }  // namespace sinew::cli

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "apps/sinew/command_frame.hpp"
 #include "apps/sinew/commands.hpp"
 #include "apps/sinew/svg_picture.hpp"
 #include "apps/sinew/sweep_solved.hpp"
@@ -153,16 +154,10 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& args) {
 }
 
 int run_sweep(const SweepArgs& args) {
-  Session session;
-  int code = kOk;
-  if (auto options = command_options(args.common, session)) {
-    if (auto model = compile_and_verify(args.file, *options, session))
-      code = sweep(args, *model, session);
-  }
-  session.render(args.common);
-  const int from_diagnostics = session.exit_code();
-  if (from_diagnostics == kUsage || code == kOk) return from_diagnostics;
-  return code;
+  return on_compiled_model(args.common, args.file,
+                           [&](const ir::Model& model, const auto&, Session& session) {
+                             return sweep(args, model, session);
+                           });
 }
 
 }  // namespace sinew::cli
