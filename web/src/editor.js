@@ -16,14 +16,19 @@ export function offsetOf(doc, line, column) {
   return offset;
 }
 
-export function createEditor(parent, text, onChange) {
+// onCursor(pos): the user moved the cursor (a click, the keys; not a jump made by the page).
+export function createEditor(parent, text, onChange, onCursor = () => {}) {
+  const moved = (u) => u.selectionSet && u.transactions.some((tr) => tr.isUserEvent("select"));
   return new EditorView({
     doc: text,
     parent,
     extensions: [
       basicSetup,
       sinewLanguage,
-      EditorView.updateListener.of((u) => { if (u.docChanged) onChange(); }),
+      EditorView.updateListener.of((u) => {
+        if (u.docChanged) onChange();
+        if (moved(u)) onCursor(u.state.selection.main.head);
+      }),
     ],
   });
 }

@@ -134,6 +134,13 @@ export function showElements(result, onPick, onPickNode) {
 }
 
 export function selectRow(name) {
+  selectRows([name], []);
+}
+
+// The rows of these elements and nodes selected (the statement under the editor's cursor).
+export function selectRows(elements, nodes) {
   for (const tr of document.querySelectorAll("#elements tbody tr"))
-    tr.classList.toggle("selected", tr.dataset.element === name);
+    tr.classList.toggle("selected", elements.includes(tr.dataset.element));
+  for (const tr of document.querySelectorAll("#nodes tbody tr"))
+    tr.classList.toggle("selected", nodes.includes(tr.dataset.node));
 }

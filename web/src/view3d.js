@@ -4,6 +4,7 @@
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { CSS2DRenderer, CSS2DObject } from "three/examples/jsm/renderers/CSS2DRenderer.js";
+import { arrowObjects, forcesOf, scaleOf } from "./arrows.js";
 
 const Z_UP = new THREE.Vector3(0, 0, 1);
 const v3 = (a) => new THREE.Vector3(a[0], a[1], a[2]);
@@ -39,8 +40,13 @@ function arcPoints(p, q, center) {
 export class View {
   // onDragNode(name, delta_mm): a node's sphere was dragged by delta (in its view plane).
   // onPlace, when set, takes the next click as a point (mm) and is cleared (+ node, + surface).
-  constructor(parent, onPick, onPickNode, onDragNode) {
+  // options.draggable false: nodes do not move (the compare views). colorOf(name, row), when
+  // set, gives an element's {color, t} (t in [0, 1]: thickness) instead of its tension's.
+  constructor(parent, onPick, onPickNode, onDragNode, options = {}) {
     this.parent = parent;
+    this.draggable = options.draggable !== false;
+    this.showArrows = true;
+    this.colorOf = null;
     this.onPick = onPick;
     this.onPickNode = onPickNode;
     this.onDragNode = onDragNode;
@@ -108,7 +114,8 @@ export class View {
 
   clear() {
     for (const child of [...this.group.children]) {
-      child.traverse((o) => { if (o.element) o.element.remove(); o.geometry?.dispose(); });
+      // An ArrowHelper's geometries are three's own, shared by every arrow: kept.
+      if (!child.userData.arrow) child.traverse((o) => { if (o.element) o.element.remove(); o.geometry?.dispose(); });
       this.group.remove(child);
     }
   }
@@ -121,11 +128,12 @@ export class View {
     const pos = new Map(ir.nodes.map((n) => [n.name, v3(n.position_mm)]));
     if (solved) for (const n of solved.nodes) pos.set(n.name, v3(n.position_mm));
     const at = (id) => pos.get(ir.nodes[id].name);
+    const first = !this.framed;
+    this.frame([...pos.values()]);
     this.drawSurfaces(ir, at);
     this.drawNodes(ir, at);
     this.drawElements(ir, solved, at);
-    const first = !this.framed;
-    this.frame([...pos.values()]);
+    this.drawArrows(ir, solved, pos);
     if (first) this.look("lateral");
     this.render();
   }
@@ -146,11 +154,10 @@ export class View {
   }
 
   drawNodes(ir, at) {
-    const material = new THREE.MeshPhongMaterial({ color: 0xeeeeee });
-    const grounded = new THREE.MeshPhongMaterial({ color: 0x888888 });
     for (let i = 0; i < ir.nodes.length; ++i) {
       const n = ir.nodes[i];
-      const m = new THREE.Mesh(new THREE.SphereGeometry(0.9, 10, 8), n.kind === "grounded" ? grounded : material);
+      const material = new THREE.MeshPhongMaterial({ color: n.kind === "grounded" ? 0x888888 : 0xeeeeee });
+      const m = new THREE.Mesh(new THREE.SphereGeometry(0.9, 10, 8), material);
       m.position.copy(at(i));
       m.userData.node = n.name;
       const label = document.createElement("div");
@@ -206,8 +213,8 @@ export class View {
         this.group.add(line);
         return;
       }
-      const t = Math.abs(row.tension_N) / max;
-      const material = new THREE.MeshPhongMaterial({ color: tensionColor(t) });
+      const { color, t } = this.colorOf ? this.colorOf(e.name, row) : { color: tensionColor(Math.abs(row.tension_N) / max), t: Math.abs(row.tension_N) / max };
+      const material = new THREE.MeshPhongMaterial({ color });
       for (let k = 0; k + 1 < points.length; ++k) {
         const m = rod(points[k], points[k + 1], 0.25 + 0.9 * t, material);
         m.userData.element = e.name;
@@ -223,12 +230,54 @@ export class View {
     if (!this.framed) { this.controls.target.copy(this.center); this.framed = true; }
   }
 
+  // Reactions and loads (arrows.js), the largest 30% of the model's half-size long; hidden
+  // unless showArrows.
+  drawArrows(ir, solved, pos) {
+    const forces = forcesOf(ir, solved);
+    const reach = this.radius * 0.3;
+    this.mmPerN = scaleOf(forces, reach);
+    for (const a of arrowObjects(forces, (name) => pos.get(name), this.mmPerN, reach * 0.15)) {
+      a.visible = this.showArrows;
+      this.group.add(a);
+    }
+  }
+
+  setArrows(on) {
+    this.showArrows = on;
+    for (const o of this.group.children) if (o.userData.arrow) o.visible = on;
+    this.render();
+  }
+
+  // The arrows drawn: [{kind, node, force_N, length_mm, visible}] (for scripts and tests).
+  arrows() {
+    return this.group.children.filter((o) => o.userData.arrow).map((o) => ({ ...o.userData.arrow, visible: o.visible }));
+  }
+
   // The selected element drawn bright (others as they were).
   select(name) {
+    this.selectMany([name], []);
+  }
+
+  // The names drawn bright: {elements, nodes} (for scripts and tests).
+  highlighted() {
+    const out = { elements: new Set(), nodes: new Set() };
+    this.group.traverse((o) => {
+      if (!o.userData.lit) return;
+      if (o.userData.element) out.elements.add(o.userData.element);
+      if (o.userData.node) out.nodes.add(o.userData.node);
+    });
+    return { elements: [...out.elements], nodes: [...out.nodes] };
+  }
+
+  // Elements and nodes drawn bright (the statement under the editor's cursor).
+  selectMany(elements, nodes) {
     if (!this.renderer) return;
     this.group.traverse((o) => {
-      if (!o.userData.element || !o.material || !o.material.emissive) return;
-      o.material.emissive.setHex(o.userData.element === name ? 0x886600 : 0x000000);
+      if (!o.material || !(o.userData.element || o.userData.node)) return;
+      const on = o.userData.element ? elements.includes(o.userData.element) : nodes.includes(o.userData.node);
+      o.userData.lit = on;
+      if (o.material.emissive) o.material.emissive.setHex(on ? 0xaa8800 : 0x000000);
+      else if (o.isLine) o.material.color.setHex(on ? 0xffcc33 : 0x8fa0b0);  // a slack strand
     });
     this.render();
   }
@@ -262,7 +311,7 @@ export class View {
   }
 
   dragStart(ev) {
-    if (this.onPlace || ev.button !== 0) return;
+    if (!this.draggable || this.onPlace || ev.button !== 0) return;
     const hit = this.ray(ev).intersectObjects(this.group.children, false).find((h) => h.object.userData.node);
     if (!hit) return;
     const mesh = hit.object;
