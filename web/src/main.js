@@ -6,6 +6,8 @@ import { createEditor, showDiagnostics, goToLine } from "./editor.js";
 import * as panels from "./panels.js";
 import { View } from "./view3d.js";
 import * as construct from "./construct.js";
+import { Compare } from "./compare.js";
+import { entitiesAt } from "./cursor.js";
 import { undo, redo } from "@codemirror/commands";
 
 const $ = (id) => document.getElementById(id);
@@ -16,6 +18,7 @@ let checkSeq = 0;
 let solveSeq = 0;
 let timer = 0;
 let checkDiagnostics = [];
+let compare = null;
 
 function setState(s, message = "") {
   document.body.dataset.state = s;
@@ -31,7 +34,27 @@ function elementLine(ir, name) {
   return p && p.span && p.span.file === state.path ? p.span.line : 0;
 }
 
+// The entities made by the statement under the editor's cursor, selected in the tables and the
+// view (cursor.js); kept over the next solves until the cursor moves again.
+function cursorMoved(pos) {
+  state.selected = entitiesAt(modelIr(), editor.state.doc, state.path, pos);
+  showSelection();
+}
+
+function showSelection() {
+  const sel = state.selected || { elements: [], nodes: [] };
+  window.studio.selected = sel;
+  panels.selectRows(sel.elements, sel.nodes);
+  if (view) view.selectMany(sel.elements, sel.nodes);
+}
+
+function showArrowScale() {
+  const n = view && view.mmPerN ? 10 / view.mmPerN : 0;
+  $("arrow-scale").textContent = n && $("show-arrows").checked ? `10 mm = ${Number(n.toPrecision(3))} N` : "";
+}
+
 function pick(name) {
+  state.selected = { elements: [name], nodes: [] };
   panels.selectRow(name);
   if (view) view.select(name);
   const line = elementLine(state.solveIr, name);
@@ -131,7 +154,10 @@ async function solveNow() {
   panels.showReport(reply.result);
   panels.showElements(c && c.converged ? reply.result : null, pick, pickNode);
   if (view) view.show(reply.ir, reply.result);
+  showSelection();
+  showArrowScale();
   setState(c && c.converged ? "solved" : "failed", c ? `${c.name}: ${c.status}` : "no result: see the diagnostics");
+  if (compare && compare.isOpen()) compare.run();  // the editor's text is one of the models
 }
 
 async function checkNow() {
@@ -177,7 +203,8 @@ async function open(path) {
   state.sets = {};
   state.variants = {};
   if (editor) editor.destroy();
-  editor = createEditor($("editor"), file.text, changed);
+  state.selected = null;
+  editor = createEditor($("editor"), file.text, changed, cursorMoved);
   window.studio.editor = editor;
   await checkNow();
 }
@@ -205,6 +232,10 @@ function wire() {
   $("file").addEventListener("change", () => open($("file").value));
   $("view-dorsal").addEventListener("click", () => view && view.look("dorsal"));
   $("view-lateral").addEventListener("click", () => view && view.look("lateral"));
+  $("show-arrows").addEventListener("change", () => {
+    if (view) view.setArrows($("show-arrows").checked);
+    showArrowScale();
+  });
 }
 
 async function main() {
@@ -212,10 +243,15 @@ async function main() {
   wire();
   view = new View($("view"), pick, pickNode, dragNode);
   window.studio.view = view;
-  const { files } = await api.listFiles();
-  $("file").replaceChildren(...files.map((f) => Object.assign(document.createElement("option"), { value: f.path, textContent: f.path })));
-  if (!files.length) return setState("failed", "no file given: run `sinew studio FILE`");
-  await open(files[0].path);
+  const { files: given } = await api.listFiles();
+  const paths = given.map((f) => f.path);
+  const files = paths.filter((p) => !p.endsWith(".csv"));  // a .csv is a reference table
+  $("file").replaceChildren(...files.map((p) => Object.assign(document.createElement("option"), { value: p, textContent: p })));
+  compare = new Compare({ files: paths, path: () => state.path, text, ir: () => state.checkIr, state });
+  compare.wire();
+  window.studio.compare = compare;
+  if (!files.length) return setState("failed", "no model file given: run `sinew studio FILE`");
+  await open(files[0]);
 }
 
 main().catch((e) => setState("failed", e.message));
