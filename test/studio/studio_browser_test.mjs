@@ -7,6 +7,7 @@ import { execFileSync, spawn } from "node:child_process";
 import { copyFileSync, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { join } from "node:path";
+import * as steps from "./studio_browser_steps.mjs";
 
 const [sinew, root, work] = process.argv.slice(2);
 const CHROMIUM = process.env.SINEW_CHROMIUM || "/usr/bin/chromium";
@@ -19,6 +20,11 @@ rmSync(work, { recursive: true, force: true });
 mkdirSync(work, { recursive: true });
 const model = join(work, "finger.sinew");
 copyFileSync(join(root, "studies/extensor/finger.sinew"), model);
+// For the compare view: a second model (case I with EC at 20 N) and the paper's table.
+const modelB = join(work, "finger-b.sinew");
+writeFileSync(modelB, readFileSync(model, "utf8").replace("case I {\n  force EC 25 N", "case I {\n  force EC 20 N"));
+const reference = join(work, "paper_table.csv");
+copyFileSync(join(root, "studies/extensor/paper_table.csv"), reference);
 let failures = 0;
 const expect = (what, ok, detail = "") => {
   console.log(`${ok ? "ok  " : "FAIL"} ${what}${ok || !detail ? "" : `: ${detail}`}`);
@@ -201,7 +207,7 @@ function addedFileOf(text) {
 }
 
 function startStudio() {
-  const proc = spawn(sinew, ["studio", model, "--port", "0", "--no-open"], { stdio: ["ignore", "pipe", "inherit"] });
+  const proc = spawn(sinew, ["studio", model, modelB, reference, "--port", "0", "--no-open"], { stdio: ["ignore", "pipe", "inherit"] });
   return new Promise((resolve, reject) => {
     let out = "";
     proc.stdout.on("data", (d) => {
@@ -219,6 +225,13 @@ async function run(page, url) {
   await page.waitForFunction(() => document.body.dataset.state === "solved", { timeout: 60000 });
   compare("open, case I", await pageTensions(page), cliTensions(model, ["--case", "I"]));
   await shot("1-solved");
+
+  const ctx = { page, sinew, work, model, modelB, reference, expect, shot, currentText, compareText, showView,
+    settle: (action, want) => settle(page, action, want) };
+  await steps.arrows(ctx);
+  await steps.cursor(ctx);
+  await steps.compareView(ctx);
+  compare("after the compare view, case I", await pageTensions(page), cliTensions(model, ["--case", "I"]));
 
   // A misspelled name: the diagnostic the CLI gives for the same text, at its line.
   const text = readFileSync(model, "utf8");
