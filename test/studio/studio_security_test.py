@@ -25,8 +25,9 @@ def expect(what, ok, detail=""):
         FAILURES.append(what)
 
 
-def start(model, port="0"):
-    proc = subprocess.Popen([SINEW, "studio", str(model), "--port", port, "--no-open"],
+def start(model, port="0", more=()):
+    proc = subprocess.Popen([SINEW, "studio", str(model), *map(str, more), "--port", port,
+                             "--no-open"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = proc.stdout.readline()
     m = re.search(r"http://127\.0\.0\.1:(\d+)/\?token=([0-9a-f]+)", line)
@@ -52,6 +53,33 @@ def request(port, method, path, headers=None, body=None):
     data = res.read().decode(errors="replace")
     conn.close()
     return res.status, res.getheader("Set-Cookie") or "", data
+
+
+def reference_tables():
+    """The compare view's reference table is a given `.csv` FILE, read through /api/file like
+    a model: that one is readable, a table beside it that was not given is refused."""
+    model = WORK / "finger.sinew"
+    table = WORK / "paper_table.csv"
+    shutil.copy(ROOT / "studies/extensor/paper_table.csv", table)
+    stray = WORK / "stray.csv"
+    stray.write_text("case,inputs,element,model1_N,model2_N,pct_change\n")
+    proc, port, token = start(model, more=[table])
+    tok = {"X-Sinew-Token": token}
+    try:
+        status, _, body = request(port, "GET", "/api/files", tok)
+        listed = [f["path"] for f in json.loads(body)["files"]] if status == 200 else []
+        expect("a given reference table is listed with the model",
+               [os.path.basename(p) for p in listed] == ["finger.sinew", "paper_table.csv"])
+        status, _, body = request(port, "GET", f"/api/file?path={table}", tok)
+        expect("read of the given reference table: 200, its text",
+               status == 200 and json.loads(body)["text"] == table.read_text())
+        expect("read of a reference table not given: 403",
+               request(port, "GET", f"/api/file?path={stray}", tok)[0] == 403)
+        expect("the reference table without the token: 403",
+               request(port, "GET", f"/api/file?path={table}")[0] == 403)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=20)
 
 
 def main():
@@ -124,6 +152,7 @@ def main():
     missing = subprocess.run([SINEW, "studio", str(WORK / "nope.sinew"), "--no-open"],
                              capture_output=True, text=True, timeout=30)
     expect("a missing file: exit 2, E0001", missing.returncode == 2 and "E0001" in missing.stderr)
+    reference_tables()
     print(f"{len(FAILURES)} failures")
     return 1 if FAILURES else 0
 
