@@ -33,6 +33,17 @@ export class Compare {
   }
 
   models() { return this.host.files.filter((p) => !isReference(p)); }
+
+  // Another file in the editor: A follows it, and other files are read again.
+  reset() {
+    this.sides = { a: null, b: null };
+    this.irs.clear();
+    if (this.isOpen()) this.open().catch((e) => this.failed(e));
+  }
+
+  setArrows(on) {
+    for (const v of Object.values(this.views || {})) v.setArrows(on);
+  }
   isOpen() { return $("compare-box").open; }
 
   async sideModel(path) {
@@ -67,6 +78,7 @@ export class Compare {
       this.views = { a: new View($("compare-view-a"), pick, none, none, { draggable: false }),
         b: new View($("compare-view-b"), pick, none, none, { draggable: false }) };
       window.studio.compareViews = this.views;
+      this.setArrows($("show-arrows").checked);
     }
     if (!this.sides.a) await this.defaults();
     await this.showControls();

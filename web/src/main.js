@@ -207,6 +207,7 @@ async function open(path) {
   editor = createEditor($("editor"), file.text, changed, cursorMoved);
   window.studio.editor = editor;
   await checkNow();
+  if (compare && compare.sides.a && compare.sides.a.path !== state.path) compare.reset();
 }
 
 async function saveNow() {
@@ -234,6 +235,7 @@ function wire() {
   $("view-lateral").addEventListener("click", () => view && view.look("lateral"));
   $("show-arrows").addEventListener("change", () => {
     if (view) view.setArrows($("show-arrows").checked);
+    if (compare) compare.setArrows($("show-arrows").checked);
     showArrowScale();
   });
 }
