@@ -229,7 +229,9 @@ export async function compareView(ctx) {
   await page.$eval("#reference-box", (e) => e.scrollIntoView({ block: "end" }));
   await ctx.shot("11b-compare-reference");
 
+  const started = Date.now();
   state = await compared(page, () => page.select("#compare-case", "II"));
+  console.log(`measured: a comparison (two solves, the views and tables) ${Date.now() - started} ms after the case select`);
   await checkCompare(ctx, "case II", tensions(ctx, model, ["--case", "II", ...winslow]), tensions(ctx, model, ["--case", "II", ...garcia]));
   await checkReference(ctx, "case II", "II", models);
 
