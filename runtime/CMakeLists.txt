@@ -2,7 +2,8 @@
 # Depends on support, ir and geometry (the wrap geometry); Eigen stays inside (solve.hpp has none).
 sinew_library(NAME runtime
   SOURCES laws.cpp packed.cpp state.cpp surface_check.cpp relax.cpp newton.cpp unloaded.cpp
-          solve.cpp kept.cpp generate.cpp factor.cpp floor.cpp equilibrium.cpp strategy.cpp
+          solve.cpp kept.cpp newton_setup.cpp setup_cache.cpp generate.cpp factor.cpp floor.cpp
+          equilibrium.cpp strategy.cpp
           arms.cpp arms_joints.cpp excursion.cpp sensitivity.cpp sensitivity_outputs.cpp
   DEPS sinew::support sinew::ir sinew::geometry Eigen3::Eigen fmt::fmt)
 

@@ -241,6 +241,30 @@ void SparseFactor::fall_back_to_simplicial(const Sparse& upper) {
   ldlt_.analyze_in_place(upper);
 }
 
+void SparseFactor::copy_analysis(const SparseFactor& from) {
+  backend_ = from.backend_;
+  ldlt_.copy_analysis(from.ldlt_);
+  pivots_ = from.pivots_;
+  cholmod_.reset();
+  if (from.cholmod_ == nullptr) return;
+  cholmod_ = std::make_unique<Cholmod>();
+  cholmod_common& c = cholmod_->common;
+  const cholmod_common& given = from.cholmod_->common;
+  // The settings analyze() left that factorize() reads.
+  c.nmethods = given.nmethods;
+  c.method[0].ordering = given.method[0].ordering;
+  c.postorder = given.postorder;
+  c.supernodal = given.supernodal;
+  c.final_ll = given.final_ll;
+  cholmod_->lower = from.cholmod_->lower;
+  cholmod_->to_lower = from.cholmod_->to_lower;
+  cholmod_->lnz = from.cholmod_->lnz;
+  if (from.cholmod_->factor == nullptr) return;
+  const SerialOpenMP serial;
+  cholmod_->factor = cholmod_copy_factor(from.cholmod_->factor, &c);
+  if (cholmod_->factor == nullptr) throw std::runtime_error("cholmod_copy_factor failed");
+}
+
 #else  // no CHOLMOD: the simplicial backend only
 
 struct SparseFactor::Cholmod {};
@@ -254,6 +278,11 @@ bool SparseFactor::factorize(const Sparse& upper) {
   return ldlt_.info() == Eigen::Success;
 }
 void SparseFactor::fall_back_to_simplicial(const Sparse&) {}
+void SparseFactor::copy_analysis(const SparseFactor& from) {
+  backend_ = from.backend_;
+  ldlt_.copy_analysis(from.ldlt_);
+  pivots_ = from.pivots_;
+}
 
 #endif
 

@@ -47,6 +47,11 @@ class SparseFactor {
   /// The supernodal factor failed where the simplicial one would report a tiny pivot (a
   /// singular matrix): switch to the simplicial backend (allocates; outside the loop).
   void fall_back_to_simplicial(const Sparse& upper);
+  /// Becomes what `from` was after ordering() and analyze() (its backend, ordering state and
+  /// symbolic factor), dropping any numeric factor of its own: a factor analysed once for a
+  /// shape serves every solver of it (newton_setup.hpp). `from` must not have been factorised.
+  /// Allocates; `from` is only read (safe from many threads at once).
+  void copy_analysis(const SparseFactor& from);
 
   Backend backend() const { return backend_; }
 
@@ -64,6 +69,23 @@ class SparseFactor {
     void analyze_in_place(const Sparse& a) {
       this->analyzePattern(a);
       this->m_diag.resize(a.rows());
+    }
+    /// The analysis of `from` (Eigen's solvers are not copyable: every member by hand; the
+    /// private "initialized" flag is set the one way Eigen allows, by analysing a 0 x 0
+    /// matrix, whose state the copies below then replace).
+    void copy_analysis(const Ldlt& from) {
+      if (from.m_analysisIsOk) this->analyzePattern_preordered(Sparse(0, 0), true);
+      this->m_info = from.m_info;
+      this->m_factorizationIsOk = from.m_factorizationIsOk;
+      this->m_analysisIsOk = from.m_analysisIsOk;
+      this->m_matrix = from.m_matrix;
+      this->m_diag = from.m_diag;
+      this->m_parent = from.m_parent;
+      this->m_nonZerosPerCol = from.m_nonZerosPerCol;
+      this->m_P = from.m_P;
+      this->m_Pinv = from.m_Pinv;
+      this->m_shiftOffset = from.m_shiftOffset;
+      this->m_shiftScale = from.m_shiftScale;
     }
   };
   struct Cholmod;

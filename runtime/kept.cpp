@@ -1,5 +1,6 @@
 #include "runtime/kept.hpp"
 
+#include "runtime/newton_setup.hpp"
 #include "runtime/solvers.hpp"
 #include "runtime/strategy.hpp"
 
@@ -31,7 +32,7 @@ bool same_structure(const Model& a, const Model& b) {
       return false;
   for (size_t e = 0; e < a.elements(); ++e)
     if (a.laws[e].kind != b.laws[e].kind) return false;
-  return true;
+  return shape_of(a, Factorization::automatic) == shape_of(b, Factorization::automatic);
 }
 
 bool KeptSolver::rebase(const ir::Model& ir_model) {
@@ -53,7 +54,7 @@ CaseResult KeptSolver::solve_cold() {
     report = relax(model_, state, options_);
     check_report(model_, state, options_.threshold, report);
   } else {
-    report = solve_newton(model_, options_, state);
+    report = solve_newton(model_, options_, state, &setups_);
     if (report.converged()) last_q_ = state.q;
   }
   return collect_result(*ir_, model_, state, std::move(report),
@@ -65,7 +66,10 @@ CaseResult KeptSolver::solve(bool warm) {
   if (options_.solver == SolverKind::relax || last_q_.size() == 0 || model_.dof == 0) {
     out = solve_cold();
   } else {
-    if (!newton_) newton_ = std::make_unique<NewtonSolver>(model_, options_);
+    if (!newton_)
+      newton_ = std::make_unique<NewtonSolver>(model_, options_,
+                                               setups_.setup(model_, options_.factorization));
+    newton_->refresh();
     newton_->restart(warm ? last_q_ : Eigen::VectorXd::Zero(model_.dof));
     SolveReport report = newton_->run();
     const bool ok =

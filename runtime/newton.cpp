@@ -3,7 +3,8 @@
 //  part of a strut in compression and negative tangents are dropped, so it is PSD), mapped to
 //  generalized coordinates; Levenberg-Marquardt damping mu diag(H); backtracking line search
 //  on the energy; active contacts get a stiff normal penalty and are projected back after a
-//  step. The sparse pattern and the fill-reducing ordering are computed once.
+//  step. The sparse pattern, the fill-reducing ordering and the symbolic factorisation are
+//  the shape's (newton_setup.hpp): built once per solver, or once per shape and kept.
 #include <fmt/format.h>
 
 #include <Eigen/SparseCore>
@@ -13,6 +14,7 @@
 
 #include "runtime/factor.hpp"
 #include "runtime/floor.hpp"
+#include "runtime/newton_setup.hpp"
 #include "runtime/solvers.hpp"
 #include "runtime/unloaded.hpp"
 
@@ -32,20 +34,19 @@ struct NewtonSolver::Impl {
 
   const Model& model;
   SolverOptions options;
+  std::shared_ptr<const NewtonSetup> setup;  ///< the shape's pattern, ordering and slots
+  const std::vector<int>& perm;              ///< dof -> row in `hessian` (setup's ordering)
   Workspace ws;
   Workspace trial;  ///< the line search's candidate state, swapped into ws when accepted
   Sparse hessian;   ///< dof x dof, upper triangle, rows/cols permuted by `perm`
   SparseFactor factor;
-  std::vector<int> perm;       ///< dof -> row in `hessian` (fill-reducing ordering)
-  std::vector<double*> diag;   ///< dof (permuted): pointers to the diagonal values
-  Eigen::VectorXd diag0;       ///< permuted: undamped diagonal
-  Eigen::VectorXd rhs, step;   ///< permuted rhs / dof-ordered Newton step, mm
-  std::vector<Vector3d> grad;  ///< per path position: dl/dx of the current element
-  /// Scatter slots: for element e and path positions (a, b), pair_slot[pair_base[e] + a * count
-  /// + b] is where that node block's entries start in `slots`, in add_node_block's order; each
-  /// is an index into the Hessian's values, or -1 (lower triangle).
-  std::vector<uint32_t> pair_base, pair_slot;
-  std::vector<int32_t> slots;
+  std::vector<double*> diag;               ///< dof (permuted): pointers to the diagonal values
+  Eigen::VectorXd diag0;                   ///< permuted: undamped diagonal
+  Eigen::VectorXd rhs, step;               ///< permuted rhs / dof-ordered Newton step, mm
+  std::vector<Vector3d> grad;              ///< per path position: dl/dx of the current element
+  const std::vector<uint32_t>& pair_base;  ///< the setup's scatter slots (newton_setup.hpp)
+  const std::vector<uint32_t>& pair_slot;
+  const std::vector<int32_t>& slots;
   std::vector<uint8_t> identity;  ///< per node: basis is the identity (a free node)
   double mu = 0;                  ///< LM damping factor (relative to diag(H))
   int iterations = 0;
@@ -73,7 +74,14 @@ struct NewtonSolver::Impl {
   Eigen::Matrix3Xd move;                 ///< 3 x n: node moves of a correction step, mm
   std::vector<uint8_t> unloaded;         ///< per node: 1 when it carries no force (set at the end)
 
-  Impl(const Model& m, const SolverOptions& o) : model(m), options(o) {
+  Impl(const Model& m, const SolverOptions& o, std::shared_ptr<const NewtonSetup> given)
+      : model(m),
+        options(o),
+        setup(given ? std::move(given) : build_setup(m, o.factorization)),
+        perm(setup->perm),
+        pair_base(setup->pair_base),
+        pair_slot(setup->pair_slot),
+        slots(setup->slots) {
     if (o.max_iterations > 0) cap = o.max_iterations;
     init_workspace(model, ws);
     init_workspace(model, trial);
@@ -87,9 +95,39 @@ struct NewtonSolver::Impl {
     saved_tension.assign(model.elements(), 0.0);
     original_tension.assign(model.elements(), 0.0);
     move = Eigen::Matrix3Xd::Zero(3, col(model.nodes()));
-    build_pattern();
+    adopt_setup();
     project_contacts(model, ws.q, ws.x);  // a start inside a surface begins on it
     evaluate(model, ws);
+  }
+
+  /// The solver's own copy of the set-up's pattern (its values) and analysed factor.
+  void adopt_setup() {
+    const auto n = static_cast<size_t>(model.dof);
+    hessian = setup->hessian;
+    diag.assign(n, nullptr);
+    for (size_t i = 0; i < n; ++i) diag[i] = hessian.valuePtr() + setup->diag[i];
+    diag0 = Eigen::VectorXd::Zero(model.dof);
+    rhs = Eigen::VectorXd::Zero(model.dof);
+    step = Eigen::VectorXd::Zero(model.dof);
+    factor.copy_analysis(setup->factor);
+    identity.assign(model.nodes(), 0);
+    mark_identity();
+  }
+
+  /// Which nodes take the free-node fast path of add_pair_block (their bases are numbers).
+  void mark_identity() {
+    for (size_t i = 0; i < model.nodes(); ++i)
+      identity[i] = model.dof_count[i] == 3 && model.basis[i].isIdentity(0) ? 1 : 0;
+  }
+
+  /// What the solver read from the model's numbers at construction, read again (the loads
+  /// behind the unloaded-node test, the bases), and the factor's backend as set up (a
+  /// mechanism check may have fallen back to the simplicial one): then restart(q) computes
+  /// what a new solver on the same model would. Allocates only after such a fallback.
+  void refresh() {
+    mark_loaded(model, incidence);
+    mark_identity();
+    if (factor.backend() != setup->factor.backend()) factor.copy_analysis(setup->factor);
   }
 
   void restart(const Eigen::VectorXd& q) {
@@ -106,105 +144,6 @@ struct NewtonSolver::Impl {
     exact = true;
     at_floor = {};
     std::fill(unloaded.begin(), unloaded.end(), 0);
-  }
-
-  // ---- pattern and ordering ---------------------------------------------------------------
-  template <class Fn>
-  void for_each_dof_of_node(size_t node, Fn&& fn) const {
-    for (size_t k = 0; k < 2; ++k) {
-      const size_t p = static_cast<size_t>(model.source[node][k]);
-      if (model.weight[node][k] == 0 || model.dof_offset[p] < 0) continue;
-      for (uint8_t j = 0; j < model.dof_count[p]; ++j) fn(model.dof_offset[p] + j);
-    }
-  }
-
-  void build_pattern() {
-    const int n = model.dof;
-    std::vector<Eigen::Triplet<double>> pairs;
-    for (int i = 0; i < n; ++i) pairs.emplace_back(i, i, 1.0);
-    for (size_t e = 0; e < model.elements(); ++e)
-      for (uint32_t a = model.path_begin[e]; a < model.path_begin[e + 1]; ++a)
-        for (uint32_t b = model.path_begin[e]; b < model.path_begin[e + 1]; ++b)
-          for_each_dof_of_node(static_cast<size_t>(model.path_nodes[a]), [&](int r) {
-            for_each_dof_of_node(static_cast<size_t>(model.path_nodes[b]),
-                                 [&](int c) { pairs.emplace_back(r, c, 1.0); });
-          });
-    // A contact's normal spring couples its node's coordinates even where no element meets
-    // the node (coeffRef would insert and move the values that `diag` points into).
-    for (const auto& contact : model.contacts) {
-      const auto node = static_cast<size_t>(contact.node);
-      for_each_dof_of_node(node, [&](int r) {
-        for_each_dof_of_node(node, [&](int c) { pairs.emplace_back(r, c, 1.0); });
-      });
-    }
-    Sparse full(n, n);
-    full.setFromTriplets(pairs.begin(), pairs.end());
-    perm = factor.ordering(full, options.factorization);
-    std::vector<Eigen::Triplet<double>> upper;
-    for (const auto& t : pairs) {
-      const int r = perm[static_cast<size_t>(t.row())], c = perm[static_cast<size_t>(t.col())];
-      if (r <= c) upper.emplace_back(r, c, 0.0);
-    }
-    hessian.resize(n, n);
-    hessian.setFromTriplets(upper.begin(), upper.end());
-    hessian.makeCompressed();
-    diag.assign(static_cast<size_t>(n), nullptr);
-    for (int i = 0; i < n; ++i) diag[static_cast<size_t>(i)] = &hessian.coeffRef(i, i);
-    diag0 = Eigen::VectorXd::Zero(n);
-    rhs = Eigen::VectorXd::Zero(n);
-    step = Eigen::VectorXd::Zero(n);
-    factor.analyze(hessian);
-    build_slots();
-  }
-
-  /// Index of entry (r, c), r <= c, in the compressed upper Hessian's values.
-  int32_t value_index(int r, int c) const {
-    const int* inner = hessian.innerIndexPtr();
-    const int* first = inner + hessian.outerIndexPtr()[c];
-    const int* last = inner + hessian.outerIndexPtr()[c + 1];
-    const int* at = std::lower_bound(first, last, r);
-    return static_cast<int32_t>(at - inner);
-  }
-
-  void build_slots() {
-    identity.assign(model.nodes(), 0);
-    for (size_t i = 0; i < model.nodes(); ++i)
-      identity[i] = model.dof_count[i] == 3 && model.basis[i].isIdentity(0) ? 1 : 0;
-    pair_base.assign(model.elements() + 1, 0);
-    for (size_t e = 0; e < model.elements(); ++e) {
-      const uint32_t count = model.path_begin[e + 1] - model.path_begin[e];
-      pair_base[e + 1] = pair_base[e] + count * count;
-    }
-    pair_slot.assign(pair_base.back(), 0);
-    for (size_t e = 0; e < model.elements(); ++e) {
-      const uint32_t begin = model.path_begin[e], count = model.path_begin[e + 1] - begin;
-      for (uint32_t a = 0; a < count; ++a)
-        for (uint32_t b = 0; b < count; ++b) {
-          pair_slot[pair_base[e] + a * count + b] = static_cast<uint32_t>(slots.size());
-          for_each_entry(static_cast<size_t>(model.path_nodes[begin + a]),
-                         static_cast<size_t>(model.path_nodes[begin + b]), [&](int r, int c) {
-                           const int pr = perm[static_cast<size_t>(r)];
-                           const int pc = perm[static_cast<size_t>(c)];
-                           slots.push_back(pr <= pc ? value_index(pr, pc) : -1);
-                         });
-        }
-    }
-  }
-
-  /// Visits the (row dof, column dof) entries of node block (i, j) in add_node_block's order.
-  template <class Fn>
-  void for_each_entry(size_t i, size_t j, Fn&& fn) const {
-    for (size_t ki = 0; ki < 2; ++ki) {
-      const size_t pi = static_cast<size_t>(model.source[i][ki]);
-      if (model.weight[i][ki] == 0 || model.dof_offset[pi] < 0) continue;
-      for (size_t kj = 0; kj < 2; ++kj) {
-        const size_t pj = static_cast<size_t>(model.source[j][kj]);
-        if (model.weight[j][kj] == 0 || model.dof_offset[pj] < 0) continue;
-        for (uint8_t a = 0; a < model.dof_count[pi]; ++a)
-          for (uint8_t b = 0; b < model.dof_count[pj]; ++b)
-            fn(model.dof_offset[pi] + a, model.dof_offset[pj] + b);
-      }
-    }
   }
 
   // ---- assembly ---------------------------------------------------------------------------
@@ -707,12 +646,14 @@ struct NewtonSolver::Impl {
   }
 };
 
-NewtonSolver::NewtonSolver(const Model& model, const SolverOptions& options)
-    : impl_(std::make_unique<Impl>(model, options)) {}
+NewtonSolver::NewtonSolver(const Model& model, const SolverOptions& options,
+                           std::shared_ptr<const NewtonSetup> setup)
+    : impl_(std::make_unique<Impl>(model, options, std::move(setup))) {}
 NewtonSolver::~NewtonSolver() = default;
 Workspace& NewtonSolver::workspace() { return impl_->ws; }
 Workspace& NewtonSolver::scratch() { return impl_->trial; }
 void NewtonSolver::restart(const Eigen::VectorXd& q) { impl_->restart(q); }
+void NewtonSolver::refresh() { impl_->refresh(); }
 bool NewtonSolver::iterate() { return impl_->iterate(); }
 SolveReport NewtonSolver::run() { return impl_->run(); }
 

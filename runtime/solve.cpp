@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "runtime/packed.hpp"
+#include "runtime/setup_cache.hpp"
 #include "runtime/solvers.hpp"
 #include "runtime/strategy.hpp"
 #include "runtime/surface_check.hpp"
@@ -127,6 +128,11 @@ CaseResult collect_result(const ir::Model& ir_model, const Model& model, const W
 
 CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which,
                       const SolverOptions& options) {
+  return solve_case(ir_model, which, options, nullptr);
+}
+
+CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which,
+                      const SolverOptions& options, SetupCache* setups) {
   const Model model = lower(ir_model, which);
   Workspace state;
   SolveReport report;
@@ -135,7 +141,7 @@ CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which
     report = relax(model, state, options);
     check_report(model, state, options.threshold, report);
   } else {
-    report = solve_newton(model, options, state);
+    report = solve_newton(model, options, state, setups);
   }
   const double min_tension =
       options.solver == SolverKind::relax ? options.threshold : options.tolerance;

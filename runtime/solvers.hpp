@@ -9,6 +9,8 @@
 
 namespace sinew::runtime {
 
+struct NewtonSetup;
+
 inline constexpr int kRelaxDefaultCap = 200000;
 inline constexpr int kNewtonDefaultCap = 500;
 
@@ -23,10 +25,13 @@ CaseResult collect_result(const ir::Model& ir_model, const Model& model, const W
                           SolveReport report, double min_tension);
 
 /// Damped Newton on the total potential energy. Set-up (pattern, ordering, workspace)
-/// allocates; iterate() does not.
+/// allocates; iterate() does not. `setup`: the shape's kept set-up (newton_setup.hpp; it must
+/// be that of shape_of(model, options.factorization)), else one is built for this solver;
+/// either way the solver computes the same, bit for bit.
 class NewtonSolver {
  public:
-  NewtonSolver(const Model& model, const SolverOptions& options);
+  NewtonSolver(const Model& model, const SolverOptions& options,
+               std::shared_ptr<const NewtonSetup> setup = nullptr);
   ~NewtonSolver();
   NewtonSolver(const NewtonSolver&) = delete;
   NewtonSolver& operator=(const NewtonSolver&) = delete;
@@ -39,6 +44,11 @@ class NewtonSolver {
   /// the stop state: the pattern and ordering are kept. The model may have changed its loads
   /// and laws since (load continuation), not its structure.
   void restart(const Eigen::VectorXd& q);
+  /// Reads again the numbers the set-up took from the model (which loads are non-zero, the
+  /// nodes' bases) and restores the factor's backend as set up: a caller that changed the
+  /// model's numbers arbitrarily (KeptSolver) calls it before restart(). The strategies,
+  /// which change loads by a positive factor, rest lengths and EA, need not.
+  void refresh();
   /// One Newton iteration from the current state; false once finished (converged or failed).
   bool iterate();
   /// Iterates to the end and fills the report (mechanism check at equilibrium).

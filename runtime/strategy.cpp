@@ -6,10 +6,14 @@
 #include <cmath>
 
 #include "runtime/equilibrium.hpp"
+#include "runtime/newton_setup.hpp"
+#include "runtime/setup_cache.hpp"
 #include "runtime/solvers.hpp"
 
 namespace sinew::runtime {
 namespace {
+
+using Setup = std::shared_ptr<const NewtonSetup>;
 
 bool constant_ea(const PackedLaw& law) {
   return (law.kind == ir::LawKind::linear || law.kind == ir::LawKind::tension_linear) &&
@@ -38,8 +42,8 @@ Outcome finish(NewtonSolver& solver, SolveReport report, const Model& model, dou
   return out;
 }
 
-Outcome direct(const Model& model, const SolverOptions& options) {
-  NewtonSolver solver(model, options);
+Outcome direct(const Model& model, const SolverOptions& options, const Setup& setup) {
+  NewtonSolver solver(model, options, setup);
   return finish(solver, solver.run(), model, options.tolerance);
 }
 
@@ -55,12 +59,12 @@ void scale_loads(const Model& base, double lambda, Model& scaled) {
 
 /// Load continuation from the unloaded start: stages of growing load, each solved from the
 /// last one's equilibrium; a failed stage is retried with half the increment.
-Outcome continuation(const Model& model, const SolverOptions& options) {
+Outcome continuation(const Model& model, const SolverOptions& options, const Setup& setup) {
   const int cap = options.max_iterations > 0 ? options.max_iterations : kNewtonDefaultCap;
   SolverOptions stage_options = options;
   stage_options.max_iterations = std::min(cap, 200);
   Model scaled = model;
-  NewtonSolver solver(scaled, stage_options);
+  NewtonSolver solver(scaled, stage_options, setup);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof);
   double lambda = 0, step = 0.25;
   int iterations = 0;
@@ -108,7 +112,8 @@ std::vector<std::pair<size_t, double>> slack_at_start(const Model& model) {
 /// from slightly below their start lengths (taut: stiff, the equilibrium near the start) to
 /// their L0 in stages, each solved from the last one's equilibrium at the full load.
 Outcome slack_continuation(const Model& model, const SolverOptions& options,
-                           const std::vector<std::pair<size_t, double>>& slack) {
+                           const std::vector<std::pair<size_t, double>>& slack,
+                           const Setup& setup) {
   const int cap = options.max_iterations > 0 ? options.max_iterations : kNewtonDefaultCap;
   SolverOptions stage_options = options;
   stage_options.max_iterations = std::min(cap, 200);
@@ -123,8 +128,8 @@ Outcome slack_continuation(const Model& model, const SolverOptions& options,
   for (const PackedLaw& law : model.laws) total += std::abs(law.force);
   double ea_cap = total > 0 ? 1e3 * total : INFINITY;
   Model staged = model;
-  NewtonSolver loose(staged, stage_options);
-  NewtonSolver tight(staged, last_options);
+  NewtonSolver loose(staged, stage_options, setup);
+  NewtonSolver tight(staged, last_options, setup);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof);
   double lambda = -0.1, step = 0.25;  // -0.1: pretensioned by a tenth of the slack
   auto set_stage = [&]() {
@@ -179,14 +184,15 @@ Outcome slack_continuation(const Model& model, const SolverOptions& options,
 
 /// relax from the start geometry, then newton from where it stopped; once more from a
 /// tighter relax when the polish fails. relax's iterations are bounded by the model's size.
-Outcome relaxed(const Model& model, const SolverOptions& options, int& relax_iterations) {
+Outcome relaxed(const Model& model, const SolverOptions& options, const Setup& setup,
+                int& relax_iterations) {
   SolverOptions ro = options;
   ro.solver = SolverKind::relax;
   const double work = static_cast<double>(std::max<size_t>(model.path_nodes.size(), 1));
   ro.max_iterations = static_cast<int>(std::clamp(4e7 / work, 2000.0, 2e5));
   Workspace rws;
   init_workspace(model, rws);
-  NewtonSolver polish(model, options);
+  NewtonSolver polish(model, options, setup);
   Outcome out;
   out.report.status = Status::non_finite;
   out.report.detail = "relax reached a non-finite position";
@@ -243,10 +249,10 @@ std::vector<size_t> stiff_elements(const Model& model, double soft) {
 /// checked against the true model.
 constexpr double kCap = kStiff;
 Outcome stiff_limit(const Model& model, const SolverOptions& options,
-                    const std::vector<size_t>& stiff, double soft) {
+                    const std::vector<size_t>& stiff, double soft, const Setup& setup) {
   Model capped = model;
   for (size_t e : stiff) capped.laws[e].ea = kCap * soft * model.laws[e].rest_length;
-  NewtonSolver solver(capped, options);
+  NewtonSolver solver(capped, options, setup);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof);
   SolveReport last;
   int iterations = 0;
@@ -303,9 +309,13 @@ bool check_report(const Model& model, const Workspace& ws, double tolerance, Sol
   return false;
 }
 
-SolveReport solve_newton(const Model& model, const SolverOptions& options, Workspace& out) {
+SolveReport solve_newton(const Model& model, const SolverOptions& options, Workspace& out,
+                         SetupCache* setups) {
+  // One set-up for every strategy: their models differ from `model` in numbers only.
+  const Setup setup = setups ? setups->setup(model, options.factorization)
+                             : build_setup(model, options.factorization);
   std::vector<Attempt> attempts;
-  Outcome first = direct(model, options);
+  Outcome first = direct(model, options, setup);
   attempts.push_back(attempt_of("newton", first.report));
   auto give = [&](Outcome& chosen, std::string strategy) {
     out = std::move(chosen.state);
@@ -332,15 +342,17 @@ SolveReport solve_newton(const Model& model, const SolverOptions& options, Works
   };
   const double soft = soft_scale(model);
   const std::vector<size_t> stiff = stiff_elements(model, soft);
-  bool done = !stiff.empty() && tried("stiff-limit", stiff_limit(model, options, stiff, soft));
-  done = done || tried("continuation", continuation(model, options));
+  bool done =
+      !stiff.empty() && tried("stiff-limit", stiff_limit(model, options, stiff, soft, setup));
+  done = done || tried("continuation", continuation(model, options, setup));
   if (!done) {
     const auto slack = slack_at_start(model);
-    done = !slack.empty() && tried("slack-continuation", slack_continuation(model, options, slack));
+    done = !slack.empty() &&
+           tried("slack-continuation", slack_continuation(model, options, slack, setup));
   }
   if (!done) {
     int relax_iterations = 0;
-    Outcome next = relaxed(model, options, relax_iterations);
+    Outcome next = relaxed(model, options, setup, relax_iterations);
     attempts.push_back(attempt_of("relax+newton", next.report, relax_iterations));
     if (next.clean() || (next.ok() && kept_strategy.empty()))
       kept = std::move(next), kept_strategy = "relax+newton";

@@ -9,9 +9,13 @@
 
 namespace sinew::runtime {
 
+class SetupCache;
+
 /// Solves `model` with newton's strategies in turn; `out` receives the final state (of the
-/// successful strategy, or of the direct solve when none succeeded).
-SolveReport solve_newton(const Model& model, const SolverOptions& options, Workspace& out);
+/// successful strategy, or of the direct solve when none succeeded). Every strategy's solver
+/// shares one set-up of the model's shape: from `setups` when given (kept there), else built.
+SolveReport solve_newton(const Model& model, const SolverOptions& options, Workspace& out,
+                         SetupCache* setups = nullptr);
 
 /// The independent check applied to a report that says converged: on failure the status
 /// becomes `unverified` and the detail says why; passed within a rounding floor above the

@@ -1,5 +1,6 @@
 #include "runtime/unloaded.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sinew::runtime {
@@ -17,6 +18,14 @@ void to_csr(size_t n, const std::vector<std::pair<int32_t, int32_t>>& pairs,
 }
 
 }  // namespace
+
+void mark_loaded(const Model& model, Incidence& inc) {
+  std::fill(inc.loaded.begin(), inc.loaded.end(), 0);
+  for (size_t i = 0; i < model.nodes(); ++i)
+    if (model.load.col(static_cast<Eigen::Index>(i)).squaredNorm() > 0)
+      for (size_t k = 0; k < 2; ++k)
+        if (model.weight[i][k] != 0) inc.loaded[static_cast<size_t>(model.source[i][k])] = 1;
+}
 
 Incidence node_incidence(const Model& model) {
   Incidence inc;
@@ -39,10 +48,7 @@ Incidence node_incidence(const Model& model) {
             pairs.emplace_back(model.source[static_cast<size_t>(a)][k], static_cast<int32_t>(s));
   to_csr(n, pairs, inc.surface_begin, inc.surfaces);
   inc.loaded.assign(n, 0);
-  for (size_t i = 0; i < n; ++i)
-    if (model.load.col(static_cast<Eigen::Index>(i)).squaredNorm() > 0)
-      for (size_t k = 0; k < 2; ++k)
-        if (model.weight[i][k] != 0) inc.loaded[static_cast<size_t>(model.source[i][k])] = 1;
+  mark_loaded(model, inc);
   return inc;
 }
 

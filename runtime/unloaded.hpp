@@ -25,10 +25,13 @@ struct Incidence {
 
 Incidence node_incidence(const Model& model);
 
+/// Sets inc.loaded again from model's loads (after they changed; no allocation).
+void mark_loaded(const Model& model, Incidence& inc);
+
 /// Sets out[i] = 1 for every primary node with coordinates that carries no force at ws:
 /// every element at it carries |T| <= `zero_tension` (N: slack, or unstressed at its rest
-/// length), and no load, no contact pressed beyond it, no anchored surface with a reaction above it.
-/// Returns how many. `out` must have model.nodes() entries (no allocation).
+/// length), and no load, no contact pressed beyond it, no anchored surface with a reaction above
+/// it. Returns how many. `out` must have model.nodes() entries (no allocation).
 int find_unloaded(const Model& model, const Incidence& inc, const Workspace& ws,
                   double zero_tension, std::vector<uint8_t>& out);
 
