@@ -131,7 +131,8 @@ void fail(RunOutcome& out, const std::string& summary) {
   out.failed = true;
 }
 
-void solve_cases(const Plan& plan, const ir::Model& model, Session& session, RunOutcome& out) {
+void solve_cases(const Plan& plan, const ir::Model& model, Session& session, RunCache* cache,
+                 RunOutcome& out) {
   runtime::SolverOptions options = solver_of(plan);
   for (const auto& [name, which] : cases_of(model, plan)) {
     if (which && !which->valid()) {
@@ -140,7 +141,8 @@ void solve_cases(const Plan& plan, const ir::Model& model, Session& session, Run
       fail(out, "no_such_case: " + msg);
       continue;
     }
-    runtime::CaseResult c = runtime::solve_case(model, which, options);
+    runtime::CaseResult c =
+        runtime::solve_case(model, which, options, cache ? cache->setups() : nullptr);
     c.name = name;
     if (c.report.converged()) {
       const size_t first_row = out.rows.size();
@@ -213,7 +215,7 @@ RunOutcome execute_run(const Plan& plan, const RunKey& key, RunCache* cache) {
       return out;
     }
     session.diags().clear();  // warnings of a compile that succeeded are not the run's failure
-    solve_cases(plan, *model, session, out);
+    solve_cases(plan, *model, session, cache, out);
   } catch (const std::exception& e) {
     out.rows.assign(
         1, failure_row("", "internal_error", fmt::format("E0009 internal error: {}", e.what())));

@@ -26,7 +26,8 @@ std::string first_diagnostic(Session& session,
 
 /// Executes run `key` of `plan`. Never throws: an exception becomes an `internal_error` row.
 /// With `cache` (shared by the plan's runs, any thread) the model file is not read or parsed
-/// again; the rows are the same either way (nullptr: the per-run path, for tests to compare).
+/// again and newton's set-up is reused for every case of a shape it has seen; the rows are
+/// the same either way (nullptr: the per-run path, for tests to compare).
 RunOutcome execute_run(const Plan& plan, const RunKey& key, RunCache* cache = nullptr);
 
 }  // namespace sinew::cli::batch

@@ -2,9 +2,11 @@
 // (compile + verify + solve every case, rows rendered) through the batch's ordered thread
 // pool with 1 or 2 threads. Models: studies/extensor/*.sinew if present, else
 // examples/legacy/*.sinew. Run: build-x/bench/batch/bench_batch (from any directory).
-// `extensor_params/cached:0|1`: the issue-19 measure, case solves per second on one core of a
-// plan that moves the extensor's nodes (a param per run, every case), with the run cache
-// (the CLI's path) and without it (every run reads and parses the file), in one process.
+// `extensor_params/cached:0|1|2`: the issue-19 measure, case solves per second on one core of
+// a plan that moves the extensor's nodes (a param per run, every case), in one process:
+// 0 every run reads and parses the file and sets newton up for each case; 1 the run cache
+// keeps the parse only (the CLI's path until newton's set-up was kept); 2 it keeps the parse
+// and newton's set-up per shape (the CLI's path).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -63,10 +65,11 @@ void extensor_params(benchmark::State& state) {
   ParamAxis axis{"t_B", "", {}, Dist::none, 0, 0};
   for (int i = 0; i < 64; ++i) axis.values.push_back(0.30 + 0.001 * i);
   plan.params.push_back(axis);
-  const bool cached = state.range(0) != 0;
+  const int64_t level = state.range(0);
+  const bool cached = level != 0;
   size_t failed = 0, solves = 0;
   for (auto _ : state) {
-    RunCache cache;  // a new batch each iteration: its first run parses
+    RunCache cache(level == 2);  // a new batch each iteration: its first run parses
     for (size_t run = 0; run < plan.total(); ++run) {
       RunOutcome o = execute_run(plan, run_key(plan, run), cached ? &cache : nullptr);
       failed += o.failed;
@@ -97,6 +100,7 @@ int main(int argc, char** argv) {
         ->ArgName("cached")
         ->Arg(0)
         ->Arg(1)
+        ->Arg(2)
         ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -4,9 +4,10 @@ sinew_test(NAME batch_unit_tests
   SOURCES plan_test.cpp params_test.cpp table_test.cpp pool_test.cpp
   DEPS sinew::batch)
 
-# The run cache (each file parsed once) against the per-run compile: every row identical.
+# The run cache (each file parsed once, newton's set-up kept per shape) against the per-run
+# compile: every row identical; every model's cases on a kept set-up equal to a fresh one.
 sinew_test(NAME batch_cache_tests
-  SOURCES cache_test.cpp
+  SOURCES cache_test.cpp setup_test.cpp
   DEPS sinew::batch)
 
 # The sinew binary end to end: determinism across --jobs, failures kept, resume, shards + merge.

@@ -32,11 +32,30 @@ void require_same(const Row& a, const Row& b) {
   for (size_t i = 0; i < a.cells.size(); ++i) CHECK(a.cells[i] == b.cells[i]);
 }
 
-// Runs every run of `plan` cached and uncached; returns how many rows were compared.
-// `kept`: how many files the cache must hold parsed afterwards (else the test proves nothing).
-size_t compare_plan(const Plan& plan, size_t kept = 1) {
+// How many cases run `out` solved (its rows' distinct cases, failures to compile or an unknown
+// case left out): each is one request for newton's set-up.
+size_t solves_of(const RunOutcome& out) {
+  size_t n = 0;
+  std::string last = "\x01";
+  for (const Row& r : out.rows) {
+    if (r.status == "compile_error" || r.status == "no_such_case" || r.case_name == last) continue;
+    last = r.case_name;
+    ++n;
+  }
+  return n;
+}
+
+struct Compared {
+  size_t rows = 0, solves = 0, built = 0, reused = 0;
+};
+
+// Runs every run of `plan` cached and uncached; returns how many rows were compared and how
+// the cache's set-ups were used. `kept`: how many files the cache must hold parsed afterwards
+// (else the test proves nothing).
+Compared compare_runs(const Plan& plan, size_t kept = 1) {
   RunCache cache;
-  size_t rows = 0;
+  Compared out;
+  size_t& rows = out.rows;
   for (size_t run = 0; run < plan.total(); ++run) {
     const RunKey key = run_key(plan, run);
     const RunOutcome fresh = execute_run(plan, key);
@@ -49,10 +68,18 @@ size_t compare_plan(const Plan& plan, size_t kept = 1) {
     CHECK(render_run(plan, key, fresh.rows, Format::csv) ==
           render_run(plan, key, cached.rows, Format::csv));
     rows += fresh.rows.size();
+    out.solves += solves_of(cached);
   }
   CHECK(cache.kept() == kept);
-  return rows;
+  out.built = cache.setups()->built();
+  out.reused = cache.setups()->reused();
+  // newton asks for one set-up per case solve; relax for none
+  CHECK(out.built + out.reused == (plan.solver == "relax" ? 0 : out.solves));
+  CHECK(out.built == cache.setups()->shapes());
+  return out;
 }
+
+size_t compare_plan(const Plan& plan, size_t kept = 1) { return compare_runs(plan, kept).rows; }
 
 Plan finger_plan() {
   Plan plan;
@@ -71,6 +98,27 @@ TEST_CASE("cached runs equal per-run compiles: variants x geometry params x ever
   plan.sets = {"t_A=0.2"};  // a fixed --set given to every run
   const size_t rows = compare_plan(plan);
   CHECK(rows > plan.total() * 3);  // three cases with several tensions each
+}
+
+TEST_CASE("cached runs reuse newton's set-up across params, one per shape across variants",
+          "[batch][cache][setup]") {
+  Plan params;  // numbers only: every case's set-up built once, then reused by every run
+  params.files.push_back(FilePlan{kFinger, {}, ""});
+  params.params.push_back(ParamAxis{"t_B", "", {0.3, 0.32, 0.34, 0.36, 0.38}, Dist::none, 0, 0});
+  params.params.push_back(ParamAxis{"shift_F", "mm", {-1, 0, 0.5}, Dist::none, 0, 0});
+  const Compared p = compare_runs(params);
+  CHECK(p.solves == params.total() * 3);
+  CHECK(p.built >= 1);
+  CHECK(p.built <= 3);  // at most one per case
+  CHECK(p.reused == p.solves - p.built);
+
+  Plan mixed = finger_plan();  // 4 topology / layout variants, interleaved with the params
+  mixed.params = params.params;
+  const Compared m = compare_runs(mixed);
+  CHECK(m.solves == mixed.total() * 3);
+  CHECK(m.built > p.built);  // the variants' networks differ: set-ups of their own
+  CHECK(m.built <= 4 * 3);   // at most one per variant and case
+  CHECK(m.reused >= m.solves - 12);
 }
 
 TEST_CASE("cached runs equal per-run compiles: sampled params, chosen cases, failures",
