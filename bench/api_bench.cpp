@@ -3,6 +3,7 @@
 // Baselines in the same process: the same change through Model::solve (lower + set-up + the
 // whole ladder from the start geometry each time), and a fresh compile + solve per change
 // (what `sinew batch` pays per run). Threads: one Solver per thread, one shared Model.
+// BM_KeptSolver/mechanics:0 leaves the moment arms and joint torques out of each Result.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -23,9 +24,12 @@ std::shared_ptr<const sinew::Model> finger() {
 /// EC's force for iteration k: 20..30 N, a different value every time.
 double force_at(int64_t k) { return 20 + static_cast<double>(k % 1000) * 0.01; }
 
+// Arg 1: the Result with its moment arms and joint torques (the default); 0 without them
+// (SolveOptions::joint_mechanics = false), the solve and the rest of the Result only.
 void BM_KeptSolver(benchmark::State& state) {
   sinew::SolveOptions options;
   options.case_name = "I";
+  options.joint_mechanics = state.range(0) != 0;
   sinew::Solver solver(finger(), options);
   int64_t k = 0, failed = 0;
   for (auto _ : state) {
@@ -38,7 +42,13 @@ void BM_KeptSolver(benchmark::State& state) {
   state.counters["failed"] = static_cast<double>(failed);
   state.counters["cold"] = solver.cold_solves();
 }
-BENCHMARK(BM_KeptSolver)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_KeptSolver)
+    ->ArgName("mechanics")
+    ->Arg(1)
+    ->Arg(0)
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime();
 
 void BM_ModelSolve(benchmark::State& state) {
   sinew::SolveOptions options;

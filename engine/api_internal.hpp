@@ -52,6 +52,6 @@ runtime::SolverOptions runtime_options(const SolveOptions& options);
 /// `result` of `model` as the API's value, with its diagnostics (S7001, S7004, S7010, ...)
 /// reported into a fresh engine over the model's sources.
 Result to_result(const Model::Impl& model, const runtime::CaseResult& result,
-                 const runtime::SolverOptions& options);
+                 const runtime::SolverOptions& options, bool joint_mechanics = true);
 
 }  // namespace sinew

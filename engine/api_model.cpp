@@ -179,7 +179,7 @@ Result Model::solve(const SolveOptions& options) const {
   if (options.sensitivities)
     result.sensitivities =
         engine::case_sensitivities(impl_->ir, which, result, recompiler(impl_->source));
-  return to_result(*impl_, result, solver);
+  return to_result(*impl_, result, solver, options.joint_mechanics);
 }
 
 std::vector<Result> Model::solve_all(const SolveOptions& options) const {

@@ -57,7 +57,7 @@ void add_mechanics(const ir::Model& m, const runtime::CaseResult& result, Result
 }  // namespace
 
 Result to_result(const Model::Impl& model, const runtime::CaseResult& result,
-                 const runtime::SolverOptions& options) {
+                 const runtime::SolverOptions& options, bool joint_mechanics) {
   const ir::Model& m = model.ir;
   Result out;
   out.case_name = result.name;
@@ -74,7 +74,7 @@ Result to_result(const Model::Impl& model, const runtime::CaseResult& result,
     const runtime::NodeResult& r = result.nodes[i];
     out.nodes.push_back({m.nodes[i].name, r.position, r.reaction, r.contact});
   }
-  add_mechanics(m, result, out);
+  if (joint_mechanics) add_mechanics(m, result, out);
   if (result.sensitivities) {
     out.sensitivities_note = result.sensitivities->note;
     for (const runtime::Sensitivity& x : result.sensitivities->rows)

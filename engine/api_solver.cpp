@@ -158,7 +158,7 @@ void Solver::reset() {
 
 Result Solver::solve() {
   return to_result(impl_->model->impl(), impl_->kept->solve(impl_->options.warm_start),
-                   impl_->solver);
+                   impl_->solver, impl_->options.joint_mechanics);
 }
 
 int Solver::warm_solves() const { return impl_->kept->warm_solves(); }

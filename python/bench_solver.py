@@ -88,7 +88,7 @@ def run_cxx(bench_api, seconds):
     """BM_KeptSolver's (solves/s, CPU s per solve) for 1 and 2 threads, from Google
     Benchmark's JSON (its cpu_time: the CPU time of all threads per iteration of one)."""
     out = subprocess.run(
-        [bench_api, "--benchmark_filter=BM_KeptSolver", "--benchmark_format=json",
+        [bench_api, "--benchmark_filter=BM_KeptSolver/mechanics:1/", "--benchmark_format=json",
          "--benchmark_min_time=%g" % seconds],
         check=True, capture_output=True, text=True).stdout
     rates = {}

@@ -239,6 +239,9 @@ struct SolveOptions {
   bool warm_start = true;
   /// Model::solve only (newton): also Result::sensitivities. Each param costs two compiles.
   bool sensitivities = false;
+  /// Result::moment_arms and joint_torques (converged results of models with joints). false
+  /// leaves them empty: on the extensor model they are ~60 % of a kept Solver's solve (CPU).
+  bool joint_mechanics = true;
 };
 
 // ---- the model ---------------------------------------------------------------------------

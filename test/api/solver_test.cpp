@@ -161,3 +161,28 @@ TEST_CASE("api solver: a change no equilibrium survives is an S7001, then recove
   REQUIRE(back.converged);
   CHECK(back.tension("T") == Approx(1).epsilon(1e-9));
 }
+
+TEST_CASE("api solver: joint_mechanics = false leaves moment arms out, nothing else") {
+  sinew::Compilation c =
+      sinew::compile_file(std::string(SINEW_SOURCE_DIR) + "/studies/extensor/finger.sinew");
+  REQUIRE(c);
+  sinew::SolveOptions with, without;
+  with.case_name = without.case_name = "I";
+  without.joint_mechanics = false;
+  sinew::Solver a(c.model, with), b(c.model, without);
+  for (double f : {20.0, 24.0}) {
+    a.set_force("EC", f);
+    b.set_force("EC", f);
+    const sinew::Result ra = a.solve(), rb = b.solve();
+    REQUIRE(ra.converged);
+    REQUIRE(rb.converged);
+    CHECK_FALSE(ra.moment_arms.empty());
+    CHECK(rb.moment_arms.empty());
+    CHECK(rb.joint_torques.empty());
+    REQUIRE(ra.elements.size() == rb.elements.size());
+    for (size_t e = 0; e < ra.elements.size(); ++e)
+      CHECK(ra.elements[e].tension == rb.elements[e].tension);
+    CHECK(ra.diagnostics.text() == rb.diagnostics.text());
+  }
+  CHECK(c.model->solve(without).moment_arms.empty());
+}
