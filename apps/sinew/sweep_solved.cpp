@@ -115,8 +115,7 @@ std::string render(const SweepArgs& args, const ir::Model& m, const std::string&
   for (const auto& p : s.postures) rows.insert(rows.end(), p.rows.begin(), p.rows.end());
   return svg::render_sweep(
       m, joint, rows,
-      fmt::format("{}: moment arms, excursions and tensions about {} (case {})", m.source, joint,
-                  case_name));
+      fmt::format("{}: re-solved sweep about {} (case {})", m.source, joint, case_name));
 }
 
 }  // namespace

@@ -253,11 +253,11 @@ def test_sweep_svg():
 
 def test_docs_sweep_figures_reproduce():
     # docs/cli.md shows each figure beside its command: the command must still draw it.
-    for model, joint, image in (("test/golden/cli/moment_arms.sinew", "J=0..90deg:5deg",
-                                 "sweep_moment_arms.svg"),
-                                ("studies/extensor/finger.sinew", "MCP=0..70deg:5deg",
-                                 "sweep_finger_mcp.svg")):
-        p = sinew("sweep", model, "--joint", joint, "--format", "svg")
+    for model, joint, image, extra in (
+            ("test/golden/cli/moment_arms.sinew", "J=0..90deg:5deg", "sweep_moment_arms.svg", []),
+            ("studies/extensor/finger.sinew", "MCP=0..70deg:5deg", "sweep_finger_mcp.svg", []),
+            ("test/cli/sweep_solved.sinew", "J=0..90deg:5deg", "sweep_solved.svg", ["--solve"])):
+        p = sinew("sweep", model, "--joint", joint, "--format", "svg", *extra)
         check(p.returncode == 0 and p.stdout == (ROOT / "docs/images" / image).read_text(),
               f"docs/images/{image} is not what its command draws (exit {p.returncode})")
 
