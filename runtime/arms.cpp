@@ -95,31 +95,51 @@ double path_length(const ir::Model& m, std::span<const ir::Vec3> x, ir::ElementI
   return l;
 }
 
-double length_rate(const ir::Model& m, std::span<const ir::Vec3> x, ir::ElementId id,
-                   const Joint& j, const ir::Vec3& axis) {
+namespace {
+
+/// The corner points of every segment of element `id` (segment_points, in path order).
+using ElementPoints = std::vector<std::vector<PathPoint>>;
+
+ElementPoints element_points(const ir::Model& m, std::span<const ir::Vec3> x, ir::ElementId id,
+                             const Joint& j) {
   const ir::Element& e = m.element(id);
-  const Vector3d c = vec(x[j.node.index()]), w = vec(axis);
+  ElementPoints out;
+  for (size_t k = 0; k + 1 < e.path.size(); ++k) out.push_back(segment_points(m, x, e, k, &j));
+  return out;
+}
+
+/// dL/dtheta from the corner points: each straight part's direction dotted with the change of
+/// its ends' rigid-turn velocities about unit axis w through c.
+double rate_of(const ElementPoints& segments, const Vector3d& c, const Vector3d& w) {
   const auto velocity = [&](const PathPoint& q) {
     return q.turns ? Vector3d(w.cross(q.p - c)) : Vector3d::Zero();
   };
   double rate = 0;
-  for (size_t k = 0; k + 1 < e.path.size(); ++k) {
-    const std::vector<PathPoint> pts = segment_points(m, x, e, k, &j);
+  for (const std::vector<PathPoint>& pts : segments)
     for (size_t i = 0; i + 1 < pts.size(); i += 2) {  // straight parts: (0,1), (2,3), ...
       const Vector3d d = pts[i + 1].p - pts[i].p;
       if (d.norm() == 0) continue;  // an end on its surface: no straight part
       rate += d.normalized().dot(velocity(pts[i + 1]) - velocity(pts[i]));
     }
-  }
   return rate;
 }
 
-bool crosses(const ir::Model& m, std::span<const ir::Vec3> x, ir::ElementId id, const Joint& j) {
-  const ir::Element& e = m.element(id);
+bool crosses_at(const ElementPoints& segments) {
   bool turns = false, stays = false;
-  for (size_t k = 0; k + 1 < e.path.size(); ++k)
-    for (const PathPoint& q : segment_points(m, x, e, k, &j)) (q.turns ? turns : stays) = true;
+  for (const std::vector<PathPoint>& pts : segments)
+    for (const PathPoint& q : pts) (q.turns ? turns : stays) = true;
   return turns && stays;
+}
+
+}  // namespace
+
+double length_rate(const ir::Model& m, std::span<const ir::Vec3> x, ir::ElementId id,
+                   const Joint& j, const ir::Vec3& axis) {
+  return rate_of(element_points(m, x, id, j), vec(x[j.node.index()]), vec(axis));
+}
+
+bool crosses(const ir::Model& m, std::span<const ir::Vec3> x, ir::ElementId id, const Joint& j) {
+  return crosses_at(element_points(m, x, id, j));
 }
 
 namespace {
@@ -128,17 +148,14 @@ namespace {
 /// gives the fixed surfaces that turn with the joint, through element e's wraps over them:
 /// the surface's force on each arc balances the pulls of the straight parts at its tangent
 /// points, so its moment is minus theirs (exact for spheres and cylinders).
-double fixed_surface_moment(const ir::Model& m, std::span<const ir::Vec3> x, ir::ElementId id,
-                            const Joint& j, const Vector3d& axis) {
-  const ir::Element& e = m.element(id);
-  const Vector3d c = vec(x[j.node.index()]);
+double fixed_surface_moment(const ir::Model& m, const ElementPoints& segments, const Vector3d& c,
+                            const Vector3d& axis) {
   const auto pull = [](const Vector3d& from, const Vector3d& to) {
     const Vector3d d = to - from;
     return d.norm() > 0 ? Vector3d(d.normalized()) : Vector3d::Zero();
   };
   double moment = 0;
-  for (size_t k = 0; k + 1 < e.path.size(); ++k) {
-    const std::vector<PathPoint> pts = segment_points(m, x, e, k, &j);
+  for (const std::vector<PathPoint>& pts : segments)
     for (size_t i = 1; i + 2 < pts.size(); i += 2) {  // arcs: (1,2), (3,4), ...
       const ir::Surface& s = m.surface(ir::SurfaceId(pts[i].surface));
       if (s.anchor_a || s.anchor_b || !pts[i].turns) continue;
@@ -146,7 +163,6 @@ double fixed_surface_moment(const ir::Model& m, std::span<const ir::Vec3> x, ir:
                            (pts[i + 1].p - c).cross(pull(pts[i + 1].p, pts[i + 2].p));
       moment -= arm.dot(axis);
     }
-  }
   return moment;
 }
 
@@ -182,35 +198,37 @@ double node_moment(const ir::Model& m, const CaseResult& c, const ir::LoadCase* 
 
 }  // namespace
 
-JointMechanics joint_mechanics(const ir::Model& m, const CaseResult& c,
+JointMechanics joint_mechanics(const ir::Model& m, const CaseResult& c_result,
                                std::optional<ir::CaseId> which) {
   JointMechanics out;
-  if (!c.report.converged() || c.nodes.size() != m.nodes.size() ||
-      c.elements.size() != m.elements.size())
+  if (!c_result.report.converged() || c_result.nodes.size() != m.nodes.size() ||
+      c_result.elements.size() != m.elements.size())
     return out;
   std::vector<ir::Vec3> x(m.nodes.size());
-  for (size_t k = 0; k < x.size(); ++k) x[k] = c.nodes[k].position;
+  for (size_t k = 0; k < x.size(); ++k) x[k] = c_result.nodes[k].position;
   out.joints = find_joints(m, x);
   const ir::LoadCase* lc =
       which && which->index() < m.cases.size() ? &m.cases[which->index()] : nullptr;
   for (size_t ji = 0; ji < out.joints.size(); ++ji) {
     const Joint& j = out.joints[ji];
+    const Vector3d c = vec(x[j.node.index()]);
+    // Each element's wrapped path is placed once per joint and serves every axis.
+    std::vector<ElementPoints> points(m.elements.size());
     std::vector<ir::ElementId> crossing;
     for (size_t i = 0; i < m.elements.size(); ++i) {
       const ir::ElementId id(static_cast<int32_t>(i));
-      if (crosses(m, x, id, j)) crossing.push_back(id);
+      points[i] = element_points(m, x, id, j);
+      if (crosses_at(points[i])) crossing.push_back(id);
     }
     for (size_t ai = 0; ai < j.axes.size(); ++ai) {
       const Vector3d axis = vec(j.axes[ai].axis);
-      JointTorque t{ji, ai, 0, node_moment(m, c, lc, j, axis)};
-      for (size_t i = 0; i < m.elements.size(); ++i) {
-        const ir::ElementId id(static_cast<int32_t>(i));
-        if (!m.element(id).wraps.empty())
-          t.other += c.elements[i].tension * fixed_surface_moment(m, x, id, j, axis);
-      }
+      JointTorque t{ji, ai, 0, node_moment(m, c_result, lc, j, axis)};
+      for (size_t i = 0; i < m.elements.size(); ++i)
+        if (!m.elements[i].wraps.empty())
+          t.other += c_result.elements[i].tension * fixed_surface_moment(m, points[i], c, axis);
       for (ir::ElementId id : crossing) {
-        const double r = -length_rate(m, x, id, j, j.axes[ai].axis);
-        const double moment = c.elements[id.index()].tension * r;
+        const double r = -rate_of(points[id.index()], c, axis);
+        const double moment = c_result.elements[id.index()].tension * r;
         if (m.element(id).kind == ir::ElementKind::bone) {
           t.other += moment;
           continue;
