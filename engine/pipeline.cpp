@@ -60,38 +60,41 @@ std::optional<frontend::CompileOptions> compile_options(const CommonOptions& opt
   return out;
 }
 
+namespace {
+
+/// `compiled` (the frontend's answer) when this compile reported no error of its own (errors
+/// of earlier files, `check FILE...`, must not stop it) and the IR verifies; else nullopt.
+std::optional<ir::Model> verified(std::optional<ir::Model> compiled, size_t errors_before,
+                                  Session& session) {
+  if (!compiled || session.diags().error_count() > errors_before) return std::nullopt;
+  if (!ir::verify(*compiled, session.diags())) return std::nullopt;
+  return compiled;
+}
+
+}  // namespace
+
 std::optional<ir::Model> compile_and_verify(const std::string& path,
                                             const frontend::CompileOptions& options,
                                             Session& session) {
-  // Errors of earlier files (check FILE...) must not stop this one.
-  size_t errors_before = session.diags().error_count();
-  std::optional<ir::Model> model =
-      frontend::compile_file(path, session.sources(), session.diags(), options);
-  if (!model || session.diags().error_count() > errors_before) return std::nullopt;
-  if (!ir::verify(*model, session.diags())) return std::nullopt;
-  return model;
+  const size_t errors_before = session.diags().error_count();
+  return verified(frontend::compile_file(path, session.sources(), session.diags(), options),
+                  errors_before, session);
 }
 
 std::optional<ir::Model> compile_and_verify(support::FileId file,
                                             const frontend::CompileOptions& options,
                                             Session& session) {
-  size_t errors_before = session.diags().error_count();
-  std::optional<ir::Model> model =
-      frontend::compile(file, session.sources(), session.diags(), options);
-  if (!model || session.diags().error_count() > errors_before) return std::nullopt;
-  if (!ir::verify(*model, session.diags())) return std::nullopt;
-  return model;
+  const size_t errors_before = session.diags().error_count();
+  return verified(frontend::compile(file, session.sources(), session.diags(), options),
+                  errors_before, session);
 }
 
 std::optional<ir::Model> compile_and_verify(const frontend::ParsedFile& parsed,
                                             const frontend::CompileOptions& options,
                                             Session& session) {
-  size_t errors_before = session.diags().error_count();
-  std::optional<ir::Model> model =
-      frontend::compile_parsed(parsed, session.sources(), session.diags(), options);
-  if (!model || session.diags().error_count() > errors_before) return std::nullopt;
-  if (!ir::verify(*model, session.diags())) return std::nullopt;
-  return model;
+  const size_t errors_before = session.diags().error_count();
+  return verified(frontend::compile_parsed(parsed, session.sources(), session.diags(), options),
+                  errors_before, session);
 }
 
 void report_result(const ir::Model& model, const runtime::CaseResult& result,
