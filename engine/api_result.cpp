@@ -42,6 +42,8 @@ void add_mechanics(const ir::Model& m, const runtime::CaseResult& result, Result
   for (size_t i = 0; i < m.cases.size(); ++i)
     if (m.cases[i].name == result.name) which = ir::CaseId(static_cast<int32_t>(i));
   const runtime::JointMechanics jm = runtime::joint_mechanics(m, result, which);
+  out.moment_arms.reserve(jm.moment_arms.size());
+  out.joint_torques.reserve(jm.torques.size());
   for (const runtime::MomentArm& a : jm.moment_arms) {
     const runtime::JointAxis& ax = jm.joints[a.joint].axes[a.axis];
     out.moment_arms.push_back({m.element(a.element).name, m.node(jm.joints[a.joint].node).name,

@@ -99,7 +99,7 @@ sinew::CompileOptions compile_options(const py::object& params, const py::object
 
 sinew::SolveOptions solve_options(const py::object& case_name, const std::string& solver,
                                   double tolerance, double threshold, int max_iterations,
-                                  bool warm_start = true) {
+                                  bool joint_mechanics, bool warm_start = true) {
   sinew::SolveOptions options;
   if (!case_name.is_none()) options.case_name = py::str(case_name).cast<std::string>();
   options.solver = solver;
@@ -107,6 +107,7 @@ sinew::SolveOptions solve_options(const py::object& case_name, const std::string
   options.threshold = threshold;
   options.max_iterations = max_iterations;
   options.warm_start = warm_start;
+  options.joint_mechanics = joint_mechanics;
   return options;
 }
 
@@ -751,9 +752,10 @@ PYBIND11_MODULE(_sinew, m) {
       .def(
           "solve",
           [](const PyModel& p, const py::object& case_name, const std::string& solver,
-             double tolerance, double threshold, int max_iterations, bool sensitivities) {
-            sinew::SolveOptions options =
-                solve_options(case_name, solver, tolerance, threshold, max_iterations);
+             double tolerance, double threshold, int max_iterations, bool sensitivities,
+             bool joint_mechanics) {
+            sinew::SolveOptions options = solve_options(case_name, solver, tolerance, threshold,
+                                                        max_iterations, joint_mechanics);
             options.sensitivities = sensitivities;
             sinew::Result r;
             {
@@ -763,19 +765,21 @@ PYBIND11_MODULE(_sinew, m) {
             return wrap_result(std::move(r));
           },
           "case"_a = py::none(), "solver"_a = "newton", "tolerance"_a = 1e-9, "threshold"_a = 0.25,
-          "max_iterations"_a = 0, "sensitivities"_a = false,
+          "max_iterations"_a = 0, "sensitivities"_a = false, "joint_mechanics"_a = true,
           "Solves one case (None: the first, or the model as written) and returns a Result.\n\n"
           "solver: \"newton\" or \"relax\"; tolerance: newton's stopping residual, N; "
           "threshold: relax's stopping residual, N; max_iterations: 0 for the solver's default "
           "cap; sensitivities: also Result.sensitivities (newton; each param costs two "
-          "compiles). sinew.Error for an unknown case or solver; a solver failure is a Result "
+          "compiles); joint_mechanics: False leaves Result.moment_arms and joint_torques "
+          "empty (cheaper repeated solves). sinew.Error for an unknown case or solver; a solver "
+          "failure is a Result "
           "with converged False and an S7001 diagnostic. Releases the GIL.")
       .def(
           "solve_all",
           [](const PyModel& p, const std::string& solver, double tolerance, double threshold,
-             int max_iterations) {
-            const sinew::SolveOptions options =
-                solve_options(py::none(), solver, tolerance, threshold, max_iterations);
+             int max_iterations, bool joint_mechanics) {
+            const sinew::SolveOptions options = solve_options(
+                py::none(), solver, tolerance, threshold, max_iterations, joint_mechanics);
             std::vector<sinew::Result> all;
             {
               py::gil_scoped_release nogil;
@@ -786,19 +790,22 @@ PYBIND11_MODULE(_sinew, m) {
             return out;
           },
           "solver"_a = "newton", "tolerance"_a = 1e-9, "threshold"_a = 0.25, "max_iterations"_a = 0,
+          "joint_mechanics"_a = true,
           "Solves every case in order (the model as written when it has none): list of Result. "
           "Options as solve(). Releases the GIL.")
       .def(
           "solver",
           [](const PyModel& p, const py::object& case_name, const std::string& solver,
-             double tolerance, double threshold, int max_iterations, bool warm_start) {
+             double tolerance, double threshold, int max_iterations, bool warm_start,
+             bool joint_mechanics) {
             const sinew::SolveOptions options =
-                solve_options(case_name, solver, tolerance, threshold, max_iterations, warm_start);
+                solve_options(case_name, solver, tolerance, threshold, max_iterations,
+                              joint_mechanics, warm_start);
             py::gil_scoped_release nogil;
             return std::make_unique<PySolver>(p.model, options);
           },
           "case"_a = py::none(), "solver"_a = "newton", "tolerance"_a = 1e-9, "threshold"_a = 0.25,
-          "max_iterations"_a = 0, "warm_start"_a = true,
+          "max_iterations"_a = 0, "warm_start"_a = true, "joint_mechanics"_a = true,
           "A kept Solver for one case: set up once (packed model, pattern, ordering, symbolic "
           "factorisation), then solved again and again with changed inputs, each solve "
           "warm-started from the last equilibrium (warm_start=False: from the start geometry, "

@@ -18,7 +18,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
+#include <span>
+#include <vector>
 
 #include "runtime/arms.hpp"
 
@@ -42,32 +43,48 @@ ir::NodeId other_end(const ir::Element& bone, ir::NodeId joint) {
   return bone.path.front() == joint ? bone.path.back() : bone.path.front();
 }
 
-/// node index -> bars (bones with distinct ends) ending there.
-std::map<int32_t, std::vector<size_t>> bars_at(const ir::Model& m) {
-  std::map<int32_t, std::vector<size_t>> out;
+/// The bars (bones with distinct ends) ending at each node, in element order: node k's are
+/// bars[start[k], start[k + 1]) (flat, so that a Result's find_joints allocates O(1) times).
+struct BarsAt {
+  std::vector<uint32_t> start;
+  std::vector<size_t> bars;
+  std::span<const size_t> of(size_t node) const {
+    return {bars.data() + start[node], bars.data() + start[node + 1]};
+  }
+};
+
+BarsAt bars_at(const ir::Model& m) {
+  BarsAt out;
+  out.start.assign(m.nodes.size() + 1, 0);
+  for (const ir::Element& e : m.elements)
+    if (is_bar(e))
+      for (ir::NodeId end : {e.path.front(), e.path.back()}) ++out.start[end.index() + 1];
+  for (size_t k = 0; k < m.nodes.size(); ++k) out.start[k + 1] += out.start[k];
+  out.bars.resize(out.start.back());
+  std::vector<uint32_t> next(out.start.begin(), out.start.end() - 1);
   for (size_t i = 0; i < m.elements.size(); ++i)
     if (is_bar(m.elements[i]))
       for (ir::NodeId end : {m.elements[i].path.front(), m.elements[i].path.back()})
-        out[end.value].push_back(i);
+        out.bars[next[end.index()]++] = i;
   return out;
 }
 
-/// Bars reachable from `start` through shared end nodes, never through node `cut`.
-std::vector<bool> reachable(const ir::Model& m, const std::map<int32_t, std::vector<size_t>>& at,
-                            size_t start, int32_t cut) {
-  std::vector<bool> seen(m.elements.size(), false);
-  std::vector<size_t> todo{start};
+/// Bars reachable from `start` through shared end nodes, never through node `cut`, into
+/// `seen` (one flag per element); `todo` is scratch.
+void reachable(const ir::Model& m, const BarsAt& at, size_t start, int32_t cut,
+               std::vector<bool>& seen, std::vector<size_t>& todo) {
+  seen.assign(m.elements.size(), false);
+  todo.assign(1, start);
   seen[start] = true;
   while (!todo.empty()) {
     const ir::Element& e = m.elements[todo.back()];
     todo.pop_back();
     for (ir::NodeId end : {e.path.front(), e.path.back()}) {
       if (end.value == cut) continue;
-      for (size_t next : at.at(end.value))
+      for (size_t next : at.of(end.index()))
         if (!seen[next]) seen[next] = true, todo.push_back(next);
     }
   }
-  return seen;
 }
 
 double segment_distance(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
@@ -164,11 +181,13 @@ Vector3d bend_normal(const Vector3d& u, const Vector3d& v) {
 }  // namespace
 
 std::vector<Joint> find_joints(const ir::Model& m, std::span<const ir::Vec3> x) {
-  const auto at = bars_at(m);
+  const BarsAt at = bars_at(m);
   std::vector<Joint> joints;
   std::vector<Vector3d> bends, distal_dir;
-  for (const auto& [node, bars] : at) {
+  for (size_t k = 0; k < m.nodes.size(); ++k) {
+    const std::span<const size_t> bars = at.of(k);
     if (bars.size() != 2) continue;
+    const int32_t node = static_cast<int32_t>(k);
     Joint j;
     j.node = ir::NodeId(node);
     j.proximal = ir::ElementId(static_cast<int32_t>(bars[0]));
@@ -182,18 +201,20 @@ std::vector<Joint> find_joints(const ir::Model& m, std::span<const ir::Vec3> x) 
     distal_dir.push_back(v);
   }
   std::vector<size_t> skeleton;  // bars of chains that have a joint
-  std::vector<bool> in_skeleton(m.elements.size(), false);
+  std::vector<bool> in_skeleton(m.elements.size(), false), chain, moving;
+  std::vector<size_t> todo;
   for (const Joint& j : joints)
     for (size_t i : {j.proximal.index(), j.distal.index()}) {
       if (in_skeleton[i]) continue;
-      const std::vector<bool> chain = reachable(m, at, i, -1);
+      reachable(m, at, i, -1, chain, todo);
       for (size_t k = 0; k < chain.size(); ++k)
         if (chain[k] && !in_skeleton[k]) in_skeleton[k] = true, skeleton.push_back(k);
     }
   std::vector<Joint> out;
+  out.reserve(joints.size());
   for (size_t k = 0; k < joints.size(); ++k) {
     Joint& j = joints[k];
-    const std::vector<bool> moving = reachable(m, at, j.distal.index(), j.node.value);
+    reachable(m, at, j.distal.index(), j.node.value, moving, todo);
     if (moving[j.proximal.index()]) continue;  // a closed loop: no distal side
     assign_sides(m, x, skeleton, moving, j);
     const Vector3d v = distal_dir[k];
@@ -207,6 +228,7 @@ std::vector<Joint> find_joints(const ir::Model& m, std::span<const ir::Vec3> x) 
       // declared (`flexion=`), signed like a hinge's axis when the bones bend
       flex = bends[k].norm() > 0 && given.dot(bends[k]) < 0 ? Vector3d(-given) : given;
     }
+    j.axes.reserve(j.hinge ? 1 : 3);
     j.axes.push_back({"flexion", arr(flex)});
     if (!j.hinge) {
       j.axes.push_back({"abduction", arr(v.cross(flex).normalized())});

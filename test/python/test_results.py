@@ -116,3 +116,21 @@ def test_moment_arms_and_joint_torques(root):
     (t,) = r.joint_torques
     assert t["torque_Nmm"] == pytest.approx(20 * -5 + 10 * 13.5737, rel=1e-4)
     assert t["torque_Nmm"] + t["other_torque_Nmm"] == pytest.approx(0, abs=1e-6)
+
+
+def test_joint_mechanics_can_be_left_out(root):
+    # joint_mechanics=False (model.solve, solve_all, solver): the same equilibrium, no moment
+    # arms or torques in the Result.
+    model = sinew.compile(str(root / "test/golden/cli/moment_arms.sinew"))
+    full = model.solve()
+    bare = model.solve(joint_mechanics=False)
+    assert full.moment_arms and full.joint_torques
+    assert bare.converged and not bare.moment_arms and not bare.joint_torques
+    assert bare.tensions == full.tensions
+    (every,) = model.solve_all(joint_mechanics=False)
+    assert not every.moment_arms and every.tensions == full.tensions
+    kept = model.solver(joint_mechanics=False)
+    again = kept.solve()
+    assert again.converged and not again.moment_arms and not again.joint_torques
+    assert again.tensions == pytest.approx(full.tensions, abs=1e-9)
+    assert model.solver().solve().moment_arms
