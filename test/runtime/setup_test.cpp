@@ -4,6 +4,8 @@
 // for bit, on both factorisation backends; the kept solver (KeptSolver) reads the numbers its
 // set-up took from the model again at every solve.
 #include <catch2/catch.hpp>
+#include <thread>
+#include <vector>
 
 #include "runtime/generate.hpp"
 #include "runtime/kept.hpp"
@@ -99,6 +101,31 @@ TEST_CASE("a solve on a kept set-up is the fresh solve, bit for bit", "[runtime]
     CHECK(cache.built() == 1);
     CHECK(cache.reused() == 2);
   }
+}
+
+TEST_CASE("threads asking for set-ups at once: each shape built once, the same one handed out",
+          "[runtime][setup][threads]") {
+  // Four threads ask for three shapes (chains of 20, 21, 22 nodes) in turn, 12 times each:
+  // 3 builds, every other ask reused, and every ask of a shape gets the one set-up (an asker
+  // that comes while it is being built waits for it instead of building it again).
+  std::vector<runtime::Model> models;
+  for (int n : {20, 21, 22}) models.push_back(runtime::lower(gen::chain(n), std::nullopt));
+  runtime::SetupCache cache;
+  constexpr int kThreads = 4, kAsks = 12;
+  std::vector<std::vector<const runtime::NewtonSetup*>> got(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < kAsks; ++k)
+        got[t].push_back(cache.setup(models[(t + k) % 3], Factorization::automatic).get());
+    });
+  for (std::thread& t : threads) t.join();
+  CHECK(cache.built() == 3);
+  CHECK(cache.reused() == kThreads * kAsks - 3);
+  CHECK(cache.shapes() == 3);
+  for (int t = 0; t < kThreads; ++t)  // thread 0's ask k was of shape k % 3
+    for (int k = 0; k < kAsks; ++k)
+      CHECK(got[t][static_cast<size_t>(k)] == got[0][static_cast<size_t>((t + k) % 3)]);
 }
 
 TEST_CASE("a set-up copied into a solver on the supernodal backend factorises as its own",
