@@ -13,12 +13,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::vector<ir::Vec3> start_positions(const ir::Model& m) {
-  std::vector<ir::Vec3> x;
-  for (const auto& n : m.nodes) x.push_back(n.position);
-  return x;
-}
-
 /// A ball joint J (grounded) between B -> J along +x and J -> T turned by `turn` about +z, and
 /// a strand O -> I from (-20, 8, 0) to a point 30 mm along the distal bone, 8 mm off it (+y).
 struct Ball {

@@ -14,12 +14,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::vector<ir::Vec3> start_positions(const ir::Model& m) {
-  std::vector<ir::Vec3> x;
-  for (const auto& n : m.nodes) x.push_back(n.position);
-  return x;
-}
-
 /// A hinge J at the origin (axis z) between a proximal bone along +x into J and a distal bone
 /// turned by `turn` (rad, about +z) from the proximal's line; both 60 mm.
 struct Hinge {

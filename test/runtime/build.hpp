@@ -2,6 +2,7 @@
 #pragma once
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "ir/model.hpp"
 #include "runtime/solve.hpp"
@@ -13,6 +14,13 @@ inline ir::Vec3 sub(const ir::Vec3& a, const ir::Vec3& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }
 inline double dist(const ir::Vec3& a, const ir::Vec3& b) { return norm(sub(a, b)); }
+
+/// Every node's position as the model has it (mm), in node order.
+inline std::vector<ir::Vec3> start_positions(const ir::Model& m) {
+  std::vector<ir::Vec3> x;
+  for (const auto& n : m.nodes) x.push_back(n.position);
+  return x;
+}
 
 struct Builder {
   ir::Model m;
