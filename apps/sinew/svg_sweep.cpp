@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "apps/sinew/svg_picture.hpp"
@@ -15,6 +16,20 @@ namespace {
 constexpr double kLeft = 70, kPlotW = 520, kPlotH = 230, kTop = 60, kGap = 70;
 const char* const kColours[] = {"#1f5fa8", "#c0392b", "#27ae60", "#8e44ad", "#e67e22",
                                 "#16a085", "#7f8c8d", "#d35400", "#2c3e50", "#b7950b"};
+// After the ten colours, the same ten dashed, dotted, dash-dotted: 40 strands stay apart.
+const char* const kDashes[] = {"", "7 3", "2 2.5", "8 3 2 3"};
+
+/// Strand i's line: its colour and, from the eleventh on, a dash pattern.
+struct LineStyle {
+  const char* colour;
+  std::string dash;  ///< ` stroke-dasharray="..."` or empty
+};
+
+LineStyle line_style(size_t i) {
+  const size_t n = std::size(kColours);
+  const char* dash = kDashes[(i / n) % std::size(kDashes)];
+  return {kColours[i % n], *dash ? fmt::format(R"~( stroke-dasharray="{}")~", dash) : ""};
+}
 
 struct Axis {
   double lo = 0, hi = 1, step = 1;
@@ -98,8 +113,9 @@ void axes(std::string& out, const Axis& x, const Axis& y, double y0, const Panel
       y0 + kPlotH / 2, y0 + kPlotH / 2, p.label);
 }
 
-void series(std::string& out, const ir::Model& m, const Strand& s, const char* colour,
+void series(std::string& out, const ir::Model& m, const Strand& s, const LineStyle& style,
             const Axis& x, const Axis& y, double y0, const Panel& p) {
+  const char* colour = style.colour;
   std::vector<const runtime::ExcursionRow*> rows;
   for (const auto* r : s.rows)
     if (r->crosses || !p.crossing_only) rows.push_back(r);
@@ -111,9 +127,9 @@ void series(std::string& out, const ir::Model& m, const Strand& s, const char* c
                           y.at(p.value(*r), y0 + kPlotH, -kPlotH));
   out += fmt::format(R"~(<g class="series" data-element="{}">)~"
                      "\n"
-                     R"~(<polyline points="{}" fill="none" stroke="{}" stroke-width="1.8"/>)~"
+                     R"~(<polyline points="{}" fill="none" stroke="{}" stroke-width="1.8"{}/>)~"
                      "\n",
-                     escape(m.element(s.element).name), points, colour);
+                     escape(m.element(s.element).name), points, colour, style.dash);
   // The numbers themselves beside the drawn points, so a reader (or a test) gets them back.
   for (const auto* r : rows)
     out += fmt::format(
@@ -144,8 +160,11 @@ std::string render_sweep(const ir::Model& model, std::string_view joint,
   }
   const Axis x = nice_axis(fmin, fmax);
   const double legend_w = 150;
-  const double width = kLeft + kPlotW + legend_w + 20;
-  const double height = kTop + static_cast<double>(panels.size()) * (kPlotH + kGap);
+  // Wide enough for the title (bold 15 px: ~9 px a character), tall enough for the legend.
+  const double width = std::max(kLeft + kPlotW + legend_w + 20,
+                                kLeft + 9.0 * static_cast<double>(title.size()) + 20);
+  const double height = std::max(kTop + static_cast<double>(panels.size()) * (kPlotH + kGap),
+                                 kTop + 10 + 18 * static_cast<double>(strands.size()) + 20);
   std::string out = fmt::format(
       R"~(<svg xmlns="http://www.w3.org/2000/svg" width="{0:.0f}" height="{1:.0f}" viewBox="0 0 {0:.0f} {1:.0f}">)~"
       "\n<style>.t{{font:bold 15px sans-serif}}.a{{font:11px sans-serif;fill:#333}}</style>\n"
@@ -165,17 +184,17 @@ std::string render_sweep(const ir::Model& model, std::string_view joint,
     const double y0 = kTop + static_cast<double>(k) * (kPlotH + kGap);
     axes(out, x, y, y0, p, joint);
     for (size_t i = 0; i < strands.size(); ++i)
-      series(out, model, strands[i], kColours[i % std::size(kColours)], x, y, y0, p);
+      series(out, model, strands[i], line_style(i), x, y, y0, p);
     out += "</g>\n";
   }
   for (size_t i = 0; i < strands.size(); ++i) {  // the legend: one entry per strand
     const double ly = kTop + 10 + 18 * static_cast<double>(i);
     const double lx = kLeft + kPlotW + 20;
     out += fmt::format(
-        R"~(<g class="legend"><line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="{3}" stroke-width="2.5"/><text x="{4}" y="{5}" class="a">{6}</text></g>)~"
+        R"~(<g class="legend"><line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="{3}" stroke-width="2.5"{7}/><text x="{4}" y="{5}" class="a">{6}</text></g>)~"
         "\n",
-        lx, ly, lx + 22, kColours[i % std::size(kColours)], lx + 28, ly + 4,
-        escape(model.element(strands[i].element).name));
+        lx, ly, lx + 22, line_style(i).colour, lx + 28, ly + 4,
+        escape(model.element(strands[i].element).name), line_style(i).dash);
   }
   out += "</svg>\n";
   return out;

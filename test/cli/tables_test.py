@@ -251,6 +251,34 @@ def test_sweep_svg():
         check(label in texts, f"axis label {label!r} missing")
 
 
+def test_sweep_svg_many_strands():
+    # The finger, re-solved, has more strands than colours: each legend entry keeps its own (colour, dash)
+    # pair, drawn the same in the plots, and the picture is tall enough for the whole legend
+    # and wide enough for its title.
+    p = sinew("sweep", "studies/extensor/finger.sinew", "--joint", "MCP=0..30deg:10deg",
+              "--solve", "--format", "svg")
+    if not check(p.returncode == 0, f"finger sweep svg: {p.stderr[-300:]}"):
+        return
+    ns = {"s": "http://www.w3.org/2000/svg"}
+    root = ET.fromstring(p.stdout)
+    width, height = float(root.get("width")), float(root.get("height"))
+    legend = root.findall("s:g[@class='legend']", ns)
+    styles = {g.find("s:text", ns).text: (g.find("s:line", ns).get("stroke"),
+                                          g.find("s:line", ns).get("stroke-dasharray"))
+              for g in legend}
+    check(len(legend) > 10 and len(set(styles.values())) == len(legend),
+          f"{len(legend)} legend entries, {len(set(styles.values()))} distinct styles")
+    check(all(float(g.find("s:text", ns).get("y")) < height for g in legend),
+          f"legend runs past the picture's {height} px")
+    for s in root.findall(".//s:g[@class='series']", ns):
+        line = s.find("s:polyline", ns)
+        check((line.get("stroke"), line.get("stroke-dasharray")) == styles[s.get("data-element")],
+              f"{s.get('data-element')} drawn unlike its legend entry")
+    title = root.find("s:text[@class='t']", ns)
+    check(float(title.get("x")) + 9 * len(title.text) <= width,
+          f"title of {len(title.text)} characters in {width} px")
+
+
 def test_docs_sweep_figures_reproduce():
     # docs/cli.md shows each figure beside its command: the command must still draw it.
     for model, joint, image, extra in (
