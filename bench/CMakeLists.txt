@@ -10,6 +10,9 @@ sinew_warnings(sinew_bench_support)
 function(sinew_bench name)
   add_executable(${name} ${ARGN} heap_meter.cpp)
   target_link_libraries(${name} PRIVATE sinew_bench_support benchmark::benchmark)
+  if(SINEW_SUITESPARSECONFIG_LIBRARY)  # heap_meter sets SuiteSparse_config's allocators
+    target_link_libraries(${name} PRIVATE ${SINEW_SUITESPARSECONFIG_LIBRARY})
+  endif()
   sinew_warnings(${name})
 endfunction()
 

@@ -14,21 +14,19 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(CHOLMOD_LIBRARY cholmod)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig)
 if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY AND SUITESPARSECONFIG_LIBRARY)
+  # Compiled against cholmod.h, loaded at the first system that needs it (factor.cpp: dlopen
+  # of libcholmod.so.<major>), so that CHOLMOD's 13 libraries cost start-up nothing; not
+  # linked. Its OpenMP regions run on the calling thread: factor.cpp sets that thread's
+  # max-active-levels to 0 around each CHOLMOD call (omp_* of the libgomp CHOLMOD links,
+  # looked up through its handle), so the runtime itself needs no OpenMP.
   target_include_directories(sinew_runtime SYSTEM PUBLIC ${CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(sinew_runtime PUBLIC ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+  target_link_libraries(sinew_runtime PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(sinew_runtime PUBLIC SINEW_HAVE_CHOLMOD=1)
-  message(STATUS "CHOLMOD: ${CHOLMOD_LIBRARY} (supernodal factorisation of large systems)")
-  # CHOLMOD's OpenMP regions run on the calling thread: factor.cpp sets that thread's
-  # max-active-levels to 0 around each CHOLMOD call (omp_* of the libgomp CHOLMOD links).
-  # -fopenmp then reaches every runtime source: EIGEN_DONT_PARALLELIZE keeps Eigen's sparse
-  # products serial and the same as in the targets compiled without it.
-  find_package(OpenMP COMPONENTS CXX)
-  if(OpenMP_CXX_FOUND)
-    target_link_libraries(sinew_runtime PRIVATE OpenMP::OpenMP_CXX)
-    target_compile_definitions(sinew_runtime PRIVATE SINEW_HAVE_OPENMP=1 EIGEN_DONT_PARALLELIZE)
-  else()
-    message(WARNING "OpenMP not found: CHOLMOD's regions keep their threads (slower on meshes)")
-  endif()
+  # For the programs that set SuiteSparse_config's allocators (test/runtime/alloc_test.cpp,
+  # bench/heap_meter.cpp): the one instance the loaded CHOLMOD will use too.
+  set(SINEW_SUITESPARSECONFIG_LIBRARY ${SUITESPARSECONFIG_LIBRARY} CACHE INTERNAL "")
+  message(STATUS "CHOLMOD: ${CHOLMOD_LIBRARY}, loaded when first needed (supernodal "
+                 "factorisation of large systems)")
 else()
   message(STATUS "CHOLMOD not found: newton factorises every system with Eigen's simplicial "
                  "LDL^T (apt-get install libsuitesparse-dev)")

@@ -10,9 +10,10 @@
 
 #ifdef SINEW_HAVE_CHOLMOD
 #include <cholmod.h>
-#ifdef SINEW_HAVE_OPENMP
-#include <omp.h>
-#endif
+#include <dlfcn.h>
+
+#include <optional>
+#include <type_traits>
 #endif
 
 namespace sinew::runtime {
@@ -34,6 +35,66 @@ std::vector<int> SparseFactor::eigen_amd(const Sparse& full) {
 
 namespace {
 
+// CHOLMOD is loaded when a system first needs it (dlopen), not when a program starts: it
+// brings 13 libraries (libgomp, LAPACK, OpenBLAS with its ~13 000 symbol relocations, METIS,
+// ...) that cost every `sinew` command and every `import sinew` milliseconds of start-up,
+// while only large meshes use it. The functions come from the library of the version whose
+// header was compiled against (libcholmod.so.<CHOLMOD_MAIN_VERSION>); when it cannot be
+// loaded every system uses Eigen's simplicial LDL^T, as in a build without CHOLMOD.
+#define SINEW_STRINGIFY_(x) #x
+#define SINEW_STRINGIFY(x) SINEW_STRINGIFY_(x)
+constexpr const char* kCholmodLibrary = "libcholmod.so." SINEW_STRINGIFY(CHOLMOD_MAIN_VERSION);
+
+struct CholmodApi {
+  decltype(&cholmod_start) start = nullptr;
+  decltype(&cholmod_finish) finish = nullptr;
+  decltype(&cholmod_analyze) analyze = nullptr;
+  decltype(&cholmod_factorize) factorize = nullptr;
+  decltype(&cholmod_solve2) solve2 = nullptr;
+  decltype(&cholmod_free_factor) free_factor = nullptr;
+  decltype(&cholmod_free_dense) free_dense = nullptr;
+  decltype(&cholmod_copy_factor) copy_factor = nullptr;
+  // omp_{get,set}_max_active_levels of the libgomp CHOLMOD links (null: CHOLMOD without OpenMP)
+  int (*get_levels)() = nullptr;
+  void (*set_levels)(int) = nullptr;
+};
+
+std::optional<CholmodApi> load_cholmod() {
+  void* library = dlopen(kCholmodLibrary, RTLD_NOW | RTLD_LOCAL);
+  if (library == nullptr) return std::nullopt;
+  CholmodApi api;
+  bool found = true;
+  const auto take = [&](auto& function, const char* name) {
+    function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(dlsym(library, name));
+    found = found && function != nullptr;
+  };
+  take(api.start, "cholmod_start");
+  take(api.finish, "cholmod_finish");
+  take(api.analyze, "cholmod_analyze");
+  take(api.factorize, "cholmod_factorize");
+  take(api.solve2, "cholmod_solve2");
+  take(api.free_factor, "cholmod_free_factor");
+  take(api.free_dense, "cholmod_free_dense");
+  take(api.copy_factor, "cholmod_copy_factor");
+  if (!found) {
+    dlclose(library);
+    return std::nullopt;
+  }
+  take(api.get_levels, "omp_get_max_active_levels");
+  take(api.set_levels, "omp_set_max_active_levels");
+  if (api.get_levels == nullptr || api.set_levels == nullptr) api.get_levels = nullptr;
+  return api;  // never closed: factors may live until the process ends
+}
+
+/// CHOLMOD's functions, loaded on first use (thread-safe); nullptr when it cannot be loaded.
+const CholmodApi* cholmod_api() {
+  static const std::optional<CholmodApi> api = load_cholmod();
+  return api ? &*api : nullptr;
+}
+
+/// For code that runs only once a Cholmod exists (it was loaded).
+const CholmodApi& cholmod() { return *cholmod_api(); }
+
 // Debian's CHOLMOD (built with OpenMP) opens an OpenMP region, for 4 threads, around several
 // loops in every supernode: on the 2-core machine that was ~40 % of a 1e4-node mesh's CPU time
 // in team start-up, spinning and futex calls, and more than the factorisation itself on smaller
@@ -42,24 +103,22 @@ namespace {
 // call, so every region CHOLMOD opens is inactive (a team of one, on this thread), and the old
 // value comes back after. In libgomp (GCC >= 11) that ICV belongs to the calling task: other
 // threads, and the host program's own OpenMP regions, keep their parallelism.
-#ifdef SINEW_HAVE_OPENMP
 class SerialOpenMP {
  public:
-  SerialOpenMP() : levels_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
-  ~SerialOpenMP() { omp_set_max_active_levels(levels_); }
+  SerialOpenMP() {
+    if (cholmod().get_levels == nullptr) return;
+    levels_ = cholmod().get_levels();
+    cholmod().set_levels(0);
+  }
+  ~SerialOpenMP() {
+    if (cholmod().get_levels != nullptr) cholmod().set_levels(levels_);
+  }
   SerialOpenMP(const SerialOpenMP&) = delete;
   SerialOpenMP& operator=(const SerialOpenMP&) = delete;
 
  private:
-  int levels_;
+  int levels_ = 0;
 };
-#else
-// No OpenMP found when configured (runtime/CMakeLists.txt warns): CHOLMOD keeps its threads.
-// The constructor is user-provided so that the guards below are not unused variables.
-struct SerialOpenMP {
-  SerialOpenMP() {}
-};
-#endif
 
 }  // namespace
 
@@ -77,17 +136,17 @@ struct SparseFactor::Cholmod {
   double lnz = 0;  ///< entries of L of the last order()
 
   Cholmod() {
-    cholmod_start(&common);
+    cholmod().start(&common);
     common.print = 0;
     common.error_handler = nullptr;
     b = cholmod_dense{};
   }
   ~Cholmod() {
-    cholmod_free_factor(&factor, &common);
-    cholmod_free_dense(&x, &common);
-    cholmod_free_dense(&y, &common);
-    cholmod_free_dense(&e, &common);
-    cholmod_finish(&common);
+    cholmod().free_factor(&factor, &common);
+    cholmod().free_dense(&x, &common);
+    cholmod().free_dense(&y, &common);
+    cholmod().free_dense(&e, &common);
+    cholmod().finish(&common);
   }
   Cholmod(const Cholmod&) = delete;
   Cholmod& operator=(const Cholmod&) = delete;
@@ -127,7 +186,7 @@ struct SparseFactor::Cholmod {
   /// The solve writes into x (allocated at the first call, reused); copy it back.
   void solve(int sys, Eigen::VectorXd& v) {
     const SerialOpenMP serial;
-    if (!cholmod_solve2(sys, factor, view(v), nullptr, &x, nullptr, &y, &e, &common))
+    if (!cholmod().solve2(sys, factor, view(v), nullptr, &x, nullptr, &y, &e, &common))
       throw std::runtime_error("cholmod_solve2 failed");
     std::copy_n(static_cast<const double*>(x->x), v.size(), v.data());
   }
@@ -143,11 +202,11 @@ double SparseFactor::Cholmod::order(const Sparse& full, int method, std::vector<
   c.supernodal = CHOLMOD_SIMPLICIAL;  // symbolic only: the ordering and its counts
   cholmod_sparse a = view(full);
   const SerialOpenMP serial;
-  cholmod_factor* f = cholmod_analyze(&a, &c);
+  cholmod_factor* f = cholmod().analyze(&a, &c);
   if (f == nullptr) return 0;
   const int* p = static_cast<const int*>(f->Perm);  // p[row] = dof
   for (size_t r = 0; r < perm.size(); ++r) perm[static_cast<size_t>(p[r])] = static_cast<int>(r);
-  cholmod_free_factor(&f, &c);
+  cholmod().free_factor(&f, &c);
   lnz = c.lnz;
   return c.fl;
 }
@@ -156,7 +215,8 @@ std::vector<int> SparseFactor::ordering(const Sparse& full, Factorization mode) 
   const auto n = static_cast<size_t>(full.rows());
   std::vector<int> perm(n, 0);
   const bool automatic = mode == Factorization::automatic;
-  if (n == 0 || mode == Factorization::simplicial || (automatic && full.rows() < kSupernodalMinDof))
+  if (n == 0 || mode == Factorization::simplicial ||
+      (automatic && full.rows() < kSupernodalMinDof) || cholmod_api() == nullptr)
     return eigen_amd(full);
   cholmod_ = std::make_unique<Cholmod>();
   const double amd_flops = cholmod_->order(full, CHOLMOD_AMD, perm);
@@ -197,7 +257,7 @@ void SparseFactor::analyze(const Sparse& upper) {
     cholmod_->to_lower[static_cast<size_t>(mirrored.valuePtr()[k])] = static_cast<int>(k);
   cholmod_sparse a = Cholmod::view(cholmod_->lower, -1);
   const SerialOpenMP serial;
-  cholmod_->factor = cholmod_analyze(&a, &c);
+  cholmod_->factor = cholmod().analyze(&a, &c);
   if (cholmod_->factor == nullptr) throw std::runtime_error("cholmod_analyze failed");
   pivots_ = Eigen::VectorXd::Zero(upper.rows());
 }
@@ -214,7 +274,7 @@ bool SparseFactor::factorize(const Sparse& upper) {
   cholmod_sparse a = Cholmod::view(cholmod_->lower, -1);
   {
     const SerialOpenMP serial;
-    cholmod_factorize(&a, cholmod_->factor, &c);
+    cholmod().factorize(&a, cholmod_->factor, &c);
   }
   if (c.status != CHOLMOD_OK) return false;
   // Supernode s holds columns super[s]..super[s+1]-1 as a dense column-major block of
@@ -261,7 +321,7 @@ void SparseFactor::copy_analysis(const SparseFactor& from) {
   cholmod_->lnz = from.cholmod_->lnz;
   if (from.cholmod_->factor == nullptr) return;
   const SerialOpenMP serial;
-  cholmod_->factor = cholmod_copy_factor(from.cholmod_->factor, &c);
+  cholmod_->factor = cholmod().copy_factor(from.cholmod_->factor, &c);
   if (cholmod_->factor == nullptr) throw std::runtime_error("cholmod_copy_factor failed");
 }
 

@@ -8,6 +8,9 @@ sinew_test(NAME runtime_tests
 sinew_test(NAME runtime_alloc_tests
   SOURCES alloc_test.cpp
   DEPS sinew::runtime)
+if(SINEW_SUITESPARSECONFIG_LIBRARY)  # it sets SuiteSparse_config's allocators
+  target_link_libraries(runtime_alloc_tests PRIVATE ${SINEW_SUITESPARSECONFIG_LIBRARY})
+endif()
 # Moment arms and joint torques: closed forms and exact-vs-finite-difference (runtime/arms.hpp).
 sinew_test(NAME runtime_arms_tests
   SOURCES arms_test.cpp arms_fd_test.cpp arms_frame_test.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "build.hpp"
+#include "runtime/factor.hpp"
 #include "runtime/generate.hpp"
 
 using namespace sinew;
@@ -81,3 +82,23 @@ TEST_CASE("a straight unstressed cable converges on the supernodal path (indefin
   CHECK(supernodal.elements[0].tension == Approx(simplicial.elements[0].tension).epsilon(1e-9));
   CHECK(supernodal.nodes[1].position[1] == Approx(simplicial.nodes[1].position[1]).epsilon(1e-9));
 }
+
+#ifdef SINEW_HAVE_CHOLMOD
+TEST_CASE("CHOLMOD is loaded when a system asks for it: the supernodal backend is taken",
+          "[runtime][factor]") {
+  // factor.cpp opens libcholmod.so.<major> at the first supernodal ordering (not at start-up):
+  // a build with CHOLMOD must then really factorise supernodally, not fall back unseen.
+  const int n = 60;  // a 1-D Laplacian plus the identity: positive definite
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int i = 0; i < n; ++i) {
+    entries.emplace_back(i, i, 3.0);
+    if (i + 1 < n) entries.emplace_back(i, i + 1, -1.0), entries.emplace_back(i + 1, i, -1.0);
+  }
+  runtime::SparseFactor::Sparse full(n, n);
+  full.setFromTriplets(entries.begin(), entries.end());
+  runtime::SparseFactor factor;
+  const std::vector<int> perm = factor.ordering(full, Factorization::supernodal);
+  REQUIRE(factor.backend() == runtime::SparseFactor::Backend::supernodal);
+  REQUIRE(perm.size() == static_cast<size_t>(n));
+}
+#endif
