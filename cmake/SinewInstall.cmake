@@ -2,6 +2,7 @@
 #   P/include/sinew/        the public API (include/sinew/ holds installed headers only)
 #   P/lib/libsinew.so*      sinew::sinew; every internal library is linked into it statically
 #   P/bin/sinew             the driver
+#   P/bin/sinew-studio      the studio's server, which `sinew studio` runs from beside it
 #   P/share/sinew/          stdlib/, diagnostics/ (sinew explain), guides/ (sinew help): found
 #                           at run time relative to libsinew.so or bin/sinew (support/resources)
 #   P/lib/cmake/sinew/      sinewConfig.cmake, sinewConfigVersion.cmake, sinewTargets.cmake
@@ -37,6 +38,10 @@ endif()
 if(TARGET sinew)
   set_target_properties(sinew PROPERTIES INSTALL_RPATH "$ORIGIN/${_sinew_bin_to_lib}")
   install(TARGETS sinew RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+if(TARGET sinew-studio)
+  set_target_properties(sinew-studio PROPERTIES INSTALL_RPATH "$ORIGIN/${_sinew_bin_to_lib}")
+  install(TARGETS sinew-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/stdlib/ DESTINATION ${SINEW_INSTALL_DATADIR}/stdlib

@@ -1,13 +1,22 @@
 # apps/sinew: the `sinew` command-line driver (CLI11 only here): argument parsing, the
 # sub-commands, exit codes. Everything it does is the engine's, report's and batch's.
 add_executable(sinew main.cpp options.cpp run.cpp check.cpp ir_command.cpp explain.cpp
-                     batch.cpp merge.cpp completion.cpp lsp.cpp fmt.cpp sweep.cpp sweep_solved.cpp studio.cpp)
+                     batch.cpp merge.cpp completion.cpp lsp.cpp fmt.cpp sweep.cpp sweep_solved.cpp
+                     studio_args.cpp studio_exec.cpp)
 sinew_layer(sinew PRIVATE apps/sinew)
 # build/<preset>/bin/sinew: one place in every build tree, whatever the source layout.
 set_target_properties(sinew PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(sinew PRIVATE sinew::batch sinew::report sinew::lsp sinew::studio sinew::engine CLI11::CLI11
+target_link_libraries(sinew PRIVATE sinew::batch sinew::report sinew::lsp sinew::engine CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 sinew_warnings(sinew)
+# `sinew studio` runs this executable from beside it (studio_exec.cpp): the HTTP server's
+# libraries load for that command only.
+add_executable(sinew-studio studio_main.cpp studio.cpp studio_args.cpp)
+sinew_layer(sinew-studio PRIVATE apps/sinew)
+set_target_properties(sinew-studio PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(sinew-studio PRIVATE sinew::studio sinew::engine CLI11::CLI11)
+sinew_warnings(sinew-studio)
+add_dependencies(sinew sinew-studio)  # building `sinew` builds what `sinew studio` runs
 include(compare.cmake)  # sinew compare, sinew svg
 
 # The man page and the shell completions, generated from the driver's own options (sinew

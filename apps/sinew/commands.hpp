@@ -95,6 +95,9 @@ struct StudioArgs {
   bool no_open = false;
 };
 CLI::App* add_studio(CLI::App& app, StudioArgs& args);
-int run_studio(const StudioArgs& args);
+int run_studio(const StudioArgs& args);  ///< in sinew-studio only (studio.cpp)
+/// `sinew studio`: replaces this process by `sinew-studio` beside it, with the arguments after
+/// `studio`; returns only when that cannot start (a diagnostic, kUsage).
+int exec_studio(int argc, char** argv);
 
 }  // namespace sinew::cli

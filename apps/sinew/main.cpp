@@ -79,7 +79,7 @@ int dispatch(int argc, char** argv) {
   if (completion_cmd->parsed()) return run_completion(app, completion);
   if (lsp_cmd->parsed()) return run_lsp(lsp);
   if (fmt_cmd->parsed()) return run_fmt(fmt_args);
-  if (studio_cmd->parsed()) return run_studio(studio);
+  if (studio_cmd->parsed()) return exec_studio(argc, argv);
   if (batch_cmd->parsed()) return run_batch(batch);
   if (merge_cmd->parsed()) return run_merge(merge);
   if (pictures.parsed()) return pictures.run();

@@ -1,5 +1,6 @@
 // `sinew studio [FILE ...] [--port N] [--no-open]`: the studio's local server (studio/,
-// docs/studio.md). Prints its URL with the token, serves until SIGINT or SIGTERM.
+// docs/studio.md). Prints its URL with the token, serves until SIGINT or SIGTERM. Built into
+// `sinew-studio` (studio_main.cpp), which `sinew studio` becomes (studio_exec.cpp).
 #include "studio/studio.hpp"
 
 #include <fmt/format.h>
@@ -111,15 +112,6 @@ int serve(const StudioArgs& args, Session& session) {
 }
 
 }  // namespace
-
-CLI::App* add_studio(CLI::App& app, StudioArgs& args) {
-  CLI::App* sub = app.add_subcommand("studio", "the studio: edit, check and solve in a browser");
-  sub->add_option("FILE", args.files, "the models it may read and write (.sinew)");
-  sub->add_option("--port", args.port, "listen on this port of 127.0.0.1 (0: any free one)")
-      ->check(CLI::Range(0, 65535));
-  sub->add_flag("--no-open", args.no_open, "do not open a browser; just print the URL");
-  return sub;
-}
 
 int run_studio(const StudioArgs& args) {
   Session session;

@@ -28,14 +28,14 @@ unset SINEW_PATH
 # The layout.
 headers=$(cd "$p/include" && find . -type f | sort)
 [[ $headers == "./sinew/sinew.hpp" ]] || fail "installed headers: $headers"
-for f in bin/sinew lib/libsinew.so share/sinew/stdlib/materials.sinew \
+for f in bin/sinew bin/sinew-studio lib/libsinew.so share/sinew/stdlib/materials.sinew \
   share/sinew/diagnostics/E0201.md lib/cmake/sinew/sinewConfig.cmake \
   lib/cmake/sinew/sinewConfigVersion.cmake lib/cmake/sinew/sinewTargets.cmake \
   share/man/man1/sinew.1 share/bash-completion/completions/sinew \
   share/zsh/site-functions/_sinew share/fish/vendor_completions.d/sinew.fish; do
   [[ -e $p/$f ]] || fail "not installed: $f"
 done
-for f in "$p/bin/sinew" "$p/lib/libsinew.so"; do
+for f in "$p/bin/sinew" "$p/bin/sinew-studio" "$p/lib/libsinew.so"; do
   if nm -D --defined-only "$f" | grep -E ' (GOMP_|omp_)'; then fail "$f exports OpenMP symbols"; fi
 done
 
@@ -75,6 +75,15 @@ grep -q "6.229" alt.out && fail "SINEW_PATH: still the installed stdlib (E = 1 G
 expect "AC " alt.out
 SINEW_PATH=$tmp/alt "$p/bin/sinew" explain E0201 >alt_explain.out 2>&1
 expect "the page from SINEW_PATH" alt_explain.out
+
+# `sinew studio` runs the moved sinew-studio beside it: it serves (prints its URL) until stopped.
+"$p/bin/sinew" studio --no-open --port 0 v.sinew >studio.out 2>&1 &
+studio_pid=$!
+for _ in $(seq 100); do grep -q "sinew studio: http://127.0.0.1:" studio.out && break; sleep 0.1; done
+kill -TERM "$studio_pid" 2>/dev/null
+wait "$studio_pid" || true
+expect "sinew studio: http://127.0.0.1:" studio.out
+expect "sinew studio: stopped" studio.out
 
 # Without share/sinew: no stdlib at all (not the source tree's), and the error says why.
 mv "$p/share/sinew" "$tmp/share-away"
