@@ -164,6 +164,10 @@ std::string plan_json(const Plan& plan) {
                  {"tolerance_N", plan.tolerance},
                  {"max_iterations", plan.max_iterations}};
   if (!plan.table.empty()) j["table"] = plan.table;  // absent: the tension table, as before
+  // Written only when not the defaults: the headers (and hashes) of other plans stay as before.
+  if (plan.expansion_limit != Plan{}.expansion_limit) j["expansion_limit"] = plan.expansion_limit;
+  if (plan.memory_limit_mib != Plan{}.memory_limit_mib)
+    j["memory_limit_MiB"] = plan.memory_limit_mib;
   return j.dump();
 }
 
@@ -201,6 +205,8 @@ std::optional<Plan> plan_from_json(const std::string& text) {
     plan.tolerance = s.value("tolerance_N", 1e-9);  // tables written before --tolerance
     plan.max_iterations = s.at("max_iterations").get<int>();
     plan.table = j.value("table", std::string());
+    plan.expansion_limit = j.value("expansion_limit", Plan{}.expansion_limit);
+    plan.memory_limit_mib = j.value("memory_limit_MiB", Plan{}.memory_limit_mib);
     return plan;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;

@@ -56,6 +56,8 @@ struct Plan {
   double under_relaxation = 0.5;  ///< relax
   double tolerance = 1e-9;        ///< N (newton)
   int max_iterations = 0;
+  size_t expansion_limit = 10'000'000;  ///< --expansion-limit (statements)
+  size_t memory_limit_mib = 512;        ///< --memory-limit (MiB)
   /// `--table NAME`: a tidy table of `sinew run --csv-table NAME` (elements, nodes, joints,
   /// ...), one row per run, case and entity; empty: the tension table.
   std::string table;

@@ -182,6 +182,8 @@ std::optional<ir::Model> discover(const std::string& file, const Request& req,
                                   std::string& digest) {
   Session probe;
   CommonOptions common;
+  common.expansion_limit = req.expansion_limit;
+  common.memory_limit_mib = req.memory_limit_mib;
   for (const auto& t : req.sets) common.sets.push_back(t.value);
   auto options = compile_options(common, probe);
   if (!options) return std::nullopt;
@@ -207,6 +209,8 @@ std::optional<Plan> make_plan(const Request& req, Session& s) {
   plan.under_relaxation = req.under_relaxation;
   plan.tolerance = req.tolerance;
   plan.max_iterations = req.max_iterations;
+  plan.expansion_limit = req.expansion_limit;
+  plan.memory_limit_mib = req.memory_limit_mib;
   bool ok = true;
   std::map<std::string, bool> seen;
   for (const auto& f : req.files) {

@@ -30,6 +30,8 @@ struct Request {
   double threshold = 0.25, under_relaxation = 0.5;  ///< N; fraction (relax)
   double tolerance = 1e-9;                          ///< N (newton)
   int max_iterations = 0;
+  size_t expansion_limit = 10'000'000;  ///< statements (--expansion-limit)
+  size_t memory_limit_mib = 512;        ///< MiB (--memory-limit)
 };
 
 /// Reports every mistake it finds (E0005, E0020) and returns nullopt if there was one.

@@ -26,6 +26,8 @@ frontend::Override make_override(Session& session, const std::string& option,
 
 frontend::CompileOptions run_overrides(const Plan& plan, const RunKey& key, Session& session) {
   frontend::CompileOptions options;
+  options.expansion_limit = plan.expansion_limit;
+  options.memory_limit = plan.memory_limit_mib << 20;
   for (const auto& set : plan.sets) {
     size_t eq = set.find('=');
     options.sets.push_back(make_override(session, "--set", set.substr(0, eq), set.substr(eq + 1)));

@@ -19,6 +19,8 @@ engine::CommonOptions common_options(const CompileOptions& options) {
   for (const auto& [name, value] : options.params) out.sets.push_back(name + "=" + value);
   for (const auto& [name, value] : options.variants) out.variants.push_back(name + "=" + value);
   out.warning_flags = options.warnings;
+  out.expansion_limit = options.expansion_limit;
+  out.memory_limit_mib = options.memory_limit_mib;
   return out;
 }
 

@@ -43,6 +43,8 @@ std::optional<frontend::CompileOptions> command_options(const CommonOptions& opt
 std::optional<frontend::CompileOptions> compile_options(const CommonOptions& options,
                                                         Session& session) {
   frontend::CompileOptions out;
+  out.expansion_limit = options.expansion_limit;
+  out.memory_limit = options.memory_limit_mib << 20;
   bool ok = true;
   for (const auto& s : options.sets) {
     if (auto o = parse_override("--set", s, session))

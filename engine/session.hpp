@@ -27,6 +27,8 @@ struct CommonOptions {
   std::vector<std::string> variants;        ///< --variant NAME=VALUE
   std::vector<std::string> warning_flags;   ///< -W values: error, no-X, error=X, X
   size_t error_limit = 50;                  ///< errors shown per file in text (0: all)
+  size_t expansion_limit = 10'000'000;      ///< statements loops and instances may generate
+  size_t memory_limit_mib = 512;            ///< MiB of entities they may generate (E0320)
 };
 
 /// One run of the driver: every file and command-line buffer, every diagnostic.

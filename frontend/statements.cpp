@@ -103,7 +103,9 @@ bool Lowerer::count_generated(support::Span where) {
       .emit(Code::expansion_limit, at,
             loop + " generates more than " + std::to_string(opt_.expansion_limit) + " statements",
             "expansion stopped here")
-      .note("the limit guards against runaway loops; it is CompileOptions::expansion_limit");
+      .note("the limit guards against runaway loops")
+      .help("a model that really is this large: raise it with `--expansion-limit N` "
+            "(CompileOptions::expansion_limit in the API)");
   return false;
 }
 
@@ -134,7 +136,8 @@ bool Lowerer::charge(size_t bytes, support::Span where) {
       .note(
           "instances, loops and mirrors may build at most this much; a submodel that "
           "instantiates the next one twice doubles the model at each level")
-      .note("the limit is CompileOptions::memory_limit");
+      .help("a model that really is this large: raise it with `--memory-limit MIB` "
+            "(CompileOptions::memory_limit in the API, bytes)");
   return false;
 }
 

@@ -71,6 +71,8 @@ std::optional<Request> build_request(BatchArgs& a, Session& s) {
   if (given(a, "--tolerance")) req.tolerance = a.common.tolerance;
   if (given(a, "--under-relaxation")) req.under_relaxation = a.common.under_relaxation;
   if (given(a, "--max-iterations")) req.max_iterations = a.common.max_iterations;
+  if (given(a, "--expansion-limit")) req.expansion_limit = a.common.expansion_limit;
+  if (given(a, "--memory-limit")) req.memory_limit_mib = a.common.memory_limit_mib;
   if (spec.format && !given(a, "--format")) a.format = *spec.format;
   if (spec.output && !given(a, "--output")) a.output = *spec.output;
   if (spec.shard && !given(a, "--shard")) a.shard = *spec.shard;

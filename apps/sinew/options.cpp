@@ -49,6 +49,12 @@ void add_common_options(CLI::App& sub, CommonOptions& o) {
       ->check(finite_number(1e-6, 1.0, false, "expected a number in [1e-6, 1]", "[1e-6, 1]"));
   sub.add_option("--max-iterations", o.max_iterations, "iteration cap (0: the solver's default)")
       ->check(CLI::NonNegativeNumber);
+  sub.add_option("--expansion-limit", o.expansion_limit,
+                 "statements loops and instances may generate before E0320 (10000000)")
+      ->check(CLI::Range(size_t{1}, size_t{1} << 40));
+  sub.add_option("--memory-limit", o.memory_limit_mib,
+                 "MiB of entities loops, instances and mirrors may generate before E0320 (512)")
+      ->check(CLI::Range(size_t{1}, size_t{1} << 24));
   sub.add_option("-W", o.warning_flags,
                  "-Werror, -W<code|name>, -Wno-<code|name>, -Werror=<code|name>")
       ->allow_extra_args(false);

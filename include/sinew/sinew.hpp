@@ -14,6 +14,7 @@
 // Builder) is used by one thread at a time; different Solvers run in parallel.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <optional>
@@ -113,6 +114,8 @@ struct CompileOptions {
   std::vector<std::string> import_paths;        ///< searched after the importing file's folder
   std::vector<std::string> warnings;            ///< -W values: "error", "no-W1010", ...
   bool lint = false;                            ///< also run the lint passes (sinew check)
+  size_t expansion_limit = 10'000'000;  ///< statements loops and instances may generate (E0320)
+  size_t memory_limit_mib = 512;        ///< MiB of entities they may generate (E0320)
 };
 
 class Model;

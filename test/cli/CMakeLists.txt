@@ -48,6 +48,13 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
                    $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tolerance)
 endif()
 
+# --expansion-limit and --memory-limit on check, run and batch (E0320 names them).
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_limits
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/limits_test.py
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/limits)
+endif()
+
 # sinew fmt: one layout, idempotent, the IR unchanged, over every model file and messy layouts.
 # Under ASan: one messy layout of every 4th file (each sanitized run is ~10x slower).
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
