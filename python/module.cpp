@@ -85,8 +85,13 @@ std::vector<std::string> string_list(const py::object& values) {
 
 sinew::CompileOptions compile_options(const py::object& params, const py::object& variants,
                                       const py::object& import_paths, const py::object& warnings,
-                                      bool lint) {
+                                      bool lint, size_t expansion_limit = 10'000'000,
+                                      size_t memory_limit_mib = 512) {
   sinew::CompileOptions options;
+  if (expansion_limit == 0 || memory_limit_mib == 0)
+    throw py::value_error("expansion_limit and memory_limit_mib must be positive");
+  options.expansion_limit = expansion_limit;
+  options.memory_limit_mib = memory_limit_mib;
   options.params = text_map(params, "param");
   options.variants = text_map(variants, "variant");
   if (!import_paths.is_none())
@@ -422,9 +427,10 @@ PYBIND11_MODULE(_sinew, m) {
   m.def(
       "compile_file",
       [](const std::string& path, const py::object& params, const py::object& variants,
-         const py::object& import_paths, const py::object& warnings, bool lint) {
-        sinew::CompileOptions options =
-            compile_options(params, variants, import_paths, warnings, lint);
+         const py::object& import_paths, const py::object& warnings, bool lint,
+         size_t expansion_limit, size_t memory_limit_mib) {
+        sinew::CompileOptions options = compile_options(params, variants, import_paths, warnings,
+                                                        lint, expansion_limit, memory_limit_mib);
         sinew::Compilation c;
         {
           py::gil_scoped_release nogil;
@@ -433,15 +439,16 @@ PYBIND11_MODULE(_sinew, m) {
         return wrap_compilation(std::move(c));
       },
       "path"_a, "params"_a = py::none(), "variants"_a = py::none(), "import_paths"_a = py::none(),
-      "warnings"_a = py::none(), "lint"_a = false,
+      "warnings"_a = py::none(), "lint"_a = false, "expansion_limit"_a = 10'000'000,
+      "memory_limit_mib"_a = 512,
       "Compiles a file: (Model or None, Diagnostics). Use sinew.compile().");
   m.def(
       "compile_string",
       [](const std::string& text, const std::string& name, const py::object& params,
          const py::object& variants, const py::object& import_paths, const py::object& warnings,
-         bool lint) {
-        sinew::CompileOptions options =
-            compile_options(params, variants, import_paths, warnings, lint);
+         bool lint, size_t expansion_limit, size_t memory_limit_mib) {
+        sinew::CompileOptions options = compile_options(params, variants, import_paths, warnings,
+                                                        lint, expansion_limit, memory_limit_mib);
         sinew::Compilation c;
         {
           py::gil_scoped_release nogil;
@@ -451,6 +458,7 @@ PYBIND11_MODULE(_sinew, m) {
       },
       "text"_a, "name"_a = "<string>", "params"_a = py::none(), "variants"_a = py::none(),
       "import_paths"_a = py::none(), "warnings"_a = py::none(), "lint"_a = false,
+      "expansion_limit"_a = 10'000'000, "memory_limit_mib"_a = 512,
       "Compiles source text: (Model or None, Diagnostics). Use sinew.compile().");
 
   // ---- results --------------------------------------------------------------------------

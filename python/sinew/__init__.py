@@ -139,7 +139,8 @@ def _model_or_raise(compiled):
 
 
 def compile(path=None, *, text=None, name="<string>", params=None, variants=None,
-            import_paths=(), warnings=(), lint=False):
+            import_paths=(), warnings=(), lint=False, expansion_limit=10_000_000,
+            memory_limit_mib=512):
     """Compiles a model and returns a Model, or raises CompileError.
 
     path: a file (str or os.PathLike); imports resolve from its folder, then import_paths.
@@ -149,6 +150,9 @@ def compile(path=None, *, text=None, name="<string>", params=None, variants=None
     in the param's written unit. variants: {name: choice}. import_paths: folders searched
     after the importing file's. warnings: -W values ("error", "no-W1010", ...). lint: also
     run the lint passes (as `sinew check`); their findings are model.diagnostics.
+    expansion_limit: statements loops and instances may generate; memory_limit_mib: MiB of
+    entities they may build (beyond either: CompileError with E0320; raise them only for a
+    model that really is that large).
 
     Warnings of a successful compile are model.diagnostics. Releases the GIL while
     compiling.
@@ -156,7 +160,8 @@ def compile(path=None, *, text=None, name="<string>", params=None, variants=None
     if (path is None) == (text is None):
         raise TypeError("sinew.compile: give a path or text=, not both or neither")
     options = dict(params=params, variants=variants, import_paths=list(import_paths or ()),
-                   warnings=list(warnings or ()), lint=bool(lint))
+                   warnings=list(warnings or ()), lint=bool(lint),
+                   expansion_limit=int(expansion_limit), memory_limit_mib=int(memory_limit_mib))
     if path is not None:
         return _model_or_raise(_sinew.compile_file(_os.fspath(path), **options))
     return _model_or_raise(_sinew.compile_string(text, name, **options))

@@ -162,3 +162,20 @@ def test_model_description(junction):
     assert junction.variants == {}
     assert "CS" in junction.ir_text()
     assert len(junction.diagnostics) == 0 and isinstance(junction.diagnostics, sinew.Diagnostics)
+
+
+def test_elaboration_limits(root):
+    # examples/language/chain.sinew with n = 50: ~150 statements from its loops.
+    text = (root / "examples/language/chain.sinew").read_text().replace("param n = 4", "param n = 50")
+    assert sinew.compile(text=text, name="chain.sinew")
+    with pytest.raises(sinew.CompileError) as info:
+        sinew.compile(text=text, name="chain.sinew", expansion_limit=60)
+    assert info.value.diagnostics.codes() == ["E0320"]
+    assert "--expansion-limit" in str(info.value)
+    assert sinew.compile(text=text, name="chain.sinew", expansion_limit=1000)
+    big = text.replace("param n = 50", "param n = 20000")
+    with pytest.raises(sinew.CompileError) as info:
+        sinew.compile(text=big, name="big.sinew", memory_limit_mib=1)
+    assert info.value.diagnostics.codes() == ["E0320"] and "1 MiB" in str(info.value)
+    with pytest.raises(ValueError):
+        sinew.compile(text=text, name="chain.sinew", expansion_limit=0)
