@@ -17,11 +17,25 @@ namespace {
 using Json = nlohmann::ordered_json;
 using support::Code;
 
-const std::vector<std::string> kKeys = {
-    "files",          "params", "variants", "sets",        "cases",
-    "sample",         "seed",   "solver",   "threshold_N", "under_relaxation",
-    "max_iterations", "format", "output",   "jobs",        "shard",
-    "tolerance_N",    "table"};
+const std::vector<std::string> kKeys = {"files",
+                                        "params",
+                                        "variants",
+                                        "sets",
+                                        "cases",
+                                        "sample",
+                                        "seed",
+                                        "solver",
+                                        "threshold_N",
+                                        "under_relaxation",
+                                        "max_iterations",
+                                        "format",
+                                        "output",
+                                        "jobs",
+                                        "shard",
+                                        "tolerance_N",
+                                        "table",
+                                        "expansion_limit",
+                                        "memory_limit_MiB"};
 
 struct Reader {
   Session& session;
@@ -171,6 +185,14 @@ void read_key(const std::string& key, const Json& v, Reader& r, Request& req, Sp
     if (auto n = number<unsigned>(v, key, r)) out.jobs = *n;
   } else if (key == "max_iterations") {
     if (auto n = number<unsigned>(v, key, r)) req.max_iterations = static_cast<int>(*n);
+  } else if (key == "expansion_limit" || key == "memory_limit_MiB") {
+    // As --expansion-limit and --memory-limit: a whole number from 1 (bounds as the CLI's).
+    const size_t most = key == "expansion_limit" ? size_t{1} << 40 : size_t{1} << 24;
+    auto n = number<size_t>(v, key, r);
+    if (n && (*n < 1 || *n > most))
+      r.error(key, fmt::format("`{}` must be in [1, {}]", key, most), fmt::format("{} here", *n));
+    else if (n)
+      (key == "expansion_limit" ? req.expansion_limit : req.memory_limit_mib) = *n;
   } else if (key == "threshold_N") {
     if (auto n = positive(v, key, r, HUGE_VAL)) req.threshold = *n;
   } else if (key == "tolerance_N") {

@@ -79,6 +79,19 @@ def test_batch_limits():
     check(p.returncode == 0 and rows and all(r["status"] == "converged" for r in rows)
           and header.get("plan", {}).get("expansion_limit") == 1000,
           f"batch --expansion-limit 1000: exit {p.returncode}, header {header}, {p.stderr[-300:]}")
+    spec = WORK / "spec.json"  # the spec's keys, as the flags; a flag wins over the spec
+    spec.write_text(json.dumps({"files": [str(model)], "expansion_limit": 60}))
+    out = WORK / "spec_low.csv"
+    p = sinew("batch", "--spec", spec, "--no-progress", "-o", out)
+    check(p.returncode != 0 and "60 statements" in out.read_text(),
+          f"spec expansion_limit 60: exit {p.returncode} {p.stderr[-300:]}")
+    p = sinew("batch", "--spec", spec, "--expansion-limit", "1000", "--no-progress", "-o", out)
+    check(p.returncode == 0, f"--expansion-limit over the spec's: exit {p.returncode}")
+    for key, bad in (("expansion_limit", 0), ("memory_limit_MiB", -1), ("memory_limit_MiB", "x")):
+        spec.write_text(json.dumps({"files": [str(model)], key: bad}))
+        p = sinew("batch", "--spec", spec, "--no-progress", "-o", WORK / "bad.csv")
+        check(p.returncode == 2 and "E0021" in p.stderr and key in p.stderr and "^" in p.stderr,
+              f"spec {key}={bad!r}: exit {p.returncode} {p.stderr[-300:]}")
     out = WORK / "default.csv"
     p = sinew("batch", model, "--no-progress", "-o", out)
     text = out.read_text() if out.exists() else ""
