@@ -3,6 +3,7 @@
 # move the prefix, then
 #   - the layout: one public header, libsinew.so, bin/sinew, share/sinew, the CMake package;
 #   - neither bin/sinew nor libsinew.so exports an OpenMP symbol (GOMP_*, omp_*);
+#   - bin/sinew needs only the C library at start (libstdc++ and fmt are linked in);
 #   - a consumer (consumer/) finds it with find_package(sinew), builds, runs, prints a tension;
 #   - the moved bin/sinew runs a model that imports the stdlib, explains E0201, prints every
 #     `sinew help` guide, all from its own share/sinew;
@@ -38,6 +39,10 @@ done
 for f in "$p/bin/sinew" "$p/bin/sinew-studio" "$p/lib/libsinew.so"; do
   if nm -D --defined-only "$f" | grep -E ' (GOMP_|omp_)'; then fail "$f exports OpenMP symbols"; fi
 done
+
+needed=$(readelf -d "$p/bin/sinew" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p' | sort | tr '\n' ' ')
+[[ $needed == "ld-linux-x86-64.so.2 libc.so.6 libm.so.6 " || $(uname -m) != x86_64 ]] ||
+  fail "bin/sinew loads at start: $needed"
 
 # A consumer of the CMake package, built against the moved prefix.
 "$cmake" -S "$here/consumer" -B "$tmp/consumer" -G "$generator" -DCMAKE_BUILD_TYPE=Release \
