@@ -1,6 +1,7 @@
 #include "geometry/wrap.hpp"
 
 #include <Eigen/Geometry>
+#include <unsupported/Eigen/AutoDiff>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -76,7 +77,11 @@ SegmentGeometry sphere_segment(const Vector3d& a, const Vector3d& b, const Vecto
   const double beta = theta - alpha_b;
   const Vector3d tb = c + r * (std::cos(beta) * e1 + std::sin(beta) * e2);
   const double length = std::sqrt(da * da - r * r) + std::sqrt(db * db - r * r) + r * phi;
-  return wrapped(a, b, ta, tb, length, phi);
+  SegmentGeometry g = wrapped(a, b, ta, tb, length, phi);
+  g.sphere_center = c;
+  g.sphere_radius = r;
+  g.sphere_sense = sense;
+  return g;
 }
 
 SegmentGeometry cylinder_segment(const Vector3d& a, const Vector3d& b, const Vector3d& c,
@@ -132,6 +137,55 @@ bool cylinder_length_hessian(const SegmentGeometry& g, Eigen::Matrix3d& aa, Eige
               g.dir_b * g.dir_b.transpose());
   ab = inv * (wa * wb.transpose() - uu - g.dir_a * g.dir_b.transpose());
   return true;
+}
+
+namespace {
+
+/// dl/da and dl/db (stacked, 6) of the sphere-wrapped length l = s_a + s_b + r (theta -
+/// acos(r/d_a) - acos(r/d_b)), s = sqrt(d^2 - r^2): dl/da = (s_a/d_a) u_a - sense (r/d_a) t_a,
+/// with u_a the unit of a - c and t_a the unit normal to it in the plane, toward b (the same
+/// at b). In T, so that one forward-mode pass gives its Jacobian, the Hessian.
+template <class T>
+Eigen::Matrix<T, 6, 1> sphere_gradient(const Eigen::Matrix<T, 3, 1>& a,
+                                       const Eigen::Matrix<T, 3, 1>& b, const Vector3d& c,
+                                       double r, double sense) {
+  using std::sqrt;
+  const Eigen::Matrix<T, 3, 1> pa = a - c.cast<T>(), pb = b - c.cast<T>();
+  const T da = pa.norm(), db = pb.norm();
+  const Eigen::Matrix<T, 3, 1> ua = pa / da, ub = pb / db;
+  const T cos_theta = ua.dot(ub);
+  const T sin_theta = ua.cross(ub).norm();
+  const Eigen::Matrix<T, 3, 1> ta = (ub - cos_theta * ua) / sin_theta;
+  const Eigen::Matrix<T, 3, 1> tb = (ua - cos_theta * ub) / sin_theta;
+  const T sa = sqrt(da * da - r * r), sb = sqrt(db * db - r * r);
+  Eigen::Matrix<T, 6, 1> out;
+  out.template head<3>() = (sa / da) * ua - (sense * r / da) * ta;
+  out.template tail<3>() = (sb / db) * ub - (sense * r / db) * tb;
+  return out;
+}
+
+}  // namespace
+
+bool sphere_length_hessian(const SegmentGeometry& g, const Vector3d& a, const Vector3d& b,
+                           Eigen::Matrix3d& aa, Eigen::Matrix3d& bb, Eigen::Matrix3d& ab) {
+  if (!g.wrapped || g.sphere_radius <= 0) return false;
+  const Vector3d pa = a - g.sphere_center, pb = b - g.sphere_center;
+  if (pa.cross(pb).norm() < 1e-6 * pa.norm() * pb.norm()) return false;  // plane undefined
+  using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+  Eigen::Matrix<Dual, 3, 1> xa, xb;
+  for (int i = 0; i < 3; ++i) {
+    xa[i] = Dual(a[i], 6, i);
+    xb[i] = Dual(b[i], 6, 3 + i);
+  }
+  const Eigen::Matrix<Dual, 6, 1> grad =
+      sphere_gradient<Dual>(xa, xb, g.sphere_center, g.sphere_radius, g.sphere_sense);
+  Eigen::Matrix<double, 6, 6> h;
+  for (int i = 0; i < 6; ++i) h.row(i) = grad[i].derivatives().transpose();
+  h = 0.5 * (h + h.transpose());  // symmetric up to rounding
+  aa = h.topLeftCorner<3, 3>();
+  bb = h.bottomRightCorner<3, 3>();
+  ab = h.topRightCorner<3, 3>();
+  return aa.allFinite() && bb.allFinite() && ab.allFinite();
 }
 
 SegmentGeometry obstacle_segment(const Vector3d& a, const Vector3d& b, const Obstacle& o) {
@@ -206,6 +260,19 @@ SegmentGeometry wrap_sequence(const Vector3d& a, const Vector3d& b,
     last = p.tangent_b;
   }
   if (!out.wrapped) return straight_segment(a, b);
+  const auto touched = std::count_if(pieces.begin(), pieces.end(),
+                                     [](const SegmentGeometry& p) { return p.wrapped; });
+  if (touched == 1) {  // that piece is the whole path a -> b: its exact-Hessian data holds
+    const SegmentGeometry& p =
+        *std::find_if(pieces.begin(), pieces.end(), [](const SegmentGeometry& q) { return q.wrapped; });
+    out.axis = p.axis;
+    out.plane_length = p.plane_length;
+    out.plane_a = p.plane_a;
+    out.plane_b = p.plane_b;
+    out.sphere_center = p.sphere_center;
+    out.sphere_radius = p.sphere_radius;
+    out.sphere_sense = p.sphere_sense;
+  }
   out.length = length + (b - last).norm();
   out.straight_a = (out.tangent_a - a).norm();
   out.straight_b = (out.tangent_b - b).norm();

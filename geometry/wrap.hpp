@@ -19,12 +19,24 @@ struct SegmentGeometry {
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();  ///< unit cylinder axis
   double plane_length = 0;                         ///< mm, cross-section path length L2
   double plane_a = 0, plane_b = 0;                 ///< mm, cross-section straight parts
+  // Sphere wraps only (sphere_radius 0 otherwise): the sphere, for the exact Hessian.
+  Eigen::Vector3d sphere_center = Eigen::Vector3d::Zero();  ///< mm
+  double sphere_radius = 0;                                 ///< mm
+  double sphere_sense = 1;  ///< +1 the short way round the great circle, -1 the long way
 };
 
 /// Second derivatives of a cylinder-wrapped segment's length (1/mm), tangent points free:
 /// d2l/da2, d2l/db2, d2l/dadb. False (nothing set) for other segments.
 bool cylinder_length_hessian(const SegmentGeometry& g, Eigen::Matrix3d& aa, Eigen::Matrix3d& bb,
                              Eigen::Matrix3d& ab);
+
+/// Second derivatives of a sphere-wrapped segment's length (1/mm) at ends a, b (mm), the
+/// tangent points free (the great circle's plane turns with a and b): d2l/da2, d2l/db2,
+/// d2l/dadb. False (nothing set) for other segments, and where a, b and the centre are
+/// nearly collinear (the plane is undefined there).
+bool sphere_length_hessian(const SegmentGeometry& g, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b, Eigen::Matrix3d& aa, Eigen::Matrix3d& bb,
+                           Eigen::Matrix3d& ab);
 
 /// Straight segment; a zero-length segment pulls nowhere (dir zero).
 SegmentGeometry straight_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
@@ -62,7 +74,8 @@ SegmentGeometry obstacle_segment(const Eigen::Vector3d& a, const Eigen::Vector3d
 /// points toward the path's neighbouring points, so the surface's force on the strand is
 /// T (dir_a + dir_b). The result is the whole segment: length, end directions, straight parts
 /// at a and b, first and last tangent points. One obstacle: exactly obstacle_segment (with
-/// the cylinder's exact-Hessian data); several: axis zero (the Hessian holds tangent points).
+/// the exact-Hessian data of its cylinder or sphere); several: that data only when one
+/// obstacle alone is touched (else the Hessian holds the tangent points).
 SegmentGeometry wrap_sequence(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                               std::span<const Obstacle> obstacles,
                               std::span<SegmentGeometry> pieces);

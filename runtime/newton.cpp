@@ -73,6 +73,8 @@ struct NewtonSolver::Impl {
   std::vector<double> original_tension;  ///< m: tensions before the first pass, N
   Eigen::Matrix3Xd move;                 ///< 3 x n: node moves of a correction step, mm
   std::vector<uint8_t> unloaded;         ///< per node: 1 when it carries no force (set at the end)
+  std::vector<double> row_size;          ///< permuted row: sum of |entries| (hold_idle_rows)
+  bool holding = false;                  ///< assemble() holds idle rows (an iteration's step)
 
   Impl(const Model& m, const SolverOptions& o, std::shared_ptr<const NewtonSetup> given)
       : model(m),
@@ -109,6 +111,7 @@ struct NewtonSolver::Impl {
     diag0 = Eigen::VectorXd::Zero(model.dof);
     rhs = Eigen::VectorXd::Zero(model.dof);
     step = Eigen::VectorXd::Zero(model.dof);
+    row_size.assign(n, 0.0);
     factor.copy_analysis(setup->factor);
     identity.assign(model.nodes(), 0);
     mark_identity();
@@ -218,12 +221,14 @@ struct NewtonSolver::Impl {
       const SegmentGeometry& g = ws.seg[p];
       const size_t a = p - begin, b = p + 1 - begin;  // path positions
       Matrix3d aa, bb, ab;
-      if (exact && cylinder_length_hessian(g, aa, bb, ab)) {  // helix: exact, tangent points free
+      if (exact && (cylinder_length_hessian(g, aa, bb, ab) ||  // tangent points free
+                    sphere_length_hessian(g, ws.x.col(model.path_nodes[p]),
+                                          ws.x.col(model.path_nodes[p + 1]), aa, bb, ab))) {
         add_pair_block(e, a, a, t * aa);
         add_pair_block(e, b, b, t * bb);
         add_pair_block(e, a, b, t * ab);
         add_pair_block(e, b, a, t * ab.transpose());
-      } else if (g.wrapped) {  // sphere: the tangent points treated as fixed, a block per end
+      } else if (g.wrapped) {  // the PSD model, or several surfaces: tangent points held
         if (g.straight_a > 0) add_pair_block(e, a, a, t / g.straight_a * projector(g.dir_a));
         if (g.straight_b > 0) add_pair_block(e, b, b, t / g.straight_b * projector(g.dir_b));
       } else if (g.length > 0) {
@@ -257,7 +262,27 @@ struct NewtonSolver::Impl {
     for (double* d : diag) max_diag = std::max(max_diag, *d);
     contact_penalty = 1e4 * (max_diag + 1);
     assemble_contacts(contact_penalty);
+    if (holding) hold_idle_rows(max_diag);
     for (size_t i = 0; i < diag.size(); ++i) diag0[col(i)] = *diag[i];
+  }
+
+  /// In an iteration's step, a coordinate with an all-zero row and no force on it (a node
+  /// whose strands are all slack now) is held: its diagonal gets `hold`. Left at zero, the exact Hessian
+  /// would be singular there, and every iteration would fall back to the damped PSD model
+  /// (linear convergence where wraps and contacts curve the paths). It does not move either
+  /// way: no force acts on it, and nothing couples it to the rest.
+  void hold_idle_rows(double hold) {
+    if (hold <= 0) return;
+    std::fill(row_size.begin(), row_size.end(), 0.0);
+    for (Index c = 0; c < hessian.outerSize(); ++c)
+      for (Sparse::InnerIterator it(hessian, c); it; ++it) {
+        row_size[static_cast<size_t>(it.row())] += std::abs(it.value());
+        row_size[static_cast<size_t>(it.col())] += std::abs(it.value());
+      }
+    for (size_t i = 0; i < perm.size(); ++i) {  // i: dof; perm[i]: its row in `hessian`
+      const auto r = static_cast<size_t>(perm[i]);
+      if (row_size[r] == 0 && ws.gen_force[col(i)] == 0) *diag[r] = hold;
+    }
   }
 
   // ---- one iteration ----------------------------------------------------------------------
@@ -352,8 +377,11 @@ struct NewtonSolver::Impl {
       return finish(Status::max_iterations);
     }
     ++iterations;
+    holding = true;  // an iteration's step holds idle coordinates; the final checks do not
     assemble();
-    if (!factorize_step()) return finish(Status::diverged);
+    const bool factorized = factorize_step();
+    holding = false;
+    if (!factorized) return finish(Status::diverged);
     solve_step();
     const double alpha = line_search();
     if (alpha == 0) {
@@ -656,5 +684,20 @@ void NewtonSolver::restart(const Eigen::VectorXd& q) { impl_->restart(q); }
 void NewtonSolver::refresh() { impl_->refresh(); }
 bool NewtonSolver::iterate() { return impl_->iterate(); }
 SolveReport NewtonSolver::run() { return impl_->run(); }
+Eigen::MatrixXd NewtonSolver::hessian(bool exact) {
+  Impl& s = *impl_;
+  const bool was = s.exact;
+  s.exact = exact;
+  s.assemble();
+  s.exact = was;
+  const Eigen::MatrixXd upper(s.hessian);  // permuted rows and columns, upper triangle
+  Eigen::MatrixXd h(s.model.dof, s.model.dof);
+  for (Eigen::Index r = 0; r < s.model.dof; ++r)
+    for (Eigen::Index c = 0; c < s.model.dof; ++c) {
+      const int pr = s.perm[static_cast<size_t>(r)], pc = s.perm[static_cast<size_t>(c)];
+      h(r, c) = pr <= pc ? upper(pr, pc) : upper(pc, pr);
+    }
+  return h;
+}
 
 }  // namespace sinew::runtime

@@ -53,6 +53,10 @@ class NewtonSolver {
   bool iterate();
   /// Iterates to the end and fills the report (mechanism check at equilibrium).
   SolveReport run();
+  /// For tests: the Hessian newton assembles at the current state, dof x dof, dense,
+  /// undamped (N/mm); `exact`: with the curvature terms of wraps and contacts (what an
+  /// iteration tries first), else the PSD model. Allocates.
+  Eigen::MatrixXd hessian(bool exact);
 
  private:
   struct Impl;

@@ -10,6 +10,7 @@ using geometry::cylinder_segment;
 using geometry::Obstacle;
 using geometry::obstacle_segment;
 using geometry::SegmentGeometry;
+using geometry::sphere_length_hessian;
 using geometry::sphere_segment;
 using geometry::straight_segment;
 using geometry::wrap_sequence;

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <sinew/sinew.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -104,8 +105,14 @@ int main() {
       ranked.push_back({bands, y, score(r)});
     }
   }
+  // Fits equal to 1e-9 (the solver's rounding, not the network) tie, and the simpler network
+  // ranks first: a band that stays slack (KC beside JC+JU+JK+KR) changes no force.
+  const auto key = [](const Candidate& c) {
+    return std::make_tuple(std::llround(c.error * 1e9),
+                           std::count(c.bands.begin(), c.bands.end(), '+'), c.bands);
+  };
   std::sort(ranked.begin(), ranked.end(),
-            [](const Candidate& a, const Candidate& b) { return a.error < b.error; });
+            [&](const Candidate& a, const Candidate& b) { return key(a) < key(b); });
   std::printf("%d topologies, %d solves, %d not solved\n", topologies, solves, unsolved);
   std::printf("target at C, R, U: %.2f, %.2f, %.2f N\n", kTarget[0], kTarget[1], kTarget[2]);
   std::printf("rank  bands              R.y (mm)  rms error\n");

@@ -3,6 +3,7 @@
 if(TARGET sinew_compare AND TARGET sinew_frontend)
   sinew_test(NAME extensor_tests
     SOURCES table_test.cpp picture_test.cpp model_test.cpp arms_test.cpp findings_test.cpp
+      hessian_test.cpp
     DEPS sinew::compare sinew::engine sinew::frontend sinew::runtime sinew::ir sinew::support
       nlohmann_json::nlohmann_json)
 endif()

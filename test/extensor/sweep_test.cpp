@@ -181,9 +181,10 @@ TEST_CASE("extensor Model 2 Case III with strands at their rest length: newton a
 }
 
 // The topology study's family at +-10 mm (docs/physics.md, "Stalls at +-10 mm"): of 150 seeded
-// samples (seed 22) two fail when measured (samples 100, Case III, and 133, Case II: S7001,
-// never a wrong answer). The count may fall, not rise.
-TEST_CASE("compare --samples 150 at +-10 mm (seed 22): at most 2 samples fail",
+// samples (seed 22) two failed (samples 100, Case III, and 133, Case II: S7001, never a wrong
+// answer) until newton's Hessian let the sphere wraps' plane turn and its steps held idle nodes;
+// now none does (nor any of 600 samples of each of seeds 21-24).
+TEST_CASE("compare --samples 150 at +-10 mm (seed 22): every sample solved",
           "[extensor][sweep]") {
   const auto r =
       run("compare '" + kModel + "' --reference '" + kTable +
@@ -194,6 +195,6 @@ TEST_CASE("compare --samples 150 at +-10 mm (seed 22): at most 2 samples fail",
   const auto at = r.out.find("\"failed\": ");
   REQUIRE(at != std::string::npos);
   const int failed = std::stoi(r.out.substr(at + 10));
-  CHECK(failed <= 2);
-  CHECK((failed == 0) == (r.exit == 0));
+  CHECK(failed == 0);
+  CHECK(r.exit == 0);
 }

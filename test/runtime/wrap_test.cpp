@@ -337,3 +337,38 @@ TEST_CASE("two spheres in sequence match the relaxed shortest path", "[runtime][
   }
   CHECK(both >= 3);
 }
+
+TEST_CASE("sphere wrap length Hessian matches finite differences of the gradient",
+          "[runtime][wrap]") {
+  const Vector3d c(1, 2, -1);
+  // Short way, long way, and ends at different heights (the great circle's plane tilted).
+  for (int side : {0, -1}) {
+    const Vector3d a(-20, 3, 4), b(18, -2, -7);
+    const SegmentGeometry g = sphere_segment(a, b, c, 6, side);
+    REQUIRE(g.wrapped);
+    Eigen::Matrix3d aa, bb, ab;
+    REQUIRE(sphere_length_hessian(g, a, b, aa, bb, ab));
+    for (int i = 0; i < 3; ++i) {
+      const Vector3d h = 1e-5 * Vector3d::Unit(i);
+      const Vector3d daa =
+          -(sphere_segment(a + h, b, c, 6, side).dir_a - sphere_segment(a - h, b, c, 6, side).dir_a) /
+          2e-5;
+      const Vector3d dbb =
+          -(sphere_segment(a, b + h, c, 6, side).dir_b - sphere_segment(a, b - h, c, 6, side).dir_b) /
+          2e-5;
+      const Vector3d dab =
+          -(sphere_segment(a, b + h, c, 6, side).dir_a - sphere_segment(a, b - h, c, 6, side).dir_a) /
+          2e-5;
+      for (int k = 0; k < 3; ++k) {
+        INFO("side " << side << ", entry " << k << "," << i);
+        CHECK(aa(k, i) == Approx(daa[k]).margin(1e-7));
+        CHECK(bb(k, i) == Approx(dbb[k]).margin(1e-7));
+        CHECK(ab(k, i) == Approx(dab[k]).margin(1e-7));
+      }
+    }
+  }
+  // Not for a straight segment, nor where a, b and the centre are collinear.
+  Eigen::Matrix3d aa, bb, ab;
+  CHECK_FALSE(sphere_length_hessian(straight_segment(Vector3d(0, 9, 0), Vector3d(5, 9, 0)),
+                                    Vector3d(0, 9, 0), Vector3d(5, 9, 0), aa, bb, ab));
+}
