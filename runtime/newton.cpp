@@ -73,7 +73,6 @@ struct NewtonSolver::Impl {
   std::vector<double> original_tension;  ///< m: tensions before the first pass, N
   Eigen::Matrix3Xd move;                 ///< 3 x n: node moves of a correction step, mm
   std::vector<uint8_t> unloaded;         ///< per node: 1 when it carries no force (set at the end)
-  std::vector<double> row_size;          ///< permuted row: sum of |entries| (hold_idle_rows)
   bool holding = false;                  ///< assemble() holds idle rows (an iteration's step)
 
   Impl(const Model& m, const SolverOptions& o, std::shared_ptr<const NewtonSetup> given)
@@ -111,7 +110,6 @@ struct NewtonSolver::Impl {
     diag0 = Eigen::VectorXd::Zero(model.dof);
     rhs = Eigen::VectorXd::Zero(model.dof);
     step = Eigen::VectorXd::Zero(model.dof);
-    row_size.assign(n, 0.0);
     factor.copy_analysis(setup->factor);
     identity.assign(model.nodes(), 0);
     mark_identity();
@@ -266,22 +264,18 @@ struct NewtonSolver::Impl {
     for (size_t i = 0; i < diag.size(); ++i) diag0[col(i)] = *diag[i];
   }
 
-  /// In an iteration's step, a coordinate with an all-zero row and no force on it (a node
-  /// whose strands are all slack now) is held: its diagonal gets `hold`. Left at zero, the exact Hessian
-  /// would be singular there, and every iteration would fall back to the damped PSD model
-  /// (linear convergence where wraps and contacts curve the paths). It does not move either
-  /// way: no force acts on it, and nothing couples it to the rest.
+  /// In an iteration's step, a coordinate with a zero diagonal and no force on it (a node
+  /// whose strands are all slack now: its row is zero) is held: its diagonal gets `hold`.
+  /// Left at zero, the exact Hessian would be singular there, and every iteration would
+  /// fall back to the damped PSD model (linear convergence where wraps and contacts curve the
+  /// paths). It does not move either way: no force acts on it. (A zero diagonal beside
+  /// non-zero entries of its row is indefinite: holding it only makes the step's matrix more
+  /// definite, and the line search still decides.)
   void hold_idle_rows(double hold) {
     if (hold <= 0) return;
-    std::fill(row_size.begin(), row_size.end(), 0.0);
-    for (Index c = 0; c < hessian.outerSize(); ++c)
-      for (Sparse::InnerIterator it(hessian, c); it; ++it) {
-        row_size[static_cast<size_t>(it.row())] += std::abs(it.value());
-        row_size[static_cast<size_t>(it.col())] += std::abs(it.value());
-      }
     for (size_t i = 0; i < perm.size(); ++i) {  // i: dof; perm[i]: its row in `hessian`
-      const auto r = static_cast<size_t>(perm[i]);
-      if (row_size[r] == 0 && ws.gen_force[col(i)] == 0) *diag[r] = hold;
+      double* d = diag[static_cast<size_t>(perm[i])];
+      if (*d == 0 && ws.gen_force[col(i)] == 0) *d = hold;
     }
   }
 
@@ -333,11 +327,17 @@ struct NewtonSolver::Impl {
     double work = 1;
     for (size_t e = 0; e < model.elements(); ++e) work += std::abs(ws.tension[e]) * ws.length[e];
     const double noise = 1e-12 * (std::abs(e0) + work);
+    // A step that puts an end of a wrapped segment inside its surface is cut back: there the
+    // wrap is dropped (S7010), and a large step could settle on that artefact rather than on
+    // the equilibrium over the surface that relax, with its small steps, finds.
+    const int inside = model.wraps.empty() ? 0 : wrap_ends_inside(model, ws.x);
     double alpha = 1;
     for (int k = 0; k < 40; ++k, alpha *= 0.5) {
       trial.q = ws.q + alpha * step;
       project_contacts(model, trial.q, trial.x, &ws.contact_active);
       evaluate(model, trial);
+      if (k < 30 && !model.wraps.empty() && wrap_ends_inside(model, trial.x) > inside)
+        continue;
       const double e = trial.energy;
       if (e <= e0 - 1e-4 * alpha * slope || std::abs(e - e0) <= noise) return alpha;
     }

@@ -232,6 +232,21 @@ SegmentGeometry over_sequence(const Model& model, const Eigen::Matrix3Xd& x, con
 
 }  // namespace
 
+int wrap_ends_inside(const Model& model, const Eigen::Matrix3Xd& x) {
+  int inside = 0;
+  for (size_t w = 0; w < model.wraps.size(); ++w) {
+    const Obstacle o = obstacle_of(model, x, w);
+    const size_t p = model.path_begin[static_cast<size_t>(model.wraps[w].element)] +
+                     static_cast<size_t>(model.wraps[w].segment);
+    for (size_t k : {p, p + 1}) {
+      Vector3d d = x.col(col(model.path_nodes[k])) - o.center;
+      if (o.cylinder) d -= d.dot(o.axis) * o.axis;
+      if (d.norm() < o.radius - (1e-6 + 1e-6 * o.radius)) ++inside;
+    }
+  }
+  return inside;
+}
+
 SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p,
                                  std::span<SegmentGeometry> pieces) {
   const Vector3d a = x.col(col(model.path_nodes[p])), b = x.col(col(model.path_nodes[p + 1]));

@@ -59,6 +59,10 @@ SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, 
 /// active and cancel the push.
 void evaluate(const Model& model, Workspace& ws, bool with_energy = true);
 
+/// How many ends of wrapped segments lie inside their wrap's surface at positions x (by more
+/// than 1e-6 mm + 1e-6 r): such a segment is solved straight (S7010), its wrap ignored.
+int wrap_ends_inside(const Model& model, const Eigen::Matrix3Xd& x);
+
 /// The forces (node, surface, contact, generalized) of the tensions in ws.tension at the
 /// geometry of the last evaluate(), which is kept: newton's tension correction below the
 /// positions' resolution (docs/physics.md, "The rounding floor").

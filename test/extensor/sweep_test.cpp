@@ -198,3 +198,36 @@ TEST_CASE("compare --samples 150 at +-10 mm (seed 22): every sample solved",
   CHECK(failed == 0);
   CHECK(r.exit == 0);
 }
+
+// Placements at +-12 mm where newton once stepped an end of DI and PI into the MCP sphere,
+// whose wrap is then dropped (S7010), and converged there: 1.5-5.7 N away from relax's
+// equilibrium over the sphere. Its line search now cuts such steps back (runtime/newton.cpp):
+// newton and relax at 1e-6 N agree on every strand of every case.
+TEST_CASE("extensor Model 2 at +-12 mm: newton and relax find the same equilibrium",
+          "[extensor][sweep]") {
+  for (const std::string sets :
+       {"--param shift_F=-4.178282mm --param shift_G=-5.431557mm --param shift_B=-5.068164mm "
+        "--param shift_I=0.008379mm",
+        "--param shift_F=10.262331mm --param shift_G=-5.885678mm --param shift_B=-2.146281mm "
+        "--param shift_I=9.103053mm",
+        "--param shift_F=11.921444mm --param shift_G=-8.123293mm --param shift_B=-10.834748mm "
+        "--param shift_I=11.680779mm"}) {
+    INFO(sets);
+    const auto dir = sinew_test::scratch();
+    const std::string base = "batch '" + kModel + "' --variant topology=garcia_elias " + sets;
+    const auto newton = run(base + " --solver newton -o '" + (dir / "newton.csv").string() + "'");
+    INFO(newton.err);
+    REQUIRE(newton.exit == 0);
+    run(base + " --solver relax --threshold 1e-6 -o '" + (dir / "relax.csv").string() + "'");
+    int newton_failed = 0, relax_failed = 0;
+    const auto a = tensions(sinew_test::slurp(dir / "newton.csv"), newton_failed);
+    const auto b = tensions(sinew_test::slurp(dir / "relax.csv"), relax_failed);
+    CHECK(newton_failed == 0);
+    CHECK(relax_failed == 0);
+    REQUIRE(b.size() == a.size());
+    double worst = 0;
+    for (const auto& [key, t] : b) worst = std::max(worst, std::abs(t - a.at(key)));
+    INFO("largest difference " << worst << " N over " << b.size() << " strands");
+    CHECK(worst < 1e-4);
+  }
+}
