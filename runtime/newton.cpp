@@ -302,7 +302,7 @@ struct NewtonSolver::Impl {
     for (size_t i = 0; i < diag.size(); ++i)
       *diag[i] = diag0[col(i)] + damping * std::max(diag0[col(i)], floor);
     return factor.factorize(hessian) &&
-           (diag.empty() || factor.min_pivot() > 1e-12 * std::max(factor.max_abs_pivot(), 1e-300));
+           (diag.empty() || factor.min_pivot() > 1e-14 * std::max(factor.max_abs_pivot(), 1e-300));
   }
 
   bool factorize_damped() {

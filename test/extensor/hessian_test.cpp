@@ -60,9 +60,21 @@ double worst_relative_error(const Sample& sample, int iterations) {
   }
   const Eigen::MatrixXd hessian = p * newton.hessian(true) * p;
   fd = p * fd * p;
+  // A tension-only strand within the quotients' reach of its rest length (near an equilibrium
+  // where it sits at its kink, T ~ 0) makes them average the law's two sides: its nodes'
+  // rows are no test of the Hessian there.
+  std::vector<uint8_t> at_kink(m.nodes(), 0);
+  for (size_t e = 0; e < m.elements(); ++e)
+    if (!m.compresses[e] && std::abs(ws.length[e] - m.laws[e].rest_length) < 10 * h)
+      for (uint32_t k = m.path_begin[e]; k < m.path_begin[e + 1]; ++k)
+        at_kink[static_cast<size_t>(m.path_nodes[k])] = 1;
   double worst = 0;
+  size_t compared = 0, movable = 0;
   for (size_t i = 0; i < m.nodes(); ++i) {
     if (m.dof_offset[i] < 0 || m.dof_count[i] == 0) continue;
+    ++movable;
+    if (at_kink[i]) continue;
+    ++compared;
     const auto rows = Eigen::seqN(m.dof_offset[i], m.dof_count[i]);
     const double scale = fd(rows, Eigen::all).cwiseAbs().maxCoeff();
     const double error = (hessian(rows, Eigen::all) - fd(rows, Eigen::all)).cwiseAbs().maxCoeff();
@@ -70,6 +82,7 @@ double worst_relative_error(const Sample& sample, int iterations) {
     CHECK(error <= 1e-6 * scale + 1e-6);
     if (scale > 0) worst = std::max(worst, error / scale);
   }
+  CHECK(2 * compared >= movable);  // most of the model is compared
   return worst;
 }
 
@@ -89,7 +102,7 @@ TEST_CASE("newton's Hessian is the derivative of its forces where it used to sta
        {"shift_F=8.570781mm", "shift_G=-8.494236mm", "shift_B=-1.901789mm", "shift_I=-6.612127mm"}},
       {"I", {}}};  // the model as calibrated, mid-solve
   for (const Sample& s : samples)
-    for (int iterations : {3, 12}) {
+    for (int iterations : {3, 12, 40}) {
       INFO("case " << s.case_name << " after " << iterations << " iterations");
       CHECK(worst_relative_error(s, iterations) < 1e-6);
     }

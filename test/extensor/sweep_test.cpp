@@ -66,6 +66,25 @@ std::map<Key, double> tensions(const std::string& csv, int& failed) {
   return out;
 }
 
+/// element -> tension (N) of `run --format csv` output.
+std::map<std::string, double> by_element(const std::string& csv) {
+  std::map<std::string, double> out;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const auto head = split_csv(line);
+  const auto at = [&](const char* name) {
+    return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  const size_t element = at("element"), tension = at("tension_N");
+  REQUIRE(tension < head.size());
+  while (std::getline(in, line)) {
+    const auto cells = split_csv(line);
+    out[cells.at(element)] = std::stod(cells.at(tension));
+  }
+  return out;
+}
+
 // 400 runs: 5 x 5 x 4 x 2 placements, both topologies. relax is checked on a subset (48 runs:
 // the corners and centre of F), relax to 1e-6 N being ~500 times slower than newton here.
 const std::string kGrid =
@@ -154,23 +173,6 @@ TEST_CASE("extensor Model 2 Case III with strands at their rest length: newton a
   const auto relax = run(args + " --solver relax --threshold 1e-6");
   INFO(relax.err);
   REQUIRE(relax.exit == 0);
-  auto by_element = [](const std::string& csv) {
-    std::map<std::string, double> out;
-    std::istringstream in(csv);
-    std::string line;
-    std::getline(in, line);
-    const auto head = split_csv(line);
-    const auto at = [&](const char* name) {
-      return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
-    };
-    const size_t element = at("element"), tension = at("tension_N");
-    REQUIRE(tension < head.size());
-    while (std::getline(in, line)) {
-      const auto cells = split_csv(line);
-      out[cells.at(element)] = std::stod(cells.at(tension));
-    }
-    return out;
-  };
   const auto a = by_element(newton.out), b = by_element(relax.out);
   REQUIRE(a.size() == b.size());
   REQUIRE(a.size() >= 20);
@@ -178,6 +180,32 @@ TEST_CASE("extensor Model 2 Case III with strands at their rest length: newton a
   for (const auto& [name, t] : a) worst = std::max(worst, std::abs(t - b.at(name)));
   INFO("largest difference " << worst << " N");
   CHECK(worst < 1e-5);
+}
+
+// The last +-20 mm failure of seed 31 (sample 176, Model 2, Case II): both AF strands end at
+// their rest length (T ~ 4e-7 N), so the soft direction they hold has a stiffness of ~1e-8
+// N/mm beside 1e6 N/mm elsewhere. newton's pivot test once called that positive definite
+// Hessian indefinite (pivots 3e-13 apart), fell back to the damped PSD model every other
+// iteration and crawled to the cap (1.3e-7 N after 500). It converges now, to relax's answer.
+TEST_CASE("extensor Model 2 Case II at +-20 mm, AF at its rest length: newton agrees with relax",
+          "[extensor][sweep]") {
+  const std::string args = "run '" + kModel +
+                           "' --variant topology=garcia_elias --case II --format csv --set "
+                           "shift_F=19.707309mm --set shift_G=0.195532mm --set "
+                           "shift_B=-11.766798mm --set shift_I=14.403841mm";
+  const auto newton = run(args);
+  INFO(newton.err);
+  REQUIRE(newton.exit == 0);
+  const auto relax = run(args + " --solver relax --threshold 1e-5");
+  INFO(relax.err);
+  REQUIRE(relax.exit == 0);
+  const auto a = by_element(newton.out), b = by_element(relax.out);
+  REQUIRE(a.size() == b.size());
+  REQUIRE(a.size() >= 20);
+  double worst = 0;
+  for (const auto& [name, t] : a) worst = std::max(worst, std::abs(t - b.at(name)));
+  INFO("largest difference " << worst << " N");
+  CHECK(worst < 1e-4);  // 2.0e-5 N measured (relax's threshold)
 }
 
 // The topology study's family at +-10 mm (docs/physics.md, "Stalls at +-10 mm"): of 150 seeded
