@@ -39,6 +39,40 @@ SegmentGeometry wrapped(const Vector3d& a, const Vector3d& b, const Vector3d& ta
   return g;
 }
 
+/// Whether a segment with ends at distances da, db (mm) from the centre or axis can wrap a
+/// surface of radius r: each end outside, or on it within surface_tolerance when it is a
+/// node of the path (`ends`); a point where the path leaves another surface of a sequence
+/// must be outside (surfaces that overlap there would switch the piece on and off).
+bool wraps_from(double da, double db, double r, Ends ends) {
+  if (r <= 0) return false;
+  const double floor = r - surface_tolerance(r);
+  const bool a_ok = ends.a_is_node ? da >= floor && da > 0 : da > r;
+  const bool b_ok = ends.b_is_node ? db >= floor && db > 0 : db > r;
+  return a_ok && b_ok;
+}
+
+/// The angle (rad) between an end at distance d (mm) and its tangent point, seen from the
+/// centre: acos(r / d), 0 for an end on the surface.
+double off_tangent(double d, double r) { return d > r ? std::acos(r / d) : 0.0; }
+
+/// The straight part (mm) from an end at distance d to its tangent point: 0 on the surface.
+double straight_part(double d, double r) { return d > r ? std::sqrt(d * d - r * r) : 0.0; }
+
+/// An end on the surface is its own tangent point: its direction is the path's there (unit
+/// `leave_a` leaving a, `toward_b`: from b's end along the path back toward a), not the
+/// (zero or radial) chord to the tangent point, and it has no straight part.
+void on_surface_ends(SegmentGeometry& g, double sa, double sb, const Vector3d& leave_a,
+                     const Vector3d& toward_b) {
+  if (sa <= 0) {
+    g.dir_a = leave_a.normalized();
+    g.straight_a = 0;
+  }
+  if (sb <= 0) {
+    g.dir_b = toward_b.normalized();
+    g.straight_b = 0;
+  }
+}
+
 }  // namespace
 
 SegmentGeometry straight_segment(const Vector3d& a, const Vector3d& b) {
@@ -53,10 +87,10 @@ SegmentGeometry straight_segment(const Vector3d& a, const Vector3d& b) {
 }
 
 SegmentGeometry sphere_segment(const Vector3d& a, const Vector3d& b, const Vector3d& c, double r,
-                               int side) {
+                               int side, Ends ends) {
   const Vector3d pa = a - c, pb = b - c;
   const double da = pa.norm(), db = pb.norm();
-  if (r <= 0 || da <= r || db <= r) return straight_segment(a, b);
+  if (!wraps_from(da, db, r, ends)) return straight_segment(a, b);
   const Vector3d e1 = pa / da;
   Vector3d normal = pa.cross(pb);
   if (normal.norm() < 1e-12 * da * db) {
@@ -70,14 +104,16 @@ SegmentGeometry sphere_segment(const Vector3d& a, const Vector3d& b, const Vecto
   const Vector3d e2 = sense * normal.cross(e1);
   double theta = std::atan2(pb.dot(e2), pb.dot(e1));  // in [0, pi] for the short way
   if (theta < 0) theta += 2 * std::numbers::pi;
-  const double alpha_a = std::acos(r / da), alpha_b = std::acos(r / db);
+  const double alpha_a = off_tangent(da, r), alpha_b = off_tangent(db, r);
   const double phi = theta - alpha_a - alpha_b;
   if (phi <= 0) return straight_segment(a, b);
   const Vector3d ta = c + r * (std::cos(alpha_a) * e1 + std::sin(alpha_a) * e2);
   const double beta = theta - alpha_b;
   const Vector3d tb = c + r * (std::cos(beta) * e1 + std::sin(beta) * e2);
-  const double length = std::sqrt(da * da - r * r) + std::sqrt(db * db - r * r) + r * phi;
-  SegmentGeometry g = wrapped(a, b, ta, tb, length, phi);
+  const double sa = straight_part(da, r), sb = straight_part(db, r);
+  SegmentGeometry g = wrapped(a, b, ta, tb, sa + sb + r * phi, phi);
+  // An end on the sphere: the strand leaves it along the great circle.
+  on_surface_ends(g, sa, sb, e2, std::sin(beta) * e1 - std::cos(beta) * e2);
   g.sphere_center = c;
   g.sphere_radius = r;
   g.sphere_sense = sense;
@@ -85,23 +121,23 @@ SegmentGeometry sphere_segment(const Vector3d& a, const Vector3d& b, const Vecto
 }
 
 SegmentGeometry cylinder_segment(const Vector3d& a, const Vector3d& b, const Vector3d& c,
-                                 const Vector3d& axis, double r, int side) {
+                                 const Vector3d& axis, double r, int side, Ends ends) {
   const Vector3d pa = a - c, pb = b - c;
   const double ha = pa.dot(axis), hb = pb.dot(axis);
   const Vector3d qa = pa - ha * axis, qb = pb - hb * axis;  // parts normal to the axis
   const double da = qa.norm(), db = qb.norm();
-  if (r <= 0 || da <= r || db <= r) return straight_segment(a, b);
+  if (!wraps_from(da, db, r, ends)) return straight_segment(a, b);
   const Vector3d e1 = qa / da, e2 = axis.cross(e1);
   const double beta = std::atan2(qb.dot(e2), qb.dot(e1));  // (-pi, pi], positive sense
   constexpr double kTwoPi = 2 * std::numbers::pi;
   double sense = side > 0 ? 1.0 : side < 0 ? -1.0 : (beta >= 0 ? 1.0 : -1.0);
   double theta = sense * beta;  // angle travelled from a to b in the chosen sense
   if (theta < 0) theta += kTwoPi;
-  const double alpha_a = std::acos(r / da), alpha_b = std::acos(r / db);
+  const double alpha_a = off_tangent(da, r), alpha_b = off_tangent(db, r);
   const double phi = theta - alpha_a - alpha_b;
   if (phi <= 0) return straight_segment(a, b);  // the straight line passes on that side
   // Unrolled, the straight parts and the helix are one straight line of slope h / L2.
-  const double sa = std::sqrt(da * da - r * r), sb = std::sqrt(db * db - r * r);
+  const double sa = straight_part(da, r), sb = straight_part(db, r);
   const double plane_length = sa + sb + r * phi, h = hb - ha;
   const double length = std::sqrt(plane_length * plane_length + h * h);
   const auto on_circle = [&](double ang) {
@@ -110,6 +146,14 @@ SegmentGeometry cylinder_segment(const Vector3d& a, const Vector3d& b, const Vec
   const Vector3d ta = c + on_circle(alpha_a) + (ha + h * sa / plane_length) * axis;
   const Vector3d tb = c + on_circle(theta - alpha_b) + (hb - h * sb / plane_length) * axis;
   SegmentGeometry g = wrapped(a, b, ta, tb, length, phi);
+  // An end on the cylinder: the strand leaves it along the helix (unit: L2 / l around, h / l
+  // along the axis).
+  const auto along = [&](double ang) {
+    return Vector3d(-std::sin(ang) * e1 + sense * std::cos(ang) * e2);
+  };
+  const double around = plane_length / length, up = h / length;
+  on_surface_ends(g, sa, sb, around * along(alpha_a) + up * axis,
+                  -(around * along(theta - alpha_b) + up * axis));
   g.axis = axis;
   g.plane_length = plane_length;
   g.plane_a = sa;
@@ -188,9 +232,10 @@ bool sphere_length_hessian(const SegmentGeometry& g, const Vector3d& a, const Ve
   return aa.allFinite() && bb.allFinite() && ab.allFinite();
 }
 
-SegmentGeometry obstacle_segment(const Vector3d& a, const Vector3d& b, const Obstacle& o) {
-  return o.cylinder ? cylinder_segment(a, b, o.center, o.axis, o.radius, o.side)
-                    : sphere_segment(a, b, o.center, o.radius, o.side);
+SegmentGeometry obstacle_segment(const Vector3d& a, const Vector3d& b, const Obstacle& o,
+                                 Ends ends) {
+  return o.cylinder ? cylinder_segment(a, b, o.center, o.axis, o.radius, o.side, ends)
+                    : sphere_segment(a, b, o.center, o.radius, o.side, ends);
 }
 
 namespace {
@@ -215,8 +260,8 @@ double sweep(const Vector3d& a, const Vector3d& b, std::span<const Obstacle> obs
              std::span<SegmentGeometry> pieces) {
   double change = 0;
   for (size_t i = 0; i < obstacles.size(); ++i) {
-    const SegmentGeometry g =
-        obstacle_segment(point_before(pieces, i, a), point_after(pieces, i, b), obstacles[i]);
+    const Vector3d from = point_before(pieces, i, a), to = point_after(pieces, i, b);
+    const SegmentGeometry g = obstacle_segment(from, to, obstacles[i], {from == a, to == b});
     if (g.wrapped != pieces[i].wrapped)
       change = std::numeric_limits<double>::infinity();
     else if (g.wrapped)

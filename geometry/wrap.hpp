@@ -7,6 +7,25 @@
 
 namespace sinew::geometry {
 
+/// Depth (mm) below which a point inside a surface of radius r (mm) counts as on it: the
+/// geometry's rounding, relative to the radius. An end of a wrapped segment that near the
+/// surface (inside or out) starts its wrap there; deeper inside, the segment is straight.
+inline double surface_tolerance(double r) { return 1e-6 + 1e-6 * r; }
+
+/// Distance (mm) of `x` from a sphere's centre, or from a cylinder's axis (unit `axis`).
+inline double surface_distance(const Eigen::Vector3d& x, const Eigen::Vector3d& center,
+                               const Eigen::Vector3d* axis) {
+  Eigen::Vector3d d = x - center;
+  if (axis) d -= d.dot(*axis) * *axis;
+  return d.norm();
+}
+
+/// Which ends of a segment are nodes of the path (an end on the surface starts the wrap
+/// there), rather than points where it leaves another surface of a sequence.
+struct Ends {
+  bool a_is_node = true, b_is_node = true;
+};
+
 struct SegmentGeometry {
   double length = 0;                                ///< mm, total path length a -> b
   Eigen::Vector3d dir_a = Eigen::Vector3d::Zero();  ///< unit: a pulled toward here (= -dL/da)
@@ -43,17 +62,19 @@ SegmentGeometry straight_segment(const Eigen::Vector3d& a, const Eigen::Vector3d
 
 /// Path over a sphere of centre `c`, radius `r` (mm), in the plane of a, b, c. side 0 / +1:
 /// the short way (the positive sense about (a - c) x (b - c)), wrapping only when the straight
-/// line would cross; -1: the long way round that great circle (it always wraps). An end
-/// inside the sphere gives the straight segment.
+/// line would cross; -1: the long way round that great circle (it always wraps). An end on
+/// the sphere (within surface_tolerance) is its own tangent point, and dir_a / dir_b there
+/// point along the arc; an end deeper inside gives the straight segment.
 SegmentGeometry sphere_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                               const Eigen::Vector3d& c, double r, int side = 0);
+                               const Eigen::Vector3d& c, double r, int side = 0, Ends ends = {});
 
 /// Shortest path over an infinite cylinder through `c` along unit `axis`, radius `r` (mm).
 /// side 0: the shorter way round; +1 / -1: pass in the positive / negative sense about the
 /// axis (right hand) going from a to b, wrapping only when the straight line would cross.
+/// Ends on the cylinder and inside it as for sphere_segment.
 SegmentGeometry cylinder_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                  const Eigen::Vector3d& c, const Eigen::Vector3d& axis, double r,
-                                 int side);
+                                 int side, Ends ends = {});
 
 /// One surface of a segment's wrap list, placed where it is now (anchored surfaces move).
 struct Obstacle {
@@ -66,7 +87,7 @@ struct Obstacle {
 
 /// The path a -> b over one obstacle (sphere_segment or cylinder_segment).
 SegmentGeometry obstacle_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                 const Obstacle& o);
+                                 const Obstacle& o, Ends ends = {});
 
 /// Shortest path a -> b over `obstacles` in the order given, each touched or not (docs/
 /// physics.md, "Several surfaces on one segment"). pieces[i] (same size) gets obstacle i's

@@ -111,6 +111,28 @@ void check_collapsed(const ir::Model& ir_model, const Model& model, const Worksp
       ir_model.elements[e].name, ws.tension[e], ir_model.nodes[a].name, ir_model.nodes[b].name);
 }
 
+/// A solve that stopped short with an end of a wrapped segment on (or inside) its surface:
+/// there the path over it is not defined past the surface (straight inside), which is where
+/// placements that pull a node into a bone its strand wraps end. Said in the report.
+void explain_wrap_end(const ir::Model& ir_model, const Model& model, const Workspace& ws,
+                      SolveReport& report) {
+  if (report.converged() || report.status == Status::mechanism ||
+      report.status == Status::non_finite)
+    return;
+  const WrapEnd end = lowest_wrap_end(model, ws.x, 1e-3);
+  if (end.wrap < 0) return;
+  const PackedWrap& w = model.wraps[static_cast<size_t>(end.wrap)];
+  const ir::Surface& s = ir_model.surfaces[static_cast<size_t>(w.surface)];
+  if (!report.detail.empty()) report.detail += "; ";
+  report.detail += fmt::format(
+      "where it stopped, node `{}` is {} {} `{}` ({:.3g} mm), which segment {} of `{}` wraps: the "
+      "path over a surface is not defined from inside it, and the forces may be pulling the "
+      "node into it",
+      ir_model.nodes[static_cast<size_t>(end.node)].name, end.height < 0 ? "inside" : "on",
+      s.kind == ir::SurfaceKind::sphere ? "sphere" : "cylinder", s.name, std::abs(end.height),
+      w.segment, ir_model.elements[static_cast<size_t>(w.element)].name);
+}
+
 }  // namespace
 
 CaseResult collect_result(const ir::Model& ir_model, const Model& model, const Workspace& ws,
@@ -118,6 +140,7 @@ CaseResult collect_result(const ir::Model& ir_model, const Model& model, const W
   CaseResult out;
   out.report = std::move(report);
   check_collapsed(ir_model, model, ws, min_tension, out.report);
+  explain_wrap_end(ir_model, model, ws, out.report);
   fill_nodes(ir_model, model, ws, out);
   fill_contacts(model, ws, out);
   fill_elements(ir_model, model, ws, out);

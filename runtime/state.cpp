@@ -239,12 +239,30 @@ int wrap_ends_inside(const Model& model, const Eigen::Matrix3Xd& x) {
     const size_t p = model.path_begin[static_cast<size_t>(model.wraps[w].element)] +
                      static_cast<size_t>(model.wraps[w].segment);
     for (size_t k : {p, p + 1}) {
-      Vector3d d = x.col(col(model.path_nodes[k])) - o.center;
-      if (o.cylinder) d -= d.dot(o.axis) * o.axis;
-      if (d.norm() < o.radius - (1e-6 + 1e-6 * o.radius)) ++inside;
+      const double d = geometry::surface_distance(x.col(col(model.path_nodes[k])), o.center,
+                                                  o.cylinder ? &o.axis : nullptr);
+      if (d < o.radius - geometry::surface_tolerance(o.radius)) ++inside;
     }
   }
   return inside;
+}
+
+WrapEnd lowest_wrap_end(const Model& model, const Eigen::Matrix3Xd& x, double margin) {
+  WrapEnd out;
+  for (size_t w = 0; w < model.wraps.size(); ++w) {
+    const Obstacle o = obstacle_of(model, x, w);
+    const size_t p = model.path_begin[static_cast<size_t>(model.wraps[w].element)] +
+                     static_cast<size_t>(model.wraps[w].segment);
+    for (size_t k : {p, p + 1}) {
+      const int32_t node = model.path_nodes[k];
+      const double height =
+          geometry::surface_distance(x.col(col(node)), o.center, o.cylinder ? &o.axis : nullptr) -
+          o.radius;
+      if (height <= margin && (out.wrap < 0 || height < out.height))
+        out = {static_cast<int32_t>(w), node, height};
+    }
+  }
+  return out;
 }
 
 SegmentGeometry segment_geometry(const Model& model, const Eigen::Matrix3Xd& x, size_t p,

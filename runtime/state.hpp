@@ -63,6 +63,15 @@ void evaluate(const Model& model, Workspace& ws, bool with_energy = true);
 /// than 1e-6 mm + 1e-6 r): such a segment is solved straight (S7010), its wrap ignored.
 int wrap_ends_inside(const Model& model, const Eigen::Matrix3Xd& x);
 
+/// The end of a wrapped segment nearest to (or deepest inside) its surface: wrap index, node,
+/// and its height above the surface (mm; negative inside). wrap -1 when no end is within
+/// `margin` mm of its surface.
+struct WrapEnd {
+  int32_t wrap = -1, node = -1;
+  double height = 0;
+};
+WrapEnd lowest_wrap_end(const Model& model, const Eigen::Matrix3Xd& x, double margin);
+
 /// The forces (node, surface, contact, generalized) of the tensions in ws.tension at the
 /// geometry of the last evaluate(), which is kept: newton's tension correction below the
 /// positions' resolution (docs/physics.md, "The rounding floor").

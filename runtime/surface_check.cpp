@@ -36,9 +36,7 @@ Placed place(const Model& model, const Eigen::Matrix3Xd& x, size_t s) {
 
 /// Distance (mm) of point q from the sphere's centre or the cylinder's axis.
 double distance(const Placed& s, const Vector3d& q) {
-  Vector3d d = q - s.center;
-  if (s.cylinder) d -= d.dot(s.axis) * s.axis;
-  return d.norm();
+  return geometry::surface_distance(q, s.center, s.cylinder ? &s.axis : nullptr);
 }
 
 /// Least distance (mm) of the straight part p -> q from the centre or the axis: the closest

@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 
+#include "geometry/wrap.hpp"
 #include "ir/model.hpp"
 #include "runtime/packed.hpp"
 #include "runtime/solve.hpp"
@@ -10,9 +11,7 @@
 
 namespace sinew::runtime {
 
-/// Tolerance (mm) below which a depth inside a surface of radius r counts as touching: the
-/// geometry's rounding, relative to the radius.
-inline double surface_tolerance(double r) { return 1e-6 + 1e-6 * r; }
+using geometry::surface_tolerance;  // the depth below which a point inside counts as on it
 
 /// end_inside for every wrapped segment with an end inside its surface; pass_through for every
 /// (strand segment, surface it does not wrap, or wraps but did not touch) whose straight parts

@@ -210,9 +210,12 @@ TEST_CASE("extensor Model 2 Case II at +-20 mm, AF at its rest length: newton ag
 
 // The topology study's family at +-10 mm (docs/physics.md, "Stalls at +-10 mm"): of 150 seeded
 // samples (seed 22) two failed (samples 100, Case III, and 133, Case II: S7001, never a wrong
-// answer) until newton's Hessian let the sphere wraps' plane turn and its steps held idle nodes;
-// now none does (nor any of 600 samples of each of seeds 21-24).
-TEST_CASE("compare --samples 150 at +-10 mm (seed 22): every sample solved",
+// answer) until newton's Hessian let the sphere wraps' plane turn and its steps held idle nodes.
+// Two others (6 and 54, Case I) "converged" with the interosseous insertion I 0.9 mm inside
+// the MCP sphere its muscle wraps (S7010: the wrap dropped, an artefact) until an end on its
+// surface started its wrap there (geometry/wrap.cpp); now they fail, told why: I is pulled
+// onto the sphere.
+TEST_CASE("compare --samples 150 at +-10 mm (seed 22): every sample solved but two, told why",
           "[extensor][sweep]") {
   const auto r =
       run("compare '" + kModel + "' --reference '" + kTable +
@@ -223,8 +226,14 @@ TEST_CASE("compare --samples 150 at +-10 mm (seed 22): every sample solved",
   const auto at = r.out.find("\"failed\": ");
   REQUIRE(at != std::string::npos);
   const int failed = std::stoi(r.out.substr(at + 10));
-  CHECK(failed == 0);
-  CHECK(r.exit == 0);
+  CHECK(failed <= 2);
+  const auto one = run("run '" + kModel +
+                       "' --variant topology=garcia_elias --case I --set shift_F=8.690175mm --set "
+                       "shift_G=-9.806237mm --set shift_B=-0.388458mm --set shift_I=0.286053mm");
+  CHECK(one.exit == 3);
+  CHECK(one.err.find("S7001") != std::string::npos);
+  CHECK(one.err.find("is on sphere `MCPs`") != std::string::npos);
+  CHECK(one.err.find("segment 0 of `DI` wraps") != std::string::npos);
 }
 
 // Placements at +-12 mm where newton once stepped an end of DI and PI into the MCP sphere,

@@ -320,6 +320,41 @@ TEST_CASE("two cylinders wrapped in sequence: length and the force on each",
   }
 }
 
+// An origin written exactly on its bone's surface (O at distance r from the axis): the wrap
+// holds (it was once dropped: the strand hung straight through the cylinder, 0 N on it). A
+// quarter turn over the cylinder, then straight down to the load: l = pi r / 2 + drop,
+// T = W, and O is pulled along the surface (+x), not into it.
+TEST_CASE("an origin on its wrap surface: the strand wraps from there", "[runtime][closed-form]") {
+  for (const SolverKind solver : {SolverKind::newton, SolverKind::relax}) {
+    CAPTURE(static_cast<int>(solver));
+    Builder b;
+    const double r = 10, w = 50, ea = 785.398, l0 = 20;
+    auto o = b.ground("O", {0, r, 0});
+    auto d = b.node("D", {20, -10, 0});
+    auto y = b.surface(ir::SurfaceKind::cylinder, {0, 0, 0}, r, {0, 0, 1});
+    auto u = b.tendon("U", {o, d}, ea, l0);
+    b.m.elements[u.index()].wraps.push_back({0, y, 0});
+    b.load(d, {0, -w, 0});
+    const auto res = test::solve(b.m, solver);
+    REQUIRE(res.report.converged());
+    // relax stops at 0.25 N: positions within 0.25 N / (T / l ~ 9 N/mm), forces within 0.5 N.
+    const bool newton = solver == SolverKind::newton;
+    const double l = l0 * (1 + w / ea), tol = newton ? 1e-9 : 0.05, ftol = newton ? 1e-9 : 0.5;
+    CHECK(res.elements[0].tension == Approx(w).margin(ftol));
+    CHECK(res.elements[0].length == Approx(l).margin(tol));
+    REQUIRE(res.wraps[0].in_contact);
+    CHECK(res.wraps[0].wrap_angle == Approx(std::numbers::pi / 2).margin(newton ? 1e-9 : 0.01));
+    CHECK(res.nodes[1].position[0] == Approx(r).margin(tol));
+    CHECK(res.nodes[1].position[1] == Approx(-(l - std::numbers::pi * r / 2)).margin(tol));
+    REQUIRE(res.nodes[0].reaction);
+    CHECK((*res.nodes[0].reaction)[0] == Approx(-w).margin(ftol));
+    CHECK((*res.nodes[0].reaction)[1] == Approx(0).margin(ftol));
+    CHECK(res.surfaces[0].reaction[0] == Approx(w).margin(ftol));
+    CHECK(res.surfaces[0].reaction[1] == Approx(w).margin(ftol));
+    CHECK(res.surface_findings.empty());
+  }
+}
+
 TEST_CASE("an end inside its wrap surface, and a strand through a surface it does not wrap",
           "[runtime][closed-form]") {
   // A 20 mm from the axis of a 50 mm cylinder it wraps: the wrap is ignored (straight), and

@@ -7,7 +7,9 @@
 // 1e-6 N, or newton found another equilibrium that is stable (relax started 1e-3 mm beside
 // it stays there); the solve must succeed on nearly every network. Fewer networks under the
 // sanitizers (same seeds).
+#include <Eigen/Core>
 #include <catch2/catch.hpp>
+#include <numbers>
 #include <random>
 
 #include "test/common/sanitized.hpp"
@@ -121,6 +123,23 @@ struct Generator {
   }
 };
 
+/// Unit direction (times t) in which a strand leaves `p`, a node on surface s where its wrap
+/// starts (p is its own tangent point), toward `next`, the wrap's other tangent point, over
+/// an arc of `angle` rad: along the great circle (sphere) or the helix (cylinder).
+ir::Vec3 along_surface(const ir::Surface& s, const ir::Vec3& p, const ir::Vec3& next,
+                       double angle, double t) {
+  const Eigen::Vector3d c(s.center.data()), x(p.data()), y(next.data());
+  const Eigen::Vector3d a = s.kind == ir::SurfaceKind::cylinder
+                                ? Eigen::Vector3d(Eigen::Vector3d(s.axis.data()).normalized())
+                                : Eigen::Vector3d::Zero();
+  Eigen::Vector3d u = (x - c) - (x - c).dot(a) * a, v = (y - c) - (y - c).dot(a) * a;
+  u.normalize();
+  Eigen::Vector3d around = (v - v.dot(u) * u).normalized();
+  if (angle > std::numbers::pi) around = -around;
+  const Eigen::Vector3d d = (around * s.radius * angle + (y - x).dot(a) * a).normalized() * t;
+  return {d.x(), d.y(), d.z()};
+}
+
 /// The largest force imbalance at a free node (N), from the result's values only.
 double imbalance(const ir::Model& m, const runtime::CaseResult& r, double& scale) {
   std::vector<ir::Vec3> net(m.nodes.size(), ir::Vec3{});
@@ -138,13 +157,21 @@ double imbalance(const ir::Model& m, const runtime::CaseResult& r, double& scale
     for (size_t s = 0; s + 1 < path.size(); ++s) {
       const size_t a = path[s].index(), c = path[s + 1].index();
       ir::Vec3 toward_c = r.nodes[c].position, toward_a = r.nodes[a].position;
+      const runtime::WrapResult* wrap = nullptr;
       for (const runtime::WrapResult& w : r.wraps)
-        if (w.element.index() == e && w.segment == s && w.in_contact) {
-          toward_c = w.tangent_in;
-          toward_a = w.tangent_out;
-        }
-      add(a, scaled_unit(r.nodes[a].position, toward_c, t));
-      add(c, scaled_unit(r.nodes[c].position, toward_a, t));
+        if (w.element.index() == e && w.segment == s && w.in_contact) wrap = &w;
+      if (wrap) {
+        toward_c = wrap->tangent_in;
+        toward_a = wrap->tangent_out;
+      }
+      // An end on the surface is its own tangent point: it is pulled along the surface.
+      const auto pull = [&](size_t node, const ir::Vec3& toward, const ir::Vec3& other) {
+        if (wrap && dist(r.nodes[node].position, toward) < 1e-9)
+          return along_surface(m.surface(wrap->surface), toward, other, wrap->wrap_angle, t);
+        return scaled_unit(r.nodes[node].position, toward, t);
+      };
+      add(a, pull(a, toward_c, toward_a));
+      add(c, pull(c, toward_a, toward_c));
     }
   }
   double worst = 0;

@@ -170,6 +170,48 @@ TEST_CASE("cylinder wrap length Hessian matches finite differences of the gradie
   }
 }
 
+// An end placed on the surface (an origin on a bone, written at exactly r) is its own tangent
+// point: the wrap holds, continuous with the end just outside, and the end's direction is the
+// path's (once: the straight segment through the bone, as if inside). Within the surface
+// tolerance inside, the same; deeper, straight.
+TEST_CASE("an end on the surface starts its wrap there", "[runtime][wrap]") {
+  const Vector3d c(0, 0, 0), z(0, 0, 1), b(20, -10, 3);
+  for (int surface = 0; surface < 2; ++surface) {
+    CAPTURE(surface);
+    const auto over = [&](const Vector3d& pa, const Vector3d& pb) {
+      return surface == 0 ? cylinder_segment(pa, pb, c, z, 10, 0) : sphere_segment(pa, pb, c, 10);
+    };
+    for (double y : {10.0, 10 - 1e-7, 10 + 1e-9}) {
+      CAPTURE(y);
+      const Vector3d a(0, y, 0);
+      const SegmentGeometry on = over(a, b), near = over(Vector3d(0, 10 + 1e-7, 0), b);
+      REQUIRE(on.wrapped);
+      // The length is continuous to first order; the angle and the tangent point as
+      // sqrt(depth): acos(r / (r + 1e-7)) = 1.4e-4 rad.
+      CHECK(on.length == Approx(near.length).margin(1e-6));
+      CHECK(on.angle == Approx(near.angle).margin(2e-4));
+      CHECK((on.tangent_a - Vector3d(0, 10, 0)).norm() < 2e-3);
+      CHECK(on.straight_a == Approx(0).margin(1e-3));
+      // The end is pulled along the surface (+x at the top), not into it, and the gradient
+      // of the length is still minus its direction (one-sided: outward the length is not
+      // differentiable at the surface, tangentially it is).
+      CHECK(on.dir_a.norm() == Approx(1));
+      CHECK((on.dir_a - near.dir_a).norm() < 1e-3);
+      CHECK(std::abs(on.dir_a.y()) < 1e-3);
+      const Vector3d hx = 1e-6 * Vector3d::UnitX();
+      const double dx = (over(a + hx, b).length - over(a - hx, b).length) / 2e-6;
+      CHECK(dx == Approx(-on.dir_a.x()).margin(1e-4));
+    }
+    CHECK_FALSE(over(Vector3d(0, 10 - 1e-3, 0), b).wrapped);  // inside: straight
+    // Both ends on the surface: the arc alone, r * angle.
+    const SegmentGeometry arc = over(Vector3d(0, 10, 0), Vector3d(10, 0, 0));
+    REQUIRE(arc.wrapped);
+    CHECK(arc.length == Approx(10 * std::numbers::pi / 2).epsilon(1e-12));
+    CHECK((arc.dir_a - Vector3d(1, 0, 0)).norm() < 1e-12);
+    CHECK((arc.dir_b - Vector3d(0, 1, 0)).norm() < 1e-12);
+  }
+}
+
 TEST_CASE("ends inside the obstacle give the straight segment", "[runtime][wrap]") {
   const Vector3d c(0, 0, 0);
   const SegmentGeometry g = sphere_segment(Vector3d(1, 0, 0), Vector3d(20, 0, 0), c, 5);
