@@ -73,24 +73,44 @@ void warn_bare_numbers(support::DiagnosticEngine& d, const Positional& pos) {
 
 }  // namespace
 
+// A joint has one kind: two kind flags (`/GROUNDED /HINGE`) are E0207 at the second, with a
+// note at the first (the last one used to win silently). The same kind twice (`/GROUNDED
+// /FIXED`, a legacy file's doubled `/GROUNDED`) means what it says once and is accepted.
 bool Lowerer::apply_node_flags(const Stmt& s, ir::Node& n) {
   bool ok = true;
+  const syntax::Arg* kind_flag = nullptr;
   for (const auto& a : s.args) {
     if (!a.is_flag) continue;
     std::string f = upper(a.key);
+    std::optional<ir::NodeKind> kind;
     if (f == "GROUNDED" || f == "GROUND" || f == "FIXED") {
-      n.kind = ir::NodeKind::grounded;
+      kind = ir::NodeKind::grounded;
     } else if (f == "HINGE") {
-      n.kind = ir::NodeKind::hinge;
+      kind = ir::NodeKind::hinge;
     } else if (f == "SLIDER") {
-      n.kind = ir::NodeKind::slider;
+      kind = ir::NodeKind::slider;
     } else {
       auto b = diags_.emit(Code::unknown_flag, a.span, "unknown flag `/" + a.key + "`",
                            "not a joint flag");
       if (auto close = support::closest_name(f, {"GROUNDED", "HINGE", "SLIDER"}))
         b.fix_if(a.span, "/" + a.key, "/" + *close, "did you mean `/" + *close + "`?");
       ok = false;
+      continue;
     }
+    if (kind_flag && *kind != n.kind) {
+      diags_
+          .emit(Code::unknown_flag, a.span,
+                "a joint has one kind: `/" + a.key + "` conflicts with `/" + kind_flag->key + "`",
+                "second kind flag")
+          .note("`/" + kind_flag->key + "` already made it a " +
+                    std::string(ir::to_string(n.kind)) + " joint",
+                kind_flag->span)
+          .help("keep one of `/" + kind_flag->key + "` and `/" + a.key + "`");
+      ok = false;
+      continue;
+    }
+    if (!kind_flag) kind_flag = &a;
+    n.kind = *kind;
   }
   return ok;
 }
@@ -157,7 +177,9 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
     ok = ok && x && positive(diags_, *r->value, *x, "a joint radius");
     if (x) n.radius = *x;
   }
-  ok = apply_node_flags(s, n) && ok;
+  // After a flag error the kind is a guess: no follow-on errors about `axis` from it.
+  const bool flags_ok = apply_node_flags(s, n);
+  ok = flags_ok && ok;
   if (const syntax::Arg* ax = keyword(s, "axis")) {
     auto v = eval_.vector(*ax->value, dims::none, "", "an axis");
     std::optional<ir::Vec3> unit = v ? unit_direction(*v) : std::nullopt;
@@ -165,7 +187,7 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
       diags_.emit(Code::non_positive, ax->value->span, "an axis must not be zero", "zero vector");
     ok = ok && unit.has_value();
     if (unit) n.axis = *unit;
-    if (n.kind != ir::NodeKind::hinge && n.kind != ir::NodeKind::slider) {
+    if (flags_ok && n.kind != ir::NodeKind::hinge && n.kind != ir::NodeKind::slider) {
       diags_.emit(Code::unknown_argument, ax->key_span, "`axis` needs `/HINGE` or `/SLIDER`",
                   "this joint is " + std::string(ir::to_string(n.kind)));
       ok = false;
@@ -173,7 +195,8 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
   }
   if (const syntax::Arg* fx = keyword(s, "flexion"))
     ok = apply_flexion(*fx, bone != nullptr, n) && ok;
-  if ((n.kind == ir::NodeKind::hinge || n.kind == ir::NodeKind::slider) && !keyword(s, "axis")) {
+  if (flags_ok && (n.kind == ir::NodeKind::hinge || n.kind == ir::NodeKind::slider) &&
+      !keyword(s, "axis")) {
     diags_.emit(Code::missing_argument, s.span, "a hinge or slider needs `axis=(x, y, z)`",
                 "no axis");
     ok = false;
