@@ -200,6 +200,7 @@ void Lowerer::let_or_param(const Stmt& s) {
     p.name = s.name;
     p.value = b.value.x;
     p.unit = unit;
+    if (auto info = find_unit(unit)) p.scale = info->to_internal;
     p.prov = provenance(s.span);
     p.used = false;
     b.is_param = true;

@@ -154,6 +154,7 @@ struct Param {
   std::string unit;   ///< the unit it is printed in ("mm", "N", "" ...)
   ProvId prov;
   bool used = true;   ///< false: never referenced by the model (lint W1010); set by the frontend
+  double scale = 1;   ///< internal units per `unit` (cm: 10): value / scale is the value as written
 };
 
 /// A named variant and its choices, with the one chosen for this compile.

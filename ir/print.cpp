@@ -139,7 +139,11 @@ class Printer {
 
   void param(size_t i) {
     const Param& p = m_.params[i];
-    line("param #{} `{}` = {}{}{}{}", i, p.name, p.value, p.unit.empty() ? "" : " ", p.unit,
+    // In the unit it was written in (`1 cm`, not the internal 10 with "cm"); 15 digits drop
+    // the conversion's last-bit noise (30 deg is 0.5235987755982988 rad).
+    const std::string value =
+        p.scale == 1 ? fmt::format("{}", p.value) : fmt::format("{:.15g}", p.value / p.scale);
+    line("param #{} `{}` = {}{}{}{}", i, p.name, value, p.unit.empty() ? "" : " ", p.unit,
          p.used ? "" : " unused");
     locate(p.prov);
   }
