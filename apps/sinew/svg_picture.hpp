@@ -37,7 +37,7 @@ std::string render_sweep(const ir::Model& model, std::string_view joint,
 /// A sweep's flexion (rad) in deg, rounded to 1e-9 deg: the angles the user wrote (`30`, not
 /// `29.999999999999996`, the round trip through radians).
 inline double sweep_degrees(double rad) {
-  return std::round(rad * (180 / std::numbers::pi) * 1e9) / 1e9;
+  return std::round(rad * (180 / std::numbers::pi) * 1e9) / 1e9 + 0.0;  // + 0.0: never -0
 }
 
 /// Colour of a tension (N) on the scale 0..max: "#rrggbb".

@@ -39,21 +39,56 @@ std::optional<double> degrees(std::string_view s) {
   return v;
 }
 
-/// NAME=FROM..TO:STEP (deg; STEP > 0, at most 10 000 angles); nullopt when malformed.
-std::optional<JointRange> parse_range(const std::string& text) {
+/// Flexion is the angle between the joint's bones, 0 with them in line, 180 folded onto each
+/// other: past 180 the distal bone would pass through the proximal one. A negative flexion is
+/// hyperextension (turned the other way about the flexion axis), allowed to -90, beyond any
+/// joint's (docs/cli.md, `sinew sweep`).
+constexpr double kMinFlexionDeg = -90, kMaxFlexionDeg = 180;
+constexpr double kMaxAngles = 10000;
+
+/// A parsed --joint range, or why it is not one.
+struct ParsedRange {
+  std::optional<JointRange> range;
+  std::string error;
+};
+
+/// NAME=FROM..TO:STEP (deg; FROM <= TO within -90..180, STEP > 0, at most 10 000 angles).
+ParsedRange parse_range(const std::string& text) {
+  const auto fail = [&](const std::string& why) { return ParsedRange{std::nullopt, why}; };
   const size_t eq = text.find('='), dots = text.find(".."), colon = text.rfind(':');
   if (eq == std::string::npos || dots == std::string::npos || colon == std::string::npos ||
       !(eq < dots && dots < colon) || eq == 0)
-    return std::nullopt;
+    return fail(fmt::format("`--joint {}`: expected NAME=FROM..TO:STEP in degrees "
+                            "(e.g. PIP=0..90deg:5deg)",
+                            text));
   const auto from = degrees(std::string_view(text).substr(eq + 1, dots - eq - 1));
   const auto to = degrees(std::string_view(text).substr(dots + 2, colon - dots - 2));
   const auto step = degrees(std::string_view(text).substr(colon + 1));
-  if (!from || !to || !step || *step <= 0 || *to < *from || (*to - *from) / *step > 1e4)
-    return std::nullopt;
+  if (!from || !to || !step)
+    return fail(fmt::format("`--joint {}`: FROM, TO and STEP must be numbers of degrees "
+                            "(e.g. PIP=0..90deg:5deg)",
+                            text));
+  for (const double a : {*from, *to})
+    if (a < kMinFlexionDeg || a > kMaxFlexionDeg)
+      return fail(fmt::format("`--joint {}`: flexion {:g} deg is outside {:g}..{:g} deg "
+                              "(0: bones in line; negative: hyperextension)",
+                              text, a, kMinFlexionDeg, kMaxFlexionDeg));
+  if (*step <= 0)
+    return fail(fmt::format("`--joint {}`: STEP must be positive, not {:g} deg", text, *step));
+  if (*to < *from)
+    return fail(fmt::format("`--joint {}`: the range descends ({:g} > {:g}); write it "
+                            "ascending, FROM <= TO",
+                            text, *from, *to));
+  const double count = std::floor((*to - *from) / *step + 1e-9) + 1;
+  if (count > kMaxAngles)
+    return fail(fmt::format("`--joint {}`: {:g} angles, more than the {:g} a sweep may have; "
+                            "use a larger STEP",
+                            text, count, kMaxAngles));
   JointRange r{text.substr(0, eq), {}};
-  const auto n = static_cast<int>(std::floor((*to - *from) / *step + 1e-9));
-  for (int k = 0; k <= n; ++k) r.flexions.push_back((*from + k * *step) * kDeg);
-  return r;
+  const auto n = static_cast<int>(count) - 1;
+  // + 0.0: a range from -0 starts at 0, never printed "-0".
+  for (int k = 0; k <= n; ++k) r.flexions.push_back((*from + k * *step) * kDeg + 0.0);
+  return {r, {}};
 }
 
 std::string render(const SweepArgs& args, const ir::Model& m, const std::string& joint,
@@ -98,16 +133,13 @@ std::string render(const SweepArgs& args, const ir::Model& m, const std::string&
 }
 
 int sweep(const SweepArgs& args, const ir::Model& m, Session& session) {
-  const auto range = parse_range(args.joint);
   const auto usage = [&](const std::string& message) {
     session.diags().emit_global(support::Code::bad_option_value, message);
     return kUsage;
   };
-  if (!range)
-    return usage(
-        fmt::format("`--joint {}`: expected NAME=FROM..TO:STEP in degrees "
-                    "(e.g. PIP=0..90deg:5deg)",
-                    args.joint));
+  const ParsedRange parsed = parse_range(args.joint);
+  const std::optional<JointRange>& range = parsed.range;
+  if (!range) return usage(parsed.error);
   std::optional<ir::CaseId> which;
   if (!args.case_name.empty()) {
     for (size_t i = 0; i < m.cases.size(); ++i)
