@@ -66,6 +66,11 @@ void Lowerer::command(const Stmt& s) {
   if (c == "force") {
     auto f = eval_.scalar(*pos[1]->value, dims::force, "N", "a muscle force");
     if (!f) return;
+    if (*f < 0) {  // the same domain as `force_source(F)`: a muscle only pulls
+      diags_.emit(Code::non_positive, pos[1]->value->span, "a muscle force must be >= 0",
+                  "is negative");
+      return;
+    }
     m.force = *f;
   } else if (c == "length") {
     auto l = eval_.scalar(*pos[1]->value, dims::length, "mm", "a muscle rest length");

@@ -354,6 +354,24 @@ def test_sweep_excursions():
     bad = subprocess.run([str(SINEW), "sweep", str(model), "--joint", "J=90..60:10"],
                          capture_output=True, text=True)
     check(bad.returncode == 2 and "E0005" in bad.stderr, f"bad range: exit {bad.returncode}")
+    # Each bad range has its own message (all E0005, exit 2), not the generic form.
+    for joint, message in [("J=170..200:10", "flexion 200 deg is outside -90..180 deg"),
+                           ("J=-100..0:10", "flexion -100 deg is outside -90..180 deg"),
+                           ("J=90..30:10", "the range descends (90 > 30)"),
+                           ("J=0..180:0.001", "180001 angles, more than the 10000"),
+                           ("J=0..90:0", "STEP must be positive"),
+                           ("J=0..x:5", "FROM, TO and STEP must be numbers"),
+                           ("J0..90:5", "expected NAME=FROM..TO:STEP")]:
+        q = subprocess.run([str(SINEW), "sweep", str(model), "--joint", joint],
+                           capture_output=True, text=True)
+        check(q.returncode == 2 and "E0005" in q.stderr and message in q.stderr,
+              f"--joint {joint}: exit {q.returncode}: {q.stderr}")
+    # Hyperextension (negative flexion) is allowed and printed signed, never `-0`.
+    q = subprocess.run([str(SINEW), "sweep", str(model), "--joint", "J=-20..0:10",
+                        "--format", "csv"], capture_output=True, text=True)
+    angles = sorted({line.split(",")[1] for line in q.stdout.splitlines()[1:]}, key=float)
+    check(q.returncode == 0 and angles == ["-20", "-10", "0"],
+          f"negative sweep: exit {q.returncode}: {angles} {q.stderr}")
     nojoint = subprocess.run([str(SINEW), "sweep", str(model), "--joint", "Q=0..10:5"],
                              capture_output=True, text=True)
     check(nojoint.returncode == 2 and "no joint `Q`" in nojoint.stderr,
