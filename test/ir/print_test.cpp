@@ -62,3 +62,15 @@ TEST_CASE("print is deterministic", "[ir][print]") {
   ir::Model m = test::sample_model(sm);
   CHECK(ir::print(m, true, &sm) == ir::print(m, true, &sm));
 }
+
+TEST_CASE("print gives a param in the unit it was written in", "[ir][print]") {
+  support::SourceManager sm;
+  ir::Model m = test::sample_model(sm);
+  m.params = {{"sp", 10, "cm", m.params[0].prov, true, 10},
+              {"E", 2000, "GPa", m.params[0].prov, true, 1000},
+              {"a", 30 * 0.017453292519943295, "deg", m.params[0].prov, true, 0.017453292519943295}};
+  const std::string text = ir::print(m, false);
+  CHECK(text.find("param #0 `sp` = 1 cm\n") != std::string::npos);
+  CHECK(text.find("param #1 `E` = 2 GPa\n") != std::string::npos);
+  CHECK(text.find("param #2 `a` = 30 deg\n") != std::string::npos);
+}
