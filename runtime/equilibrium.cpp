@@ -36,9 +36,13 @@ bool laws_hold(const Model& model, const Workspace& fresh, const Workspace& solv
 }
 
 /// 3. No contact node inside its surface (beyond a nanometre and the coordinates' rounding).
+/// Contacts on nodes the solvers do not move (grounded, held, insertions) are ignored by them
+/// (docs/physics.md, "Known limits"), so here too: such a node may sit inside by design.
 bool contacts_outside(const Model& model, const Workspace& fresh, EquilibriumCheck& out) {
   for (size_t c = 0; c < model.contacts.size(); ++c) {
     const int32_t node = model.contacts[c].node;
+    const auto i = static_cast<size_t>(node);
+    if (!model.is_primary[i] || model.dof_count[i] == 0) continue;
     const double gap = contact_gap(model, fresh, c);
     const double allowed = 1e-6 + 1e3 * kFloorUlps * fresh.x.col(col(node)).norm();
     if (gap >= -allowed) continue;
