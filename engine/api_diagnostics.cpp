@@ -1,6 +1,7 @@
 // sinew::Diagnostics: the engine's diagnostics as values, and its three renderers.
 #include "engine/api_internal.hpp"
 #include "support/render.hpp"
+#include "support/utf8.hpp"
 
 namespace sinew {
 namespace {
@@ -26,28 +27,32 @@ std::optional<Location> location_of(const support::SourceManager& sm, const supp
   std::string_view text = file.text();
   const size_t begin = std::min<size_t>(span.begin, text.size());
   const size_t end = std::clamp<size_t>(span.end, begin, text.size());
-  return Location{file.path(), static_cast<int>(at.line), static_cast<int>(at.column),
+  return Location{support::valid_utf8(file.path()), static_cast<int>(at.line), static_cast<int>(at.column),
                   static_cast<int>(support::count_code_points(text.substr(begin, end - begin)))};
 }
 
+// Every string of a value is UTF-8 (a byte that is not becomes U+FFFD, as in the JSON
+// rendering): a file name or a message may quote bytes of a file in another encoding.
 Diagnostic value_of(const support::Diagnostic& d, const support::SourceManager& sm) {
+  using support::valid_utf8;
   const support::CodeInfo& info = support::code_info(d.code);
   Diagnostic out;
   out.code = std::string(info.code);
   out.name = std::string(info.name);
   out.level = level_of(d.severity);
-  out.message = d.message;
+  out.message = valid_utf8(d.message);
   if (const support::Label* primary = d.primary()) {
     out.location = location_of(sm, primary->span);
-    out.label = primary->text;
+    out.label = valid_utf8(primary->text);
   }
   for (const support::Child& c : d.children) {
-    DiagnosticNote note{level_of(c.level), c.message, std::nullopt};
+    DiagnosticNote note{level_of(c.level), valid_utf8(c.message), std::nullopt};
     if (c.span) note.location = location_of(sm, *c.span);
     out.notes.push_back(std::move(note));
   }
   for (const support::Fix& f : d.fixes)
-    if (auto at = location_of(sm, f.span)) out.fixes.push_back({f.message, *at, f.replacement});
+    if (auto at = location_of(sm, f.span))
+      out.fixes.push_back({valid_utf8(f.message), *at, valid_utf8(f.replacement)});
   return out;
 }
 

@@ -28,7 +28,9 @@ std::string describe_found(std::string_view text, size_t at) {
     return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
   };
   while (end < text.size() && word_char(text[end]) && end - at < 32) ++end;
-  if (end == at) end = at + 1;
+  // A character outside ASCII is shown whole (`é`, not its first byte); the line was checked
+  // for UTF-8 before the grammar saw it, so a sequence is valid here (else one byte).
+  if (end == at) end = at + std::max<size_t>(1, utf8_sequence_length(text, at));
   return "`" + std::string(text.substr(at, end - at)) + "`";
 }
 

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "support/render.hpp"
+#include "support/utf8.hpp"
 
 namespace sinew::support {
 namespace {
@@ -29,9 +30,11 @@ std::string_view color_of(Severity s) {
   return "1";
 }
 
-// Makes one source line printable: tabs become 4 spaces, control bytes '?', and lines longer
-// than the window are cut around [col_lo, col_hi) (0-based code points). Returns the shown text
-// and the code-point offset of its first character.
+// Makes one source line printable: a tab becomes a space, a control byte '?', a byte that is
+// not UTF-8 U+FFFD (as the JSON renderer writes it; one code point, so the carets line up with
+// count_code_points' columns), and lines longer than the window are cut around
+// [col_lo, col_hi) (0-based code points). Returns the shown text and the code-point offset of
+// its first character.
 std::pair<std::string, uint32_t> display_line(std::string_view line, uint32_t col_lo,
                                               size_t width) {
   uint32_t total = count_code_points(line);
@@ -39,18 +42,22 @@ std::pair<std::string, uint32_t> display_line(std::string_view line, uint32_t co
   if (total > width) start = col_lo > width / 4 ? col_lo - static_cast<uint32_t>(width / 4) : 0;
   std::string out;
   uint32_t cp = 0;
-  for (size_t i = 0; i < line.size(); ++i) {
+  for (size_t i = 0; i < line.size();) {
     auto c = static_cast<unsigned char>(line[i]);
-    bool lead = (c & 0xC0) != 0x80;
-    if (lead) ++cp;
-    if (cp <= start) continue;
+    const size_t n = c < 0x80 ? 1 : utf8_length(line, i);
+    ++cp;
     if (cp > start + width) break;
-    if (c == '\t')
-      out += ' ';
-    else if (c < 0x20 || c == 0x7f)
-      out += '?';
-    else
-      out += static_cast<char>(c);
+    if (cp > start) {
+      if (n == 0)
+        out += "\xEF\xBF\xBD";  // U+FFFD
+      else if (c == '\t')
+        out += ' ';
+      else if (c < 0x20 || c == 0x7f)
+        out += '?';
+      else
+        out.append(line, i, n);
+    }
+    i += n == 0 ? 1 : n;
   }
   if (start > 0) out = "..." + out;
   if (start + width < total) out += "...";
@@ -143,7 +150,7 @@ std::string render_text(const Diagnostic& d, const SourceManager& sm, const Text
       out += fmt::format("{} {} {}: {}\n", pad, st.wrap("1;34", "="), head, c.message);
     }
   }
-  return out;
+  return valid_utf8(out);  // a file name or a message may hold bytes that are not UTF-8
 }
 
 std::string render_text_all(const std::vector<Diagnostic>& ds, const SourceManager& sm,
@@ -167,7 +174,7 @@ std::string render_text_all(const std::vector<Diagnostic>& ds, const SourceManag
     out += fmt::format("note: {} more error{} in `{}` not shown (--error-limit {}; 0 shows all)\n",
                        n, n == 1 ? "" : "s",
                        file >= 0 && static_cast<size_t>(file) < sm.size()
-                           ? sm.file(FileId{file}).path()
+                           ? valid_utf8(sm.file(FileId{file}).path())
                            : std::string("<unknown>"),
                        opt.error_limit);
   if (errors || warnings)

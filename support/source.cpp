@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "support/utf8.hpp"
+
 namespace sinew::support {
 
 SourceFile::SourceFile(std::string path, std::string text)
@@ -114,9 +116,17 @@ std::optional<FileId> SourceManager::find(const std::string& path) const {
 }
 
 uint32_t count_code_points(std::string_view s) {
+  // As the renderers show the text (support/utf8.hpp's valid_utf8): a valid sequence is one
+  // code point, and so is each byte that is not part of one (it is shown as U+FFFD).
   uint32_t n = 0;
-  for (unsigned char c : s)
-    if ((c & 0xC0) != 0x80) ++n;
+  for (size_t i = 0; i < s.size(); ++n) {
+    if (static_cast<unsigned char>(s[i]) < 0x80) {
+      ++i;
+      continue;
+    }
+    const size_t len = utf8_length(s, i);
+    i += len == 0 ? 1 : len;
+  }
   return n;
 }
 

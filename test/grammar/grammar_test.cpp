@@ -158,3 +158,16 @@ TEST_CASE("the error message names what was expected") {
   CHECK(d.labels[0].text.find("`=`") != std::string::npos);
   CHECK(p.text_of(d.labels[0].span) == "JOINT");
 }
+
+TEST_CASE("a character outside ASCII is reported whole, its span covering the code point") {
+  // `é` (U+00E9, 2 bytes), `€` (U+20AC, 3 bytes), `𝑥` (U+1D465, 4 bytes) where a name belongs.
+  for (std::string ch : {"\xC3\xA9", "\xE2\x82\xAC", "\xF0\x9D\x91\xA5"}) {
+    Parsed p("A = JOINT 1 0 0 1\nT = TENDON A " + ch + " 10 1e9 0.5\n");
+    INFO(ch);
+    REQUIRE(p.diags.diagnostics().size() == 1);
+    const auto& d = p.diags.diagnostics()[0];
+    CHECK(d.code == support::Code::syntax_error);
+    CHECK(d.message == "unexpected `" + ch + "`");
+    CHECK(p.text_of(d.labels[0].span) == ch);
+  }
+}

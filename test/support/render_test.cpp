@@ -106,3 +106,33 @@ TEST_CASE("JSON and SARIF stay UTF-8 and give valid URIs for any file name") {
   CHECK(sarif.find("\xFF") == std::string::npos);
   CHECK(render_json(e.diagnostics(), sm).find("\xFF") == std::string::npos);
 }
+
+TEST_CASE("a byte that is not UTF-8 is shown as U+FFFD and the caret still lines up") {
+  SourceManager sm;
+  // A Latin-1 `é` (0xE9) in a comment, a stray continuation byte (0x80) after it.
+  FileId f = sm.add("f.sinew", "A = JOINT 1 0 0 1 % caf\xE9\x80 x\n");
+  DiagnosticEngine e(sm);
+  e.emit(Code::invalid_utf8, {f, 23, 24}, "this line holds bytes that are not UTF-8 text",
+         "invalid byte");
+  e.emit(Code::syntax_error, {f, 26, 27}, "the x");
+  const std::string text = render_text_all(e.diagnostics(), sm);
+  CHECK(valid_utf8(text) == text);
+  CHECK(text.find(" --> f.sinew:1:24\n") != std::string::npos);
+  CHECK(text.find("1 | A = JOINT 1 0 0 1 % caf\xEF\xBF\xBD\xEF\xBF\xBD x\n"
+                  "  |                        ^ invalid byte\n") != std::string::npos);
+  // Each invalid byte is one column, as shown: `x` is column 27.
+  CHECK(text.find(" --> f.sinew:1:27\n") != std::string::npos);
+  CHECK(text.find("  |                           ^\n") != std::string::npos);
+  CHECK(count_code_points("caf\xE9\x80 x") == 7);
+  CHECK(count_code_points("caf\xC3\xA9") == 4);
+}
+
+TEST_CASE("a message or file name that is not UTF-8 renders as UTF-8 text") {
+  SourceManager sm;
+  FileId f = sm.add("m\xFF.sinew", "J = JOINT 0 0 0 1\n");
+  DiagnosticEngine e(sm);
+  e.emit(Code::lint_orphan_node, {f, 0, 1}, "node `J` in m\xFF.sinew", "here");
+  const std::string text = render_text_all(e.diagnostics(), sm);
+  CHECK(valid_utf8(text) == text);
+  CHECK(text.find("m\xEF\xBF\xBD.sinew:1:1") != std::string::npos);
+}
