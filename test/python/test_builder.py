@@ -71,9 +71,9 @@ def test_mistakes():
     assert "Bx" in d.message and d.file == "<builder>" and d.line is not None
     assert "Bx" in str(info.value)
     with pytest.raises(sinew.Error):
-        b.node("N", (float("nan"), 0, 0))
+        b.node("N1", (float("nan"), 0, 0))
     with pytest.raises(sinew.Error, match="floating"):
-        b.node("N", (0, 0, 0), "floating")
+        b.node("N1", (0, 0, 0), "floating")
     with pytest.raises(sinew.Error):
         b.strand("S2", ["A"], 10, 1000, 0.5)
     with pytest.raises(sinew.Error, match="kind"):
@@ -85,3 +85,91 @@ def test_build_options():
     assert model.solve().converged
     with pytest.raises(sinew.CompileError):
         v_cable().build(params={"nope": "1"})
+
+
+# ---- names are checked at the call --------------------------------------------------------
+
+BAD_NAMES = ["Z = JOINT (0,0,0) mm 1 mm /GROUNDED\nQ", "let", "case", "for", "JOINT", "bone",
+             "mm", "N", "pi", "true", "load", "J[1]", "A%b", "a;b", "my node", "1A", "",
+             "J\u00e9", "radial.A"]
+
+
+@pytest.mark.parametrize("bad", BAD_NAMES)
+def test_a_name_that_is_not_a_plain_name_is_refused_at_the_call(bad):
+    b = sinew.Builder().node("L", (-40, 0, 0), "grounded").node("J", (0, -30, 0))
+    before = b.source()
+    calls = [
+        lambda: b.node(bad, (1, 0, 0)),
+        lambda: b.hinge(bad, (1, 0, 0), (0, 0, 1)),
+        lambda: b.slider(bad, (1, 0, 0), (1, 0, 0)),
+        lambda: b.insertion(bad, "BN", 0.5),
+        lambda: b.insertion("I", bad, 0.5),
+        lambda: b.bone(bad, "L", "J"),
+        lambda: b.bone("BN", bad, "J"),
+        lambda: b.strand(bad, ["L", "J"]),
+        lambda: b.strand("S", ["L", bad], 10),
+        lambda: b.strand("S", ["L", "J"], wraps=[bad or "my node"]),  # "": no wrap there
+        lambda: b.muscle(bad, "L", "J", 10),
+        lambda: b.muscle("M", bad, "J", 10),
+        lambda: b.muscle("M", "L", bad, 10),
+        lambda: b.sphere(bad, (0, 0, 0), 5),
+        lambda: b.cylinder(bad, (0, 0, 0), (0, 0, 1), 5),
+        lambda: b.load(bad, (0, 1, 0)),
+    ]
+    for call in calls:
+        with pytest.raises(sinew.Error) as e:
+            call()
+        assert "`" in str(e.value)
+    assert b.source() == before               # nothing was written
+
+
+def test_the_injection_builds_no_extra_node():
+    b = sinew.Builder()
+    with pytest.raises(sinew.Error, match=r"node `Z = JOINT .*\\nQ`: the name is not a name"):
+        b.node("Z = JOINT (0,0,0) mm 1 mm /GROUNDED\nQ", (1, 0, 0))
+    with pytest.raises(sinew.Error, match="node `let`: the name is a keyword"):
+        b.node("let", (1, 0, 0))
+    with pytest.raises(sinew.Error, match="node `mm`: the name is a unit"):
+        b.node("mm", (1, 0, 0))
+    with pytest.raises(sinew.Error, match=r"strand `S`: its path's node `J\[1\]` is not a name"):
+        b.strand("S", ["L", "J[1]"], 10)
+
+
+def test_plain_names_still_pass():
+    model = (sinew.Builder().node("_a1", (-40, 0, 0), "grounded").node("Joint2", (40, 0, 0),
+                                                                         "grounded")
+             .node("mm2", (0, -30, 0)).strand("pin", ["_a1", "mm2"], modulus=2e6)
+             .strand("Bone_", ["Joint2", "mm2"], modulus=2e6).load("mm2", (0, -10, 0)).build())
+    assert model.solve().converged
+
+
+# ---- rest lengths and the reasons for a missing start length -----------------------------
+
+def test_a_negative_or_nan_rest_length_is_an_error():
+    b = sinew.Builder().node("L", (-40, 0, 0), "grounded").node("J", (0, -30, 0))
+    for bad in (-5, float("nan"), float("-inf")):
+        with pytest.raises(sinew.Error, match="strand `S`: rest length"):
+            b.strand("S", ["L", "J"], bad)
+    assert "S = " not in b.source()
+
+
+def test_a_missing_start_length_says_why():
+    b = (sinew.Builder().node("L", (-40, 0, 0), "grounded").node("J", (0, -30, 0))
+         .node("K", (-40, 0, 0)).bone("BN", "L", "J").insertion("I", "BN", 0.5))
+    with pytest.raises(sinew.Error, match=r"unknown node `Q`"):
+        b.strand("S", ["L", "Q"])
+    with pytest.raises(sinew.Error, match=r"unknown node `j` \(did you mean `J`\?\)"):
+        b.strand("S", ["L", "j"])
+    with pytest.raises(sinew.Error, match="a path needs at least two nodes, got 1"):
+        b.strand("S", ["L"])
+    with pytest.raises(sinew.Error, match="zero length"):
+        b.strand("S", ["L", "K"])
+    with pytest.raises(sinew.Error, match="`I` is an insertion"):
+        b.strand("S", ["L", "I"])
+    with pytest.raises(sinew.Error, match="bone `B2`: its ends `L` and `K` coincide"):
+        b.bone("B2", "L", "K")
+    with pytest.raises(sinew.Error, match="bone `B3`: unknown node `Q`"):
+        b.bone("B3", "L", "Q")
+    b.strand("S", ["L", "I"], 30)             # a rest length given: the insertion is fine
+    b.strand("S2", ["L", "Later"], 30)        # ... and so is a node named before it is given
+    assert "S2 = TENDON L Later 30 mm" in b.source()
