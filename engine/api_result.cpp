@@ -26,6 +26,11 @@ SolveReport report_of(const ir::Model& model, const runtime::SolveReport& r) {
   for (const runtime::Attempt& a : r.attempts)
     out.attempts.push_back({a.strategy, std::string(runtime::to_string(a.status)), a.iterations,
                             a.residual, a.detail});
+  // relax has no strategy ladder: its one run is the strategy "relax" and the one attempt.
+  if (r.solver == runtime::SolverKind::relax && out.strategy.empty() && out.attempts.empty()) {
+    out.strategy = "relax";
+    out.attempts.push_back({"relax", out.status, out.iterations, out.residual, out.detail});
+  }
   return out;
 }
 

@@ -43,8 +43,12 @@ struct Solver::Impl {
     const size_t e = element(name);
     const ir::LawKind has = ir().elements[e].law.kind;
     if (has != kind)
-      throw Error(fmt::format("`{}` has law {}: only a {} element takes a {}", name,
-                              ir::to_string(has), ir::to_string(kind), setting));
+      throw Error(fmt::format("`{}` has law {}: only a {} element takes {} {}", name,
+                              ir::to_string(has), ir::to_string(kind),
+                              std::string_view("aeiou").find(setting[0]) == std::string_view::npos
+                                  ? "a"
+                                  : "an",
+                              setting));
     return e;
   }
   static std::string hint(const std::string& name, const std::vector<std::string>& names) {

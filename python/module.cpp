@@ -49,6 +49,51 @@ const char* level_name(sinew::Level level) {
 
 py::tuple vec(const sinew::Vec3& v) { return py::make_tuple(v[0], v[1], v[2]); }
 
+/// A C++ string as a Python str that never fails to decode: a byte that is not UTF-8 becomes
+/// U+FFFD (as in the JSON rendering). Every string of a diagnostic goes through it (the C++
+/// API already gives UTF-8; this is the second guard, so a str() or repr() cannot raise).
+py::str utf8(const std::string& s) {
+  PyObject* o = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "replace");
+  if (!o) throw py::error_already_set();
+  return py::reinterpret_steal<py::str>(o);
+}
+
+std::string type_name(const py::handle& value) {
+  return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
+}
+
+/// A number from Python, for `what` ("forces `EC`"): a bool or a value that is not a number
+/// is a TypeError (as for a param); an int too large for a double is sinew.Error, as an
+/// infinite float is (the C++ API checks finiteness where it takes the value).
+double number(const py::handle& value, const std::string& what) {
+  if (py::isinstance<py::bool_>(value))
+    throw py::type_error(what + ": a bool is not a number (give a number)");
+  if (py::isinstance<py::str>(value) || !PyNumber_Check(value.ptr()))
+    throw py::type_error(what + ": expected a number, got " + type_name(value) + " " +
+                         std::string(py::repr(value)));
+  const double x = PyFloat_AsDouble(value.ptr());
+  if (x == -1.0 && PyErr_Occurred()) {
+    if (!PyErr_ExceptionMatches(PyExc_OverflowError)) throw py::error_already_set();
+    PyErr_Clear();
+    throw sinew::Error(what + " must be finite (the int is too large for a float)");
+  }
+  return x;
+}
+
+/// (x, y, z) from Python: three numbers as number() reads them, else a TypeError.
+sinew::Vec3 vector3(const py::handle& value, const std::string& what) {
+  if (py::isinstance<py::str>(value) || !PySequence_Check(value.ptr()) ||
+      PySequence_Size(value.ptr()) != 3) {
+    PyErr_Clear();
+    throw py::type_error(what + ": expected (x, y, z), three numbers, got " +
+                         std::string(py::repr(value)));
+  }
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(value);
+  sinew::Vec3 v{};
+  for (size_t k = 0; k < 3; ++k) v[k] = number(seq[k], what);
+  return v;
+}
+
 /// A param or variant value as the compiler reads it: a str as written ("40mm", "2 GPa"), a
 /// number as its shortest round-trip text (read in the unit the param is written in).
 std::string value_text(const py::handle& value, const std::string& what) {
@@ -56,7 +101,7 @@ std::string value_text(const py::handle& value, const std::string& what) {
   if (py::isinstance<py::bool_>(value))
     throw py::type_error(what + ": a bool is not a value (give a number or a str)");
   if (PyNumber_Check(value.ptr()) && !py::isinstance<py::str>(value)) {
-    const double x = py::reinterpret_borrow<py::object>(value).cast<double>();
+    const double x = number(value, what);  // an int too large for a double: sinew.Error
     if (!std::isfinite(x)) throw sinew::Error(what + " must be finite");
     if (py::isinstance<py::int_>(value)) return py::str(value).cast<std::string>();
     return py::repr(py::float_(x)).cast<std::string>();
@@ -230,6 +275,7 @@ struct Changes {
   std::vector<std::pair<std::string, double>> forces, lengths, activations, rest_lengths, moduli;
   std::map<std::string, std::string> params;
 
+  /// {name: value} with each value read by number() or vector3() (a bool is a TypeError).
   template <class T>
   static std::vector<std::pair<std::string, T>> items(const py::object& d, const char* what) {
     std::vector<std::pair<std::string, T>> out;
@@ -238,14 +284,11 @@ struct Changes {
       throw py::type_error(std::string(what) + ": expected a dict name -> value");
     for (const auto& [key, value] : d.cast<py::dict>()) {
       const std::string name = py::str(key).cast<std::string>();
-      try {
-        out.emplace_back(name, value.template cast<T>());
-      } catch (const py::cast_error&) {
-        throw py::type_error(
-            std::string(what) + " `" + name + "`: expected " +
-            (std::is_same_v<T, sinew::Vec3> ? "(x, y, z), three numbers" : "a number") + ", got " +
-            std::string(py::repr(value)));
-      }
+      const std::string where = std::string(what) + " `" + name + "`";
+      if constexpr (std::is_same_v<T, sinew::Vec3>)
+        out.emplace_back(name, vector3(value, where));
+      else
+        out.emplace_back(name, number(value, where));
     }
     return out;
   }
@@ -310,7 +353,17 @@ PYBIND11_MODULE(_sinew, m) {
   m.def("version", &sinew::version, "The library's version, e.g. \"0.1.0\".");
 
   // sinew::Error -> sinew.Error (a ValueError): a caller's mistake in using the API.
-  py::register_exception<sinew::Error>(m, "Error", PyExc_ValueError);
+  static py::exception<sinew::Error>& error_type =
+      py::register_exception<sinew::Error>(m, "Error", PyExc_ValueError);
+  // Tried before pybind's own translator: the message may quote a name, and must never fail
+  // to decode (utf8()).
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const sinew::Error& e) {
+      PyErr_SetObject(error_type.ptr(), utf8(e.what()).ptr());
+    }
+  });
   m.attr("Error").attr("__doc__") =
       "A mistake in using the API (a ValueError): an unknown node, element, case or solver "
       "name (the message names it, with a \"did you mean\"), a wrong kind of element for a "
@@ -323,11 +376,13 @@ PYBIND11_MODULE(_sinew, m) {
       .def_property_readonly(
           "level", [](const sinew::DiagnosticNote& n) { return level_name(n.level); },
           "\"note\" or \"help\".")
-      .def_readonly("message", &sinew::DiagnosticNote::message, "The note's text.")
+      .def_property_readonly(
+          "message", [](const sinew::DiagnosticNote& n) { return utf8(n.message); },
+          "The note's text.")
       .def_property_readonly(
           "file",
           [](const sinew::DiagnosticNote& n) -> py::object {
-            return n.location ? py::str(n.location->file) : py::object(py::none());
+            return n.location ? py::object(utf8(n.location->file)) : py::object(py::none());
           },
           "The file it points into, or None.")
       .def_property_readonly(
@@ -343,17 +398,21 @@ PYBIND11_MODULE(_sinew, m) {
           },
           "1-based column (code points), or None.")
       .def("__repr__", [](const sinew::DiagnosticNote& n) {
-        return "<sinew.Note " + std::string(level_name(n.level)) + ": " + n.message + ">";
+        return utf8("<sinew.Note " + std::string(level_name(n.level)) + ": " + n.message + ">");
       });
 
   py::class_<sinew::DiagnosticFix>(
       m, "Fix",
       "A machine-applicable edit: replace `length` code points at (file, line, column) by "
       "`replacement`. Its message is also one of the diagnostic's help notes.")
-      .def_readonly("message", &sinew::DiagnosticFix::message, "e.g. \"did you mean `EC`?\"")
-      .def_readonly("replacement", &sinew::DiagnosticFix::replacement, "The text to put there.")
       .def_property_readonly(
-          "file", [](const sinew::DiagnosticFix& f) { return f.location.file; },
+          "message", [](const sinew::DiagnosticFix& f) { return utf8(f.message); },
+          "e.g. \"did you mean `EC`?\"")
+      .def_property_readonly(
+          "replacement", [](const sinew::DiagnosticFix& f) { return utf8(f.replacement); },
+          "The text to put there.")
+      .def_property_readonly(
+          "file", [](const sinew::DiagnosticFix& f) { return utf8(f.location.file); },
           "The file to edit.")
       .def_property_readonly(
           "line", [](const sinew::DiagnosticFix& f) { return f.location.line; }, "1-based line.")
@@ -364,24 +423,32 @@ PYBIND11_MODULE(_sinew, m) {
           "length", [](const sinew::DiagnosticFix& f) { return f.location.length; },
           "How many code points to replace.")
       .def("__repr__",
-           [](const sinew::DiagnosticFix& f) { return "<sinew.Fix " + f.message + ">"; });
+           [](const sinew::DiagnosticFix& f) { return utf8("<sinew.Fix " + f.message + ">"); });
 
   py::class_<sinew::Diagnostic>(
       m, "Diagnostic",
       "One diagnostic: code (\"E0201\"), name (\"unknown-joint\"), level, message, the primary "
       "place (file, 1-based line and column in code points, length in code points; None when it "
       "has none, e.g. a missing file), its label and notes.")
-      .def_readonly("code", &sinew::Diagnostic::code, "Stable code, e.g. \"E0201\".")
-      .def_readonly("name", &sinew::Diagnostic::name, "kebab-case name, e.g. \"unknown-joint\".")
+      .def_property_readonly(
+          "code", [](const sinew::Diagnostic& d) { return utf8(d.code); },
+          "Stable code, e.g. \"E0201\".")
+      .def_property_readonly(
+          "name", [](const sinew::Diagnostic& d) { return utf8(d.name); },
+          "kebab-case name, e.g. \"unknown-joint\".")
       .def_property_readonly(
           "level", [](const sinew::Diagnostic& d) { return level_name(d.level); },
           "\"error\", \"warning\", \"note\" or \"help\".")
-      .def_readonly("message", &sinew::Diagnostic::message, "The diagnostic's text.")
-      .def_readonly("label", &sinew::Diagnostic::label, "The primary span's label.")
+      .def_property_readonly(
+          "message", [](const sinew::Diagnostic& d) { return utf8(d.message); },
+          "The diagnostic's text.")
+      .def_property_readonly(
+          "label", [](const sinew::Diagnostic& d) { return utf8(d.label); },
+          "The primary span's label.")
       .def_property_readonly(
           "file",
           [](const sinew::Diagnostic& d) -> py::object {
-            return d.location ? py::str(d.location->file) : py::object(py::none());
+            return d.location ? py::object(utf8(d.location->file)) : py::object(py::none());
           },
           "The file name diagnostics show, or None.")
       .def_property_readonly(
@@ -409,8 +476,8 @@ PYBIND11_MODULE(_sinew, m) {
         if (d.location)
           where = " at " + d.location->file + ":" + std::to_string(d.location->line) + ":" +
                   std::to_string(d.location->column);
-        return "<sinew.Diagnostic " + d.code + " " + level_name(d.level) + where + ": " +
-               d.message + ">";
+        return utf8("<sinew.Diagnostic " + d.code + " " + level_name(d.level) + where + ": " +
+                    d.message + ">");
       });
 
   py::class_<sinew::Diagnostics>(m, "_Diagnostics",
@@ -419,9 +486,11 @@ PYBIND11_MODULE(_sinew, m) {
       .def("all", &sinew::Diagnostics::all)
       .def_property_readonly("error_count", &sinew::Diagnostics::error_count)
       .def_property_readonly("warning_count", &sinew::Diagnostics::warning_count)
-      .def("text", &sinew::Diagnostics::text, "color"_a = false)
-      .def("json", &sinew::Diagnostics::json)
-      .def("sarif", &sinew::Diagnostics::sarif);
+      .def(
+          "text", [](const sinew::Diagnostics& d, bool color) { return utf8(d.text(color)); },
+          "color"_a = false)
+      .def("json", [](const sinew::Diagnostics& d) { return utf8(d.json()); })
+      .def("sarif", [](const sinew::Diagnostics& d) { return utf8(d.sarif()); });
 
   // ---- compiling ------------------------------------------------------------------------
   m.def(
@@ -879,62 +948,69 @@ PYBIND11_MODULE(_sinew, m) {
           "raise sinew.Error. Releases the GIL.")
       .def(
           "set_load",
-          [](PySolver& s, const std::string& node, const sinew::Vec3& force) {
+          [](PySolver& s, const std::string& node, const py::object& force) {
+            const sinew::Vec3 v = vector3(force, "set_load `" + node + "`");
             py::gil_scoped_release nogil;
             std::lock_guard lock(s.mutex);
-            s.solver.set_load(node, force);
+            s.solver.set_load(node, v);
           },
           "node"_a, "force"_a,
           "The external point load on `node`, (x, y, z) N; in effect until reset() or a "
           "solve() without keep=True.")
       .def(
           "set_force",
-          [](PySolver& s, const std::string& muscle, double newtons) {
+          [](PySolver& s, const std::string& muscle, const py::object& newtons) {
+            const double x = number(newtons, "set_force `" + muscle + "`");
             py::gil_scoped_release nogil;
             std::lock_guard lock(s.mutex);
-            s.solver.set_force(muscle, newtons);
+            s.solver.set_force(muscle, x);
           },
           "muscle"_a, "newtons"_a, "A force-source muscle's force, N.")
       .def(
           "set_length",
-          [](PySolver& s, const std::string& muscle, double mm) {
+          [](PySolver& s, const std::string& muscle, const py::object& mm) {
+            const double x = number(mm, "set_length `" + muscle + "`");
             py::gil_scoped_release nogil;
             std::lock_guard lock(s.mutex);
-            s.solver.set_length(muscle, mm);
+            s.solver.set_length(muscle, x);
           },
           "muscle"_a, "mm"_a, "A length-actuator muscle's rest length, mm.")
       .def(
           "set_activation",
-          [](PySolver& s, const std::string& muscle, double activation) {
+          [](PySolver& s, const std::string& muscle, const py::object& activation) {
+            const double x = number(activation, "set_activation `" + muscle + "`");
             py::gil_scoped_release nogil;
             std::lock_guard lock(s.mutex);
-            s.solver.set_activation(muscle, activation);
+            s.solver.set_activation(muscle, x);
           },
           "muscle"_a, "activation"_a, "A Hill muscle's activation, 0..1.")
       .def(
           "set_rest_length",
-          [](PySolver& s, const std::string& element, double mm) {
+          [](PySolver& s, const std::string& element, const py::object& mm) {
+            const double x = number(mm, "set_rest_length `" + element + "`");
             py::gil_scoped_release nogil;
             std::lock_guard lock(s.mutex);
-            s.solver.set_rest_length(element, mm);
+            s.solver.set_rest_length(element, x);
           },
           "element"_a, "mm"_a, "Any element's rest length L0, mm.")
       .def(
           "set_modulus",
-          [](PySolver& s, const std::string& element, double n_per_mm2) {
+          [](PySolver& s, const std::string& element, const py::object& n_per_mm2) {
+            const double x = number(n_per_mm2, "set_modulus `" + element + "`");
             py::gil_scoped_release nogil;
             std::lock_guard lock(s.mutex);
-            s.solver.set_modulus(element, n_per_mm2);
+            s.solver.set_modulus(element, x);
           },
           "element"_a, "n_per_mm2"_a,
           "An element's Young's modulus, N/mm^2 (laws with an EA: linear, tension_linear, "
           "toe_linear, length_actuator).")
       .def(
           "set_position",
-          [](PySolver& s, const std::string& node, const sinew::Vec3& mm) {
+          [](PySolver& s, const std::string& node, const py::object& mm) {
+            const sinew::Vec3 v = vector3(mm, "set_position `" + node + "`");
             py::gil_scoped_release nogil;
             std::lock_guard lock(s.mutex);
-            s.solver.set_position(node, mm);
+            s.solver.set_position(node, v);
           },
           "node"_a, "mm"_a, "A grounded node's position, (x, y, z) mm.")
       .def(

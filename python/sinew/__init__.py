@@ -131,6 +131,37 @@ class CompileError(Exception):
         return self.diagnostics.text()
 
 
+def _items(values, what, paths=False):
+    """A list option (warnings, import_paths): None, one str (one item, not its characters;
+    for paths also an os.PathLike), or an iterable of them; anything else is a TypeError."""
+    if values is None:
+        return []
+    one = (str, _os.PathLike) if paths else (str,)
+    if isinstance(values, one):
+        values = [values]
+    elif isinstance(values, (bytes, dict)) or not hasattr(values, "__iter__"):
+        raise TypeError("sinew: %s: expected a str or a list of str, got %s"
+                        % (what, type(values).__name__))
+    out = []
+    for v in values:
+        if not isinstance(v, one):
+            raise TypeError("sinew: %s: expected a str%s, got %s %r"
+                            % (what, " or os.PathLike" if paths else "", type(v).__name__, v))
+        out.append(_os.fspath(v) if paths else v)
+    return out
+
+
+def _limit(value, what):
+    """expansion_limit / memory_limit_mib: a positive int, else TypeError / ValueError."""
+    if isinstance(value, bool) or not hasattr(type(value), "__index__"):
+        raise TypeError("sinew.compile: %s must be an int, got %s" % (what, type(value).__name__))
+    value = value.__index__()
+    if not 0 < value < 2 ** 63:
+        raise ValueError("sinew.compile: %s must be a positive number (1 or more, below 2**63), "
+                         "got %d" % (what, value))
+    return value
+
+
 def _model_or_raise(compiled):
     model, diagnostics = compiled
     if model is None:
@@ -148,20 +179,23 @@ def compile(path=None, *, text=None, name="<string>", params=None, variants=None
     resolve from the working directory).
     params: {name: value} param overrides, a str with a unit ("40mm", "2GPa") or a number read
     in the param's written unit. variants: {name: choice}. import_paths: folders searched
-    after the importing file's. warnings: -W values ("error", "no-W1010", ...). lint: also
-    run the lint passes (as `sinew check`); their findings are model.diagnostics.
+    after the importing file's (a list, or one str or os.PathLike). warnings: -W values
+    ("error", "no-W1010", ...; a list, or one str). lint: also run the lint passes (as
+    `sinew check`); their findings are model.diagnostics.
     expansion_limit: statements loops and instances may generate; memory_limit_mib: MiB of
     entities they may build (beyond either: CompileError with E0320; raise them only for a
-    model that really is that large).
+    model that really is that large); each a positive int (else ValueError).
 
     Warnings of a successful compile are model.diagnostics. Releases the GIL while
     compiling.
     """
     if (path is None) == (text is None):
         raise TypeError("sinew.compile: give a path or text=, not both or neither")
-    options = dict(params=params, variants=variants, import_paths=list(import_paths or ()),
-                   warnings=list(warnings or ()), lint=bool(lint),
-                   expansion_limit=int(expansion_limit), memory_limit_mib=int(memory_limit_mib))
+    options = dict(params=params, variants=variants,
+                   import_paths=_items(import_paths, "import_paths", paths=True),
+                   warnings=_items(warnings, "warnings"), lint=bool(lint),
+                   expansion_limit=_limit(expansion_limit, "expansion_limit"),
+                   memory_limit_mib=_limit(memory_limit_mib, "memory_limit_mib"))
     if path is not None:
         return _model_or_raise(_sinew.compile_file(_os.fspath(path), **options))
     return _model_or_raise(_sinew.compile_string(text, name, **options))
@@ -187,8 +221,10 @@ class Builder(_sinew._Builder):
         """Compiles source() and returns a Model, or raises CompileError. Options as
         sinew.compile(). Releases the GIL while compiling."""
         return _model_or_raise(self._build(params=params, variants=variants,
-                                           import_paths=list(import_paths or ()),
-                                           warnings=list(warnings or ()), lint=bool(lint)))
+                                           import_paths=_items(import_paths, "import_paths",
+                                                               paths=True),
+                                           warnings=_items(warnings, "warnings"),
+                                           lint=bool(lint)))
 
     def __repr__(self):
         return "<sinew.Builder, %d lines>" % self.source().count("\n")

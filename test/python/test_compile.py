@@ -179,3 +179,87 @@ def test_elaboration_limits(root):
     assert info.value.diagnostics.codes() == ["E0320"] and "1 MiB" in str(info.value)
     with pytest.raises(ValueError):
         sinew.compile(text=text, name="chain.sinew", expansion_limit=0)
+
+
+# ---- text that is not ASCII or not UTF-8 -------------------------------------------------
+
+def test_a_character_outside_ascii_is_a_compile_error_shown_whole():
+    text = "A = JOINT 1 0 0 1\nT = TENDON A \u00e9 10 1e9 0.5\n"
+    with pytest.raises(sinew.CompileError) as e:
+        sinew.compile(text=text, name="u.sinew")
+    d = e.value.diagnostics[0]
+    assert d.code == "E0100"
+    assert d.message == "unexpected `\u00e9`"       # the whole character, not its first byte
+    assert (d.line, d.column, d.length) == (2, 14, 1)
+    shown = str(e.value)
+    assert "2 | T = TENDON A \u00e9 10 1e9 0.5\n  |              ^ " in shown
+
+
+def test_a_latin1_byte_is_e0101_and_renders_as_text(tmp_path):
+    path = tmp_path / "f.sinew"
+    path.write_bytes(b"A = JOINT 1 0 0 1 % caf\xe9\nB = JOINT 2 0 0 1\n")
+    with pytest.raises(sinew.CompileError) as e:
+        sinew.compile(path)
+    d = e.value.diagnostics[0]
+    assert d.code == "E0101"
+    assert (d.line, d.column) == (1, 24)
+    shown = str(e.value)                      # no UnicodeDecodeError
+    assert "1 | A = JOINT 1 0 0 1 % caf\ufffd\n  |                        ^ " in shown
+    assert "\ufffd" in e.value.diagnostics.json() or "\\ufffd" in e.value.diagnostics.json()
+    repr(d), d.message, d.label, d.file
+    e.value.diagnostics.sarif()
+
+
+def test_cli_stderr_is_utf8_for_a_latin1_file(tmp_path):
+    import os
+    import subprocess
+    exe = pathlib.Path(os.environ.get("SINEW_BUILD_DIR", "build/ci")) / "bin/sinew"
+    if not exe.exists():
+        pytest.skip("no sinew executable at %s" % exe)
+    path = tmp_path / "f.sinew"
+    path.write_bytes(b"A = JOINT 1 0 0 1 % caf\xe9\n")
+    run = subprocess.run([str(exe), "check", str(path)], capture_output=True)
+    assert run.returncode != 0
+    err = run.stderr.decode("utf-8")          # strict: raises on an invalid byte
+    assert "E0101" in err and "caf\ufffd" in err
+
+
+# ---- option types ------------------------------------------------------------------------
+
+def test_one_str_is_one_warning_flag_or_import_path(tmp_path):
+    text = ("param unused = 3 mm\nA = JOINT 0 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1\n"
+            "T = TENDON A B 9 mm 1 GPa 0.5 mm\ncase c { load B (2, 0, 0) N }\n")
+    with pytest.raises(sinew.CompileError) as e:   # -Werror, not five E0007s for e, r, r, o, r
+        sinew.compile(text=text, lint=True, warnings="error")
+    assert "E0007" not in e.value.diagnostics.codes()
+    assert "W1010" in e.value.diagnostics.codes()
+    quiet = sinew.compile(text=text, lint=True, warnings="no-W1010")
+    assert "W1010" not in quiet.diagnostics.codes()
+    (tmp_path / "lib").mkdir()
+    (tmp_path / "lib" / "mine.sinew").write_text("let my_E = 1 GPa\n")
+    text = ("import \"mine.sinew\"\nA = JOINT 0 0 0 1 /GROUNDED\nB = JOINT 10 0 0 1\n"
+            "T = TENDON A B 9 mm my_E 0.5 mm\ncase c { load B (2, 0, 0) N }\n")
+    for one in (str(tmp_path / "lib"), tmp_path / "lib"):
+        assert sinew.compile(text=text, import_paths=one).element_names == ["T"]
+    with pytest.raises(TypeError, match="warnings"):
+        sinew.compile(text=text, warnings=[1])
+    with pytest.raises(TypeError, match="import_paths"):
+        sinew.compile(text=text, import_paths=3)
+
+
+def test_limits_must_be_positive():
+    text = "A = JOINT 0 0 0 1 /GROUNDED\n"
+    for bad in (0, -1):
+        with pytest.raises(ValueError, match="expansion_limit must be a positive"):
+            sinew.compile(text=text, expansion_limit=bad)
+        with pytest.raises(ValueError, match="memory_limit_mib must be a positive"):
+            sinew.compile(text=text, memory_limit_mib=bad)
+    with pytest.raises(TypeError):
+        sinew.compile(text=text, expansion_limit="10")
+
+
+def test_a_huge_int_param_is_sinew_error(junction):
+    with pytest.raises(sinew.Error, match="finite"):
+        sinew.compile(text=junction_text(), params={"F": 10 ** 400})
+    with pytest.raises(sinew.Error, match="finite"):
+        junction.solver().solve(params={"F": 10 ** 400})

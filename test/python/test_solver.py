@@ -176,3 +176,42 @@ def test_params_in_any_unit_go_back_to_their_compiled_values():
     assert set(solver.params) == {"k", "inv", "E", "a"}
     same(solver.solve(), base)
     assert solver.params == {}
+
+
+def test_bools_are_not_numbers(junction):
+    solver = junction.solver()
+    with pytest.raises(TypeError, match="bool"):
+        solver.solve(forces={"EC": True})
+    with pytest.raises(TypeError, match="bool"):
+        solver.solve(loads={"A": (True, 0, 0)})
+    with pytest.raises(TypeError, match="bool"):
+        solver.solve(rest_lengths={"CS": False})
+    with pytest.raises(TypeError, match="bool"):
+        solver.set_force("EC", True)
+    with pytest.raises(TypeError, match="bool"):
+        solver.set_load("A", (0, False, 0))
+    with pytest.raises(TypeError, match="bool"):
+        solver.solve(params={"F": True})      # as before: a bool param is a TypeError
+    with pytest.raises(TypeError):
+        solver.solve(forces={"EC": "10"})
+    with pytest.raises(sinew.Error, match="finite"):
+        solver.solve(forces={"EC": 10 ** 400})
+    assert solver.solve(forces={"EC": 40}).converged   # ints and floats still are
+    assert solver.solve(forces={"EC": np.float64(40.5)}).converged
+
+
+def test_relax_reports_its_strategy_and_attempt(junction):
+    r = junction.solve(solver="relax")
+    assert r.report.solver == "relax"
+    assert r.report.strategy == "relax"
+    assert len(r.report.attempts) == 1
+    a = r.report.attempts[0]
+    assert (a.strategy, a.status, a.iterations) == ("relax", r.report.status,
+                                                    r.report.iterations)
+
+
+def test_the_wrong_law_message_reads(junction):
+    with pytest.raises(sinew.Error, match="only a hill element takes an activation"):
+        junction.solver().set_activation("EC", 0.5)
+    with pytest.raises(sinew.Error, match="only a force_source element takes a force"):
+        junction.solver().set_force("CS", 1)
