@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cstdio>
 
 #include "sinew/sinew.hpp"
 #include "test/api/junction.hpp"
@@ -170,4 +171,56 @@ case hold {
   REQUIRE(r.joint_torques.size() == 1);
   CHECK(r.joint_torques[0].torque == Approx(20 * -5 + 10 * 13.5737).epsilon(1e-4));
   CHECK(r.joint_torques[0].torque + r.joint_torques[0].other == Approx(0).margin(1e-6));
+}
+
+namespace {
+/// docs/api.md's loop over a Compilation's diagnostics, as the page writes it.
+std::string print_all(const sinew::Compilation& c) {
+  std::string out;
+  char line[512];
+  for (const sinew::Diagnostic& d : c.diagnostics.all()) {
+    if (d.location)  // none for e.g. a missing file (E0001)
+      std::snprintf(line, sizeof line, "%s %s:%d:%d %s\n", d.code.c_str(),
+                    d.location->file.c_str(), d.location->line, d.location->column,
+                    d.message.c_str());
+    else
+      std::snprintf(line, sizeof line, "%s %s\n", d.code.c_str(), d.message.c_str());
+    out += line;
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("api: docs/api.md's diagnostics loop prints one without a location") {
+  const std::string missing = print_all(sinew::compile_file("/nonexistent/model.sinew"));
+  CHECK(missing.rfind("E0001 ", 0) == 0);
+  const std::string bad = print_all(
+      sinew::compile_string("A = JOINT 0 0 0 1 /GROUNDED\nT = TENDON A B 10 1e9 0.5\n", "bad.sinew"));
+  CHECK(bad.find("bad.sinew:2:14 unknown joint `B`") != std::string::npos);
+}
+
+TEST_CASE("api: every diagnostic string is UTF-8 whatever the source's bytes") {
+  auto utf8 = [](const std::string& s) {
+    for (size_t i = 0; i < s.size();) {
+      const auto c = static_cast<unsigned char>(s[i]);
+      const size_t n = c < 0x80 ? 1 : c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3
+                                                             : c >= 0xF0 && c <= 0xF4   ? 4
+                                                                                        : 0;
+      if (n == 0 || i + n > s.size()) return false;
+      for (size_t k = 1; k < n; ++k)
+        if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+      i += n;
+    }
+    return true;
+  };
+  sinew::Compilation c = sinew::compile_string("A = JOINT 1 0 0 1 % caf\xE9\n", "latin1.sinew");
+  REQUIRE_FALSE(c);
+  const sinew::Diagnostic& d = c.diagnostics.all().front();
+  CHECK(d.code == "E0101");
+  CHECK(d.location->column == 24);
+  CHECK(utf8(d.message));
+  CHECK(utf8(d.label));
+  CHECK(utf8(c.diagnostics.text()));
+  CHECK(c.diagnostics.text().find("caf\xEF\xBF\xBD") != std::string::npos);
+  CHECK(utf8(c.diagnostics.json()));
 }
