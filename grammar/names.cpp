@@ -43,7 +43,10 @@ std::optional<std::string> name_problem(std::string_view name) {
   std::string lower(name);
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (in(kKinds, lower)) return std::string("is a statement kind (kinds are read in any case)");
-  if (in(kConstants, lower)) return std::string("is a constant of the language");
+  // As written in lower case only: the evaluator reads `PI` as pi too, but only where a value
+  // is read, never an entity's name, and `PI` is the palmar interossei
+  // (examples/synthesis/synthesis.py).
+  if (in(kConstants, name)) return std::string("is a constant of the language");
   return std::nullopt;
 }
 

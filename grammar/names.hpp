@@ -17,7 +17,8 @@ namespace sinew::grammar {
 ///   `import`);
 /// - a unit (`mm`, `N`, `GPa`, ...: case-sensitive, as units are);
 /// - a statement kind (`JOINT`, `BONE`, ...: in any case, as kinds are read);
-/// - a constant (`pi`, `nan`, `inf`, `infinity`: in any case, as the evaluator reads them).
+/// - a constant as written (`pi`, `nan`, `inf`, `infinity`; `PI` stays a name: an entity's
+///   name is never read as a value, and it is the palmar interossei).
 std::optional<std::string> name_problem(std::string_view name);
 
 }  // namespace sinew::grammar

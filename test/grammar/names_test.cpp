@@ -63,10 +63,11 @@ TEST_CASE("keywords, commands, units, kinds and constants are refused") {
     INFO(kind);
     CHECK(grammar::name_problem(kind)->find("statement kind") != std::string::npos);
   }
-  for (const char* c : {"pi", "PI", "nan", "Inf", "infinity"}) {
+  for (const char* c : {"pi", "nan", "inf", "infinity"}) {
     INFO(c);
     CHECK(grammar::name_problem(c) == "is a constant of the language");
   }
+  CHECK_FALSE(grammar::name_problem("PI"));  // the palmar interossei (examples/synthesis)
 }
 
 TEST_CASE("every keyword, command and unit of the grammar is refused") {
