@@ -249,8 +249,16 @@ void Lowerer::finish() {
   check_insertions();
   if (diags_.error_count() > errors_at_start_) return;
   for (auto& n : model_.nodes) {
-    if (n.kind != ir::NodeKind::insertion || !n.bone) continue;
+    // A bone (or a joint of its path) lost to an error already reported, a broken statement
+    // elsewhere, is unresolved here: nothing to place the insertion on.
+    if (n.kind != ir::NodeKind::insertion || !n.bone || !n.bone->valid() ||
+        n.bone->index() >= model_.elements.size())
+      continue;
     const auto& bone = model_.element(*n.bone);
+    const auto placed = [&](ir::NodeId id) {
+      return id.valid() && static_cast<size_t>(id.value) < model_.nodes.size();
+    };
+    if (bone.path.empty() || !placed(bone.path.front()) || !placed(bone.path.back())) continue;
     const auto& a = model_.node(bone.path.front()).position;
     const auto& b = model_.node(bone.path.back()).position;
     for (int k = 0; k < 3; ++k) n.position[k] = (1 - n.t) * a[k] + n.t * b[k];
