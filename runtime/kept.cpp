@@ -53,6 +53,7 @@ CaseResult KeptSolver::solve_cold() {
     init_workspace(model_, state);
     report = relax(model_, state, options_);
     check_report(model_, state, options_.threshold, report);
+    check_relax_mechanism(model_, state, options_, report);
   } else {
     report = solve_newton(model_, options_, state, &setups_);
     if (report.converged()) last_q_ = state.q;

@@ -684,6 +684,16 @@ void NewtonSolver::restart(const Eigen::VectorXd& q) { impl_->restart(q); }
 void NewtonSolver::refresh() { impl_->refresh(); }
 bool NewtonSolver::iterate() { return impl_->iterate(); }
 SolveReport NewtonSolver::run() { return impl_->run(); }
+void NewtonSolver::check_mechanism_at(const Eigen::VectorXd& q, SolveReport& report) {
+  impl_->restart(q);
+  SolveReport scratch;
+  impl_->check_mechanism(scratch);
+  if (scratch.status != Status::mechanism) return;
+  report.status = Status::mechanism;
+  report.worst_node = scratch.worst_node;
+  report.free_direction = scratch.free_direction;
+  report.detail = scratch.detail;
+}
 Eigen::MatrixXd NewtonSolver::hessian(bool exact) {
   Impl& s = *impl_;
   const bool was = s.exact;

@@ -163,6 +163,7 @@ CaseResult solve_case(const ir::Model& ir_model, std::optional<ir::CaseId> which
     init_workspace(model, state);
     report = relax(model, state, options);
     check_report(model, state, options.threshold, report);
+    check_relax_mechanism(model, state, options, report);
   } else {
     report = solve_newton(model, options, state, setups);
   }

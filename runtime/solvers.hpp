@@ -53,6 +53,10 @@ class NewtonSolver {
   bool iterate();
   /// Iterates to the end and fills the report (mechanism check at equilibrium).
   SolveReport run();
+  /// The mechanism check of run() at coordinates q (mm), e.g. another solver's equilibrium:
+  /// when the stiffness there is singular, `report` becomes a mechanism (status, node, free
+  /// direction, detail); nothing else in it changes.
+  void check_mechanism_at(const Eigen::VectorXd& q, SolveReport& report);
   /// For tests: the Hessian newton assembles at the current state, dof x dof, dense,
   /// undamped (N/mm); `exact`: with the curvature terms of wraps and contacts (what an
   /// iteration tries first), else the PSD model. Allocates.

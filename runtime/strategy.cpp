@@ -361,4 +361,16 @@ SolveReport solve_newton(const Model& model, const SolverOptions& options, Works
   return give(first, "newton");
 }
 
+void check_relax_mechanism(const Model& model, const Workspace& ws, const SolverOptions& options,
+                           SolveReport& report) {
+  if (!report.converged() || model.dof == 0) return;
+  // Tensions within relax's threshold of 0 count as none (its unloaded nodes are held, as
+  // newton holds those within its tolerance): a node held only by such a strand is as
+  // undetermined as relax's answer, not a mechanism.
+  SolverOptions at_threshold = options;
+  at_threshold.tolerance = options.threshold;
+  NewtonSolver newton(model, at_threshold);
+  newton.check_mechanism_at(ws.q, report);
+}
+
 }  // namespace sinew::runtime

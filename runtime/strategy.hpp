@@ -25,4 +25,10 @@ SolveReport solve_newton(const Model& model, const SolverOptions& options, Works
 bool check_report(const Model& model, const Workspace& ws, double tolerance, SolveReport& report,
                   Workspace* scratch = nullptr, bool* through_laws = nullptr);
 
+/// relax's own check lists no mechanisms: a converged relax report gets newton's mechanism
+/// check at its final state (one factorisation), so a relax result never passes a free
+/// direction off as an equilibrium.
+void check_relax_mechanism(const Model& model, const Workspace& ws, const SolverOptions& options,
+                           SolveReport& report);
+
 }  // namespace sinew::runtime

@@ -201,6 +201,26 @@ TEST_CASE("symmetric rhombus: sides W / (2 sin theta), strut W cot theta",
   }
 }
 
+// A node between two equal force sources is balanced anywhere on their line: a mechanism.
+// newton said so; relax printed its start as converged (exit 0) until its converged results
+// got newton's mechanism check.
+TEST_CASE("relax reports a mechanism as one, as newton does", "[runtime][relax]") {
+  for (const SolverKind solver : {SolverKind::newton, SolverKind::relax}) {
+    CAPTURE(static_cast<int>(solver));
+    Builder b;
+    auto a = b.ground("A", {0, 0, 0});
+    auto c = b.ground("C", {20, 0, 0});
+    auto m = b.node("B", {10, 0, 0});
+    b.force_muscle("M1", a, m, 10);
+    b.force_muscle("M2", m, c, 10);
+    b.the_case();
+    const auto res = test::solve(b.m, solver);
+    CHECK(res.report.status == runtime::Status::mechanism);
+    CHECK(res.report.worst_node == m);
+    CHECK(std::abs(res.report.free_direction[0]) == Approx(1).margin(1e-9));
+  }
+}
+
 TEST_CASE("relax reports not converging honestly", "[runtime][relax]") {
   const auto b = v_cable(20, 40, 40.5, 5);
   runtime::SolverOptions o;
