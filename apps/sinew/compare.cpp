@@ -252,9 +252,9 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
   sub->add_option("-o,--output", args.output, "write here (whole or not at all) instead of stdout");
   sub->add_option("--perturb", args.perturb, "robustness: a length param to perturb (repeatable)");
   sub->add_option("--samples", args.samples, "robustness: number of perturbed geometries")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1 << 24));
   sub->add_option("--amplitude", args.amplitude, "robustness: largest offset, mm (2)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 1e6));
   sub->add_option("--seed", args.seed, "robustness: random seed (1)");
   add_common_options(*sub, args.common);
   return sub;

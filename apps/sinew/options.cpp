@@ -33,7 +33,8 @@ void add_common_options(CLI::App& sub, CommonOptions& o) {
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   sub.add_option("--error-limit", o.error_limit,
                  "errors shown per file in text diagnostics (50; 0 shows all; JSON and SARIF "
-                 "always hold every one)");
+                 "always hold every one)")
+      ->check(CLI::Range(size_t{0}, size_t{1} << 40));
   sub.add_option("--set", o.sets, "override a param: NAME=VALUE (with units, e.g. L=40mm)");
   sub.add_option("--variant", o.variants, "choose a variant: NAME=VALUE");
   sub.add_option("--threshold", o.threshold,
@@ -48,7 +49,7 @@ void add_common_options(CLI::App& sub, CommonOptions& o) {
                  "relax: fraction of each displacement applied, in (0, 1] (0.5)")
       ->check(finite_number(1e-6, 1.0, false, "expected a number in [1e-6, 1]", "[1e-6, 1]"));
   sub.add_option("--max-iterations", o.max_iterations, "iteration cap (0: the solver's default)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1 << 30));
   sub.add_option("--expansion-limit", o.expansion_limit,
                  "statements loops and instances may generate before E0320 (10000000)")
       ->check(CLI::Range(size_t{1}, size_t{1} << 40));
