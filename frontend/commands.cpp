@@ -35,6 +35,15 @@ void Lowerer::command(const Stmt& s) {
   ir::LoadCase& lc = model_.cases[static_cast<size_t>(current_case_)];
   if (c == "mode") {
     if (!check_args(s, 1, 1, {}, "mode forces | posture")) return;
+    if (case_mode_span_) {  // the last `mode` used to win silently
+      diags_
+          .emit(Code::repeated_setting, s.head_span,
+                "case `" + lc.name + "` sets its mode twice", "set again here")
+          .note("first set here: a case has one mode", *case_mode_span_)
+          .help("keep one `mode` line");
+      return;
+    }
+    case_mode_span_ = s.head_span;
     const syntax::Expr& e = *positional(s)[0]->value;
     std::string m = e.kind == syntax::ExprKind::name ? e.text : "";
     if (m == "forces") {

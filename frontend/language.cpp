@@ -176,6 +176,7 @@ void Lowerer::case_block(const Stmt& s) {
   lc.prov = provenance(s.span);
   model_.cases.push_back(std::move(lc));
   current_case_ = static_cast<int32_t>(model_.cases.size() - 1);
+  case_mode_span_.reset();
   scopes_.push();
   stmts(s.body);
   scopes_.pop();

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <map>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -150,6 +152,9 @@ class Lowerer {
   bool is_bone(int32_t element, const NameRef& ref, std::string_view what);
   void check_insertions();
   void check_muscle_setting(const ir::MuscleSetting& setting, const NameRef& ref);
+  /// E0371 when case `owner` already set this muscle's force, length or activation.
+  void check_repeated_setting(const ir::MuscleSetting& setting, int32_t owner,
+                              const NameRef& ref);
   /// `form` is the statement's form for the error note; `{KIND}` in it stands for the kind
   /// word in upper case (built only when there is an error).
   bool check_args(const syntax::Stmt& s, size_t min_positional, size_t max_positional,
@@ -193,6 +198,9 @@ class Lowerer {
   std::vector<std::pair<int32_t, NameRef>> bone_cylinders_;    ///< surface, bone
   std::vector<bool> variant_used_;
   int32_t current_case_ = -1;
+  std::optional<support::Span> case_mode_span_;  ///< the current case's `mode`, once set
+  /// (case, element, what) -> where it was first set; what: 0 force, 1 length, 2 activation.
+  std::map<std::tuple<int32_t, int32_t, int>, support::Span> muscle_settings_;
   std::vector<support::FileId> file_stack_;   ///< the importing chain, root first
   std::unordered_set<std::string> imported_;  ///< canonical paths already elaborated
   std::vector<std::unique_ptr<syntax::File>>

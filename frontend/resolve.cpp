@@ -1,5 +1,7 @@
 // The end of lowering: deferred references resolved by name (hash maps, so linear time),
 // then the checks that need the whole model.
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "frontend/lower.hpp"
@@ -97,6 +99,7 @@ void Lowerer::resolve(const Pending& p) {
           model_.cases[static_cast<size_t>(p.owner)].muscles[static_cast<size_t>(p.index)];
       setting.element = ir::ElementId(id);
       check_muscle_setting(setting, p.ref);
+      check_repeated_setting(setting, p.owner, p.ref);
       break;
     }
     case Pending::case_load:
@@ -119,6 +122,24 @@ bool Lowerer::is_bone(int32_t element, const NameRef& ref, std::string_view what
           "not a bone")
       .note(std::string(what) + " lies along a bone, the rigid link between two joints");
   return false;
+}
+
+// A case that sets one muscle's force (length, activation) twice used to keep the last line
+// silently; which one the user meant is theirs to say.
+void Lowerer::check_repeated_setting(const ir::MuscleSetting& setting, int32_t owner,
+                                     const NameRef& ref) {
+  const int what = setting.force ? 0 : setting.rest_length ? 1 : 2;
+  const char* word = what == 0 ? "force" : what == 1 ? "length" : "activation";
+  auto [first, fresh] =
+      muscle_settings_.emplace(std::tuple(owner, setting.element.value, what), ref.span);
+  if (fresh) return;
+  diags_
+      .emit(Code::repeated_setting, ref.span,
+            fmt::format("case `{}` sets the {} of `{}` twice",
+                        model_.cases[static_cast<size_t>(owner)].name, word, ref.key),
+            "set again here")
+      .note(fmt::format("first set here: a case holds one `{}` per muscle", word), first->second)
+      .help("keep one of the two lines");
 }
 
 // `force M F` only drives a force-source law and `activation M a` only a Hill law: on any other
