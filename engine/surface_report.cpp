@@ -66,6 +66,28 @@ void pass_through(const ir::Model& m, const runtime::CaseResult& r,
   add_frames(d, m, f.element);
 }
 
+void changed_side(const ir::Model& m, const runtime::CaseResult& r,
+                  const runtime::SurfaceFinding& f, support::DiagnosticEngine& diags) {
+  const ir::Element& e = m.element(f.element);
+  const ir::Surface& s = m.surfaces.at(f.surface.index());
+  auto d = diags.emit(support::Code::wrap_changed_side, element_span(m, f.element),
+                      fmt::format("strand `{}` ended on the other side of {} `{}` than it wrapped "
+                                  "at the start (case `{}`)",
+                                  e.name, kind_name(s), s.name, r.name),
+                      fmt::format("segment {} went through `{}`", f.segment, s.name));
+  d.note(fmt::format(
+      "at the start segment {} ({} -> {}) wrapped `{}`; at the solution it {} on the far side of "
+      "{} ({:.0f} deg round): a wrap the short way round follows its ends, so the path crossed "
+      "the surface on the way, which a real strand cannot do. This is an equilibrium of the "
+      "model as written, not the one the draped strand reaches",
+      f.segment, m.node(e.path.at(f.segment)).name, m.node(e.path.at(f.segment + 1)).name, s.name,
+      f.still_wrapped ? "wraps it" : "runs straight", from_what(s), f.turn_deg));
+  d.help(
+      "start the nodes nearer the answer, add a via node or a contact that keeps the strand on "
+      "its side, or (a cylinder) give the wrap a side: wrap=over(S, segment, +1 or -1)");
+  add_frames(d, m, f.element);
+}
+
 }  // namespace
 
 void report_surfaces(const ir::Model& model, const runtime::CaseResult& result,
@@ -73,7 +95,11 @@ void report_surfaces(const ir::Model& model, const runtime::CaseResult& result,
   for (const runtime::SurfaceFinding& f : result.surface_findings) {
     if (f.kind == runtime::SurfaceFinding::Kind::end_inside)
       end_inside(model, result, f, diags);
-    else if (result.report.converged())
+    else if (!result.report.converged())
+      continue;
+    else if (f.kind == runtime::SurfaceFinding::Kind::changed_side)
+      changed_side(model, result, f, diags);
+    else
       pass_through(model, result, f, diags);
   }
 }

@@ -23,25 +23,34 @@ std::string node_name(const ir::Model& m, ir::NodeId id) {
 std::string strategy_note(const runtime::SolveReport& r) {
   if (r.strategy.empty() || r.strategy == "newton" || r.attempts.empty()) return {};
   std::string failed;
+  int relax_iterations = 0;
   for (const auto& a : r.attempts)
     if (a.strategy != r.strategy)
       failed += fmt::format("{}{} stopped: {}", failed.empty() ? "" : "; ", a.strategy,
                             status_name(a.status));
-  return fmt::format(" by {} ({})", r.strategy, failed);
+    else
+      relax_iterations = a.relax_iterations;
+  // relax+newton's count is newton's; relax's own iterations came first and are said too.
+  const std::string relax =
+      relax_iterations > 0 ? fmt::format(" after {} relax iterations", relax_iterations) : "";
+  return fmt::format(" by {}{} ({})", r.strategy, relax, failed);
 }
+
+std::string iterations(int n) { return fmt::format("{} iteration{}", n, n == 1 ? "" : "s"); }
 
 std::string case_heading(const ir::Model& m, const runtime::CaseResult& c) {
   const auto& r = c.report;
   if (r.converged())
-    return fmt::format("case `{}` ({}): converged in {} iterations{}, residual {:.3g} N\n", c.name,
-                       solver_name(r.solver), r.iterations, strategy_note(r), r.residual);
+    return fmt::format("case `{}` ({}): converged in {}{}, residual {:.3g} N\n", c.name,
+                       solver_name(r.solver), iterations(r.iterations), strategy_note(r),
+                       r.residual);
   const std::string residual = r.status == runtime::Status::non_finite
                                    ? std::string("a non-finite value")
                                    : fmt::format("residual {:.3g} N", r.residual);
   return fmt::format(
-      "case `{}` ({}): NOT solved ({}) after {} iterations, {} at node `{}`; no "
+      "case `{}` ({}): NOT solved ({}) after {}, {} at node `{}`; no "
       "results\n",
-      c.name, solver_name(r.solver), status_name(r.status), r.iterations, residual,
+      c.name, solver_name(r.solver), status_name(r.status), iterations(r.iterations), residual,
       node_name(m, r.worst_node));
 }
 

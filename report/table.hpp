@@ -49,7 +49,9 @@ class Table {
 };
 
 // CSV: numbers in shortest round-trip form (empty if non-finite), text quoted when needed.
+// Shortest round-trip digits; a negative zero (a mirrored coordinate) is written 0.
 inline std::string csv_num(double v) {
+  if (v == 0) v = 0.0;  // -0.0 == 0: drops the sign
   return std::isfinite(v) ? fmt::format("{}", v) : std::string();
 }
 inline std::string csv_text(std::string_view s) {

@@ -99,6 +99,7 @@ struct SurfaceFinding {
   enum class Kind : uint8_t {
     end_inside,    ///< an end of a wrapped segment is inside that surface: the wrap is ignored
     pass_through,  ///< a straight part of a segment runs inside a surface it does not wrap
+    changed_side,  ///< a shortest-way wrap ended on the other side of the centre than it began
   };
   Kind kind = Kind::pass_through;
   ir::ElementId element;
@@ -110,6 +111,10 @@ struct SurfaceFinding {
   /// pass_through: the segment does list this surface, but the path over its surfaces in
   /// order did not touch it (e.g. it overlaps the one before): the wrap was not honoured.
   bool listed = false;
+  /// changed_side: the angle (deg) between the directions from the centre (axis) to the
+  /// strand at the start and at the end (> 90), and whether it still wraps at the end.
+  double turn_deg = 0;
+  bool still_wrapped = false;
 };
 
 /// The derivative of one output at the equilibrium with respect to one parameter, by the

@@ -152,6 +152,68 @@ void passes_through(const ir::Model& ir_model, const Model& model, const Workspa
   }
 }
 
+/// Unit direction from the surface's centre (a cylinder: its axis, across it) to the middle of
+/// wrap piece g, or zero when the piece is near a half turn (its middle is ill-defined).
+Vector3d arc_side(const Placed& s, const SegmentGeometry& g) {
+  Vector3d v = (g.tangent_a - s.center) + (g.tangent_b - s.center);
+  if (s.cylinder) v -= v.dot(s.axis) * s.axis;
+  if (v.norm() < 0.1 * s.radius) return Vector3d::Zero();
+  return (g.angle > M_PI ? -v : v).normalized();
+}
+
+/// Unit direction from the centre (axis) to the nearest point of the straight line a -> b.
+Vector3d line_side(const Placed& s, const Vector3d& a, const Vector3d& b) {
+  Vector3d p = a - s.center, d = b - a;
+  if (s.cylinder) {
+    p -= p.dot(s.axis) * s.axis;
+    d -= d.dot(s.axis) * s.axis;
+  }
+  const double dd = d.squaredNorm();
+  const Vector3d near = p + (dd > 0 ? std::clamp(-p.dot(d) / dd, 0.0, 1.0) : 0.0) * d;
+  return near.norm() < 0.1 * s.radius ? Vector3d::Zero() : Vector3d(near.normalized());
+}
+
+/// A shortest-way wrap (side 0) follows its ends: when a solve carries the ends so far that
+/// the strand ends up on the other side of the centre from where it wrapped at the start, the
+/// path went through the surface on the way (a real strand cannot), and the equilibrium found
+/// is not the one the draped strand reaches (S7013).
+void changed_sides(const Model& model, const Workspace& ws, std::vector<SurfaceFinding>& out) {
+  if (model.wraps.empty()) return;
+  std::vector<SegmentGeometry> start(model.wraps.size());
+  std::vector<uint8_t> start_wrapped(model.wraps.size(), 0);
+  for (size_t p = 0; p < model.seg_wrap.size(); ++p) {
+    if (model.seg_wrap[p] < 0) continue;
+    const bool wrapped = segment_geometry(model, model.start, p, start).wrapped;
+    for (size_t k = 0; k < model.seg_wraps[p]; ++k)
+      start_wrapped[static_cast<size_t>(model.seg_wrap[p]) + k] = wrapped;
+  }
+  for (size_t w = 0; w < model.wraps.size(); ++w) {
+    const PackedWrap& pw = model.wraps[w];
+    if (pw.side != 0 || !start_wrapped[w] || !start[w].wrapped) continue;
+    const size_t p =
+        model.path_begin[static_cast<size_t>(pw.element)] + static_cast<size_t>(pw.segment);
+    const Placed s0 = place(model, model.start, static_cast<size_t>(pw.surface));
+    const Placed s1 = place(model, ws.x, static_cast<size_t>(pw.surface));
+    const Vector3d before = arc_side(s0, start[w]);
+    const Vector3d after = ws.seg[p].wrapped && ws.wrap[w].wrapped
+                               ? arc_side(s1, ws.wrap[w])
+                               : line_side(s1, ws.x.col(col(model.path_nodes[p])),
+                                           ws.x.col(col(model.path_nodes[p + 1])));
+    const double turn = before.dot(after);
+    if (before.isZero() || after.isZero() || turn >= 0) continue;
+    SurfaceFinding f{SurfaceFinding::Kind::changed_side,
+                     ir::ElementId(pw.element),
+                     static_cast<uint32_t>(pw.segment),
+                     ir::SurfaceId(pw.surface),
+                     ir::NodeId(),
+                     0.0,
+                     s1.radius};
+    f.turn_deg = std::acos(std::clamp(turn, -1.0, 1.0)) * 180 / M_PI;
+    f.still_wrapped = ws.seg[p].wrapped && ws.wrap[w].wrapped;
+    out.push_back(f);
+  }
+}
+
 }  // namespace
 
 std::vector<SurfaceFinding> check_surfaces(const ir::Model& ir_model, const Model& model,
@@ -159,6 +221,7 @@ std::vector<SurfaceFinding> check_surfaces(const ir::Model& ir_model, const Mode
   std::vector<SurfaceFinding> out;
   ends_inside(model, ws, out);
   passes_through(ir_model, model, ws, out);
+  changed_sides(model, ws, out);
   return out;
 }
 

@@ -330,6 +330,9 @@ def test_run_moment_arms_json_and_csv():
         out = q.stdout.decode().splitlines()
         check(q.returncode == 0 and out[0].startswith(header) and len(out) > 1,
               f"csv {table}: exit {q.returncode}: {out[:2]}")
+        # a mirrored or negated zero coordinate is written 0, never -0
+        check(not any(cell == "-0" for row in out for cell in row.split(",")),
+              f"csv {table} writes -0: {out}")
 
 
 def test_sweep_excursions():

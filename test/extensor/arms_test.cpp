@@ -5,6 +5,11 @@
 #include "runtime/arms.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
 
 #include "test/extensor/study.hpp"
 
@@ -52,4 +57,42 @@ TEST_CASE("extensor finger: moment arms of EC, CD, EH are the joint spheres' rad
   for (const auto& t : jm.torques)
     if (m.node(jm.joints[t.joint].node).name != "MCP")
       CHECK(t.torque + t.other == Approx(0).margin(1e-6 * (1 + std::abs(t.torque))));
+}
+
+// The published comparison (docs/physics.md, "Measured on the finger"): the extensor moment
+// arms at the PIP and DIP of VC-1998 (studies/extensor/published_moment_arms.csv, negative:
+// extension) against the model's central slip CD (PIP) and terminal tendon EH (DIP). Both
+// extend and both fall distally, as published; the model's are 2.9x and 4x larger (its joint
+// spheres are the bones' heads, not the tendons' distance from the joint centres). The test
+// holds the signs, the distal fall and the factors, so a recalibrated model that changes
+// them has to change the docs too.
+TEST_CASE("extensor finger: PIP and DIP extensor moment arms against VC-1998") {
+  const ir::Model m = finger();
+  const runtime::CaseResult c = runtime::solve_case(m, ir::CaseId(0));
+  REQUIRE(c.report.converged());
+  const runtime::JointMechanics jm = runtime::joint_mechanics(m, c, ir::CaseId(0));
+  std::ifstream in(SINEW_SOURCE_DIR "/studies/extensor/published_moment_arms.csv");
+  REQUIRE(in);
+  std::string line;
+  std::getline(in, line);  // header
+  std::map<std::string, double> published;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string joint, axis, strand, value;
+    std::getline(row, joint, ',');
+    std::getline(row, axis, ',');
+    std::getline(row, strand, ',');
+    std::getline(row, value, ',');
+    published[joint] = std::stod(value);
+  }
+  REQUIRE(published.size() == 2);
+  const double pip = arm(m, jm, "CD", "PIP", "flexion"), dip = arm(m, jm, "EH", "DIP", "flexion");
+  CHECK(pip < 0);
+  CHECK(dip < 0);
+  CHECK(published["PIP"] < 0);
+  CHECK(published["DIP"] < 0);
+  CHECK(std::abs(pip) > std::abs(dip));  // falls distally, as published
+  CHECK(std::abs(published["PIP"]) > std::abs(published["DIP"]));
+  CHECK(pip / published["PIP"] == Approx(8 / 2.75).epsilon(1e-6));
+  CHECK(dip / published["DIP"] == Approx(6 / 1.5).epsilon(1e-6));
 }

@@ -157,6 +157,29 @@ TEST_CASE("extensor Model 2 at wide offsets: no false mechanism at a contact nod
   }
 }
 
+namespace {
+
+// `sinew ARGS` (a run with --format csv) solved by newton and by relax to `threshold` (N)
+// both exit 0 and give every element's tension within `margin` (N).
+void check_newton_matches_relax(const std::string& args, const std::string& threshold,
+                                double margin) {
+  const auto newton = run(args);
+  INFO(newton.err);
+  REQUIRE(newton.exit == 0);
+  const auto relax = run(args + " --solver relax --threshold " + threshold);
+  INFO(relax.err);
+  REQUIRE(relax.exit == 0);
+  const auto a = by_element(newton.out), b = by_element(relax.out);
+  REQUIRE(a.size() == b.size());
+  REQUIRE(a.size() >= 20);
+  double worst = 0;
+  for (const auto& [name, t] : a) worst = std::max(worst, std::abs(t - b.at(name)));
+  INFO("largest difference " << worst << " N");
+  CHECK(worst < margin);
+}
+
+}  // namespace
+
 // The slack/taut kink reproducer (Model 2, Case III, +-10 mm): the interossei at 0 N leave G
 // and I held only by strands ending at their rest length (a few 1e-12 N). newton's direct
 // solve converges (28 iterations when measured) and agrees with relax run to 1e-6 N within
@@ -167,19 +190,7 @@ TEST_CASE("extensor Model 2 Case III with strands at their rest length: newton a
                            "' --variant topology=garcia_elias --case III --format csv --set "
                            "shift_F=5.257703mm --set shift_G=-2.619661mm --set "
                            "shift_B=-9.748480mm --set shift_I=-2.206231mm";
-  const auto newton = run(args);
-  INFO(newton.err);
-  REQUIRE(newton.exit == 0);
-  const auto relax = run(args + " --solver relax --threshold 1e-6");
-  INFO(relax.err);
-  REQUIRE(relax.exit == 0);
-  const auto a = by_element(newton.out), b = by_element(relax.out);
-  REQUIRE(a.size() == b.size());
-  REQUIRE(a.size() >= 20);
-  double worst = 0;
-  for (const auto& [name, t] : a) worst = std::max(worst, std::abs(t - b.at(name)));
-  INFO("largest difference " << worst << " N");
-  CHECK(worst < 1e-5);
+  check_newton_matches_relax(args, "1e-6", 1e-5);
 }
 
 // The last +-20 mm failure of seed 31 (sample 176, Model 2, Case II): both AF strands end at
@@ -193,19 +204,7 @@ TEST_CASE("extensor Model 2 Case II at +-20 mm, AF at its rest length: newton ag
                            "' --variant topology=garcia_elias --case II --format csv --set "
                            "shift_F=19.707309mm --set shift_G=0.195532mm --set "
                            "shift_B=-11.766798mm --set shift_I=14.403841mm";
-  const auto newton = run(args);
-  INFO(newton.err);
-  REQUIRE(newton.exit == 0);
-  const auto relax = run(args + " --solver relax --threshold 1e-5");
-  INFO(relax.err);
-  REQUIRE(relax.exit == 0);
-  const auto a = by_element(newton.out), b = by_element(relax.out);
-  REQUIRE(a.size() == b.size());
-  REQUIRE(a.size() >= 20);
-  double worst = 0;
-  for (const auto& [name, t] : a) worst = std::max(worst, std::abs(t - b.at(name)));
-  INFO("largest difference " << worst << " N");
-  CHECK(worst < 1e-4);  // 2.0e-5 N measured (relax's threshold)
+  check_newton_matches_relax(args, "1e-5", 1e-4);  // 2.0e-5 N measured (relax's threshold)
 }
 
 // The topology study's family at +-10 mm (docs/physics.md, "Stalls at +-10 mm"): of 150 seeded
@@ -217,11 +216,10 @@ TEST_CASE("extensor Model 2 Case II at +-20 mm, AF at its rest length: newton ag
 // onto the sphere.
 TEST_CASE("compare --samples 150 at +-10 mm (seed 22): every sample solved but two, told why",
           "[extensor][sweep]") {
-  const auto r =
-      run("compare '" + kModel + "' --reference '" + kTable +
-          "' --model1 topology=winslow --model2 topology=garcia_elias --solver newton "
-          "--samples 150 --amplitude 10 --seed 22 --perturb shift_F --perturb shift_G "
-          "--perturb shift_B --perturb shift_I --format json");
+  const auto r = run("compare '" + kModel + "' --reference '" + kTable +
+                     "' --model1 topology=winslow --model2 topology=garcia_elias --solver newton "
+                     "--samples 150 --amplitude 10 --seed 22 --perturb shift_F --perturb shift_G "
+                     "--perturb shift_B --perturb shift_I --format json");
   INFO(r.err);
   const auto at = r.out.find("\"failed\": ");
   REQUIRE(at != std::string::npos);
