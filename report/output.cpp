@@ -6,12 +6,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <random>
 
 namespace sinew::cli {
 namespace {
@@ -47,12 +49,34 @@ int own_descriptor(const std::string& path) {
   return -1;
 }
 
+// The PID of a temporary `PREFIX<pid>` or `PREFIX<pid>-<unique>` (write_replacing's), or -1.
+int pid_of_temporary(std::string_view name, std::string_view prefix) {
+  if (!name.starts_with(prefix)) return -1;
+  name.remove_prefix(prefix.size());
+  const size_t dash = name.find('-');
+  return number_after(name.substr(0, dash), "");
+}
+
+// A new temporary beside `path`, named `PATH.tmp-PID-N-RANDOM`: created with O_EXCL (so never
+// an existing file, nor through a symlink planted at the name) and O_NOFOLLOW, mode 0644 less
+// the umask. Each call has its own name, so concurrent writes of one file never share one.
+int create_temporary(const std::string& path, std::string& tmp) {
+  static std::atomic<unsigned> counter{0};
+  static thread_local std::mt19937 random{std::random_device{}()};
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    tmp = fmt::format("{}.tmp-{}-{}-{:08x}", path, ::getpid(), counter++, random());
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd >= 0 || errno != EEXIST) return fd;
+  }
+  return -1;  // errno EEXIST: a hundred names taken
+}
+
 // The atomic write: a temporary beside the target (one file system, so rename is atomic),
 // flushed to disk, then renamed over it.
 bool write_replacing(const std::string& text, const std::string& path, Session& session) {
   remove_stale_temporaries(path);
-  std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  std::string tmp;
+  int fd = create_temporary(path, tmp);
   if (fd < 0) {
     report(session, path, std::strerror(errno));
     return false;
@@ -177,7 +201,7 @@ void remove_stale_temporaries(const std::string& path) {
   std::string prefix = p.filename().string() + ".tmp-";
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    int pid = number_after(it->path().filename().string(), prefix);
+    int pid = pid_of_temporary(it->path().filename().string(), prefix);
     if (pid <= 0 || pid == ::getpid()) continue;
     if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // still running (or not ours to tell)
     std::error_code ignored;

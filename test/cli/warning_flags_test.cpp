@@ -1,9 +1,15 @@
 #include "engine/warning_flags.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "report/output.hpp"
 
@@ -60,6 +66,54 @@ TEST_CASE("-o writes the whole file or nothing", "[cli][output]") {
   CHECK(session.diags().diagnostics().size() == 2);
   CHECK(session.diags().diagnostics()[0].code == support::Code::output_unwritable);
   CHECK(session.exit_code() == engine::kUsage);
+  size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+  CHECK(files == 1);  // no temporary left behind
+  fs::remove_all(dir);
+}
+
+TEST_CASE("-o never writes through a symlink planted at a temporary's name", "[cli][output]") {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("sinew_output_link_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path victim = dir / "victim.txt", target = dir / "out.json";
+  std::ofstream(victim) << "precious\n";
+  // The name the old write_replacing used (PATH.tmp-PID), and one with this process's PID.
+  fs::create_symlink(victim, target.string() + ".tmp-" + std::to_string(::getpid()));
+  engine::Session session;
+  REQUIRE(cli::write_output("{}\n", target.string(), session));
+  std::ifstream in(victim);
+  CHECK(std::string((std::istreambuf_iterator<char>(in)), {}) == "precious\n");
+  std::ifstream out(target);
+  CHECK(std::string((std::istreambuf_iterator<char>(out)), {}) == "{}\n");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("concurrent -o writes of one file all succeed, and one whole text wins",
+          "[cli][output]") {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("sinew_output_race_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string target = (dir / "m.sinew").string();
+  constexpr int kWriters = 8;
+  std::vector<std::string> texts;
+  for (int i = 0; i < kWriters; ++i) texts.push_back(std::string(200000, char('a' + i)) + "\n");
+  std::vector<int> ok(kWriters, 0);
+  for (int round = 0; round < 5; ++round) {
+    std::vector<std::thread> threads;
+    for (int i = 0; i < kWriters; ++i)
+      threads.emplace_back([&, i] {
+        engine::Session session;
+        ok[i] = cli::write_output(texts[i], target, session);
+      });
+    for (auto& t : threads) t.join();
+    for (int i = 0; i < kWriters; ++i) CHECK(ok[i] == 1);
+    std::ifstream in(target);
+    const std::string got((std::istreambuf_iterator<char>(in)), {});
+    CHECK(std::find(texts.begin(), texts.end(), got) != texts.end());
+  }
   size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
   CHECK(files == 1);  // no temporary left behind
