@@ -8,6 +8,7 @@
 
 #include "lsp/server.hpp"
 #include "lsp/transport.hpp"
+#include "support/json_depth.hpp"
 
 namespace sinew::lsp {
 namespace {
@@ -16,12 +17,15 @@ constexpr size_t kLookAhead = 64;  ///< messages read ahead at most
 
 struct Pending {
   Incoming in;
-  Json msg;  ///< parsed once (discarded when not JSON or not a message)
+  Json msg;           ///< parsed once (discarded when not JSON or not a message)
+  bool deep = false;  ///< nested too deep to parse (support::json_too_deep)
 };
 
 Pending read(Reader& reader) {
   Pending p{reader.next(), Json::value_t::discarded};
-  if (p.in.kind == Incoming::message) p.msg = Json::parse(p.in.body, nullptr, false);
+  if (p.in.kind != Incoming::message) return p;
+  p.deep = support::json_too_deep(p.in.body);
+  if (!p.deep) p.msg = Json::parse(p.in.body, nullptr, false);
   return p;
 }
 
@@ -34,10 +38,7 @@ std::string method_of(const Json& msg) {
 // The document a `didChange` edits; empty for any other message.
 std::string changed_uri(const Json& msg) {
   if (method_of(msg) != "textDocument/didChange" || msg.contains("id")) return {};
-  const Json params = msg.value("params", Json::object());
-  if (!params.is_object()) return {};
-  const Json doc = params.value("textDocument", Json::object());
-  const Json uri = doc.is_object() ? doc.value("uri", Json()) : Json();
+  const Json& uri = member(member(member(msg, "params"), "textDocument"), "uri");
   return uri.is_string() ? uri.get<std::string>() : std::string();
 }
 
@@ -87,6 +88,10 @@ int serve(std::istream& in, std::ostream& out) {
         server.protocol_error(kParseError, "unreadable message header: " + m.in.error);
         break;
       case Incoming::message: {
+        if (m.deep) {
+          server.refuse_too_deep();
+          break;
+        }
         const std::string uri = changed_uri(m.msg);
         if (!uri.empty() && superseded(uri, ahead)) {
           server.change_unchecked(m.msg);

@@ -8,6 +8,7 @@
 #include "engine/session.hpp"
 #include "lsp/positions.hpp"
 #include "lsp/transport.hpp"
+#include "support/json_depth.hpp"
 
 namespace sinew::lsp {
 namespace {
@@ -34,7 +35,25 @@ void Server::protocol_error(int code, const std::string& message) {
   send(error_response(nullptr, code, message));
 }
 
-bool Server::handle(const std::string& body) { return handle(Json::parse(body, nullptr, false)); }
+bool Server::handle(const std::string& body) {
+  if (support::json_too_deep(body)) {
+    refuse_too_deep();
+    return true;
+  }
+  return handle(Json::parse(body, nullptr, false));
+}
+
+void Server::refuse_too_deep() {
+  protocol_error(kParseError, "the message nests arrays and objects more than " +
+                                  std::to_string(support::kMaxJsonDepth) + " levels deep");
+}
+
+const Json& member(const Json& msg, const char* key) {
+  static const Json empty = Json::object();
+  if (!msg.is_object()) return empty;
+  auto it = msg.find(key);
+  return it != msg.end() ? *it : empty;
+}
 
 void Server::cancelled(const Json& id) {
   send(error_response(id, kRequestCancelled, "cancelled by the client before it was computed"));
@@ -62,7 +81,7 @@ bool Server::handle(Json msg) {
 
 void Server::dispatch(const Json& msg) {
   const std::string method = msg["method"];
-  const Json params = msg.value("params", Json::object());
+  const Json& params = member(msg, "params");  // a reference: a copy recurses per level
   const bool is_request = msg.contains("id");
   if (!is_request) {
     try {

@@ -48,6 +48,8 @@ class Server {
   void change_unchecked(const Json& msg);
   /// An error response with a null id (a message that could not be read).
   void protocol_error(int code, const std::string& message);
+  /// The ParseError for a body nested deeper than support::kMaxJsonDepth (never parsed).
+  void refuse_too_deep();
   /// 0 after `shutdown`, else 1 (LSP's exit codes).
   int exit_code() const { return shutdown_ ? 0 : 1; }
 
@@ -114,6 +116,9 @@ int serve(std::istream& in, std::ostream& out);
 
 /// The document key (a path) of `uri`: its path for a file URI, else the URI itself.
 std::string path_for_uri(const std::string& uri);
+
+/// msg[key] when msg is an object that has it, else an empty object; never a copy.
+const Json& member(const Json& msg, const char* key);
 
 /// A range of `file` from byte span [begin, end), in UTF-16 positions.
 Json range_of(const support::SourceFile& file, uint32_t begin, uint32_t end);

@@ -77,7 +77,7 @@ void Server::did_change(const Json& params, bool check_it) {
 
 void Server::change_unchecked(const Json& msg) {
   try {
-    if (initialized_ && !shutdown_) did_change(msg.value("params", Json::object()), false);
+    if (initialized_ && !shutdown_) did_change(member(msg, "params"), false);
   } catch (const std::exception&) {
     // as any notification: a malformed one is dropped
   }

@@ -1,7 +1,7 @@
 # support: sources, spans, diagnostics and their renderers, run-time resources. Depends on fmt.
 sinew_library(NAME support
   SOURCES source.cpp diagnostics.cpp json_writer.cpp render_text.cpp render_json.cpp render_sarif.cpp
-          resources.cpp utf8.cpp
+          resources.cpp utf8.cpp json_depth.cpp
   DEPS fmt::fmt
   PRIVATE_DEPS ${CMAKE_DL_LIBS})
 # The build tree's fallback for resources (resources.hpp): only objects inside this build tree

@@ -34,6 +34,23 @@ def not_initialized(binary):
     exited_cleanly(c.close(), 1, "end of input without shutdown")
 
 
+def deep_params(binary):
+    """100 000 levels inside `params` overflowed the stack when params was copied, even for an
+    ignored notification before initialize: now a ParseError, and the server goes on."""
+    c = Client(binary)
+    n = 100000
+    nested = b"[" * n + b"]" * n
+    for head in (b'"method":"foo/notify"', b'"id":1,"method":"initialize"',
+                 b'"method":"textDocument/didChange"'):
+        body = b'{"jsonrpc":"2.0",' + head + b',"params":{"x":' + nested + b"}}"
+        c.send_raw(b"Content-Length: %d\r\n\r\n" % len(body) + body)
+        m = c.wait(lambda m: "error" in m)
+        check(error_code(m) == -32700 and "levels deep" in m["error"]["message"], f"deep: {m}")
+    c.initialize()
+    check(error_code(c.request("no/such/method")) == -32601, "still serving")
+    exited_cleanly(c.close(), 1, "end of input after deep messages")
+
+
 def malformed(binary):
     c = Client(binary)
     c.initialize()
@@ -43,7 +60,7 @@ def malformed(binary):
         check(m["id"] is None and error_code(m) in (-32700, -32600), f"{junk!r}: {m}")
     deep = b"[" * 200000 + b"]" * 200000
     c.send_raw(b"Content-Length: %d\r\n\r\n" % len(deep) + deep)
-    check(error_code(c.wait(lambda m: "error" in m)) == -32600, "deep nesting")
+    check(error_code(c.wait(lambda m: "error" in m)) == -32700, "deep nesting")
     c.send_raw(b"Content-Type: application/json\r\n\r\n")  # no Content-Length
     check(error_code(c.wait(lambda m: "error" in m)) == -32700, "no Content-Length")
     c.send_raw(b"Content-Length: twelve\r\n\r\n")
@@ -117,7 +134,7 @@ def disappearing(binary):
 
 def main():
     binary = sys.argv[1]
-    for test in (not_initialized, malformed, huge, disappearing):
+    for test in (not_initialized, deep_params, malformed, huge, disappearing):
         test(binary)
         print(f"{test.__name__}: ok")
 

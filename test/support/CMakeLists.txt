@@ -1,5 +1,5 @@
 sinew_test(NAME support_tests
-  SOURCES source_test.cpp diagnostics_test.cpp render_test.cpp
+  SOURCES source_test.cpp diagnostics_test.cpp render_test.cpp json_depth_test.cpp
   DEPS sinew::support)
 
 # Every code: a registry line, an explain page, a source that emits it, a golden or test.
