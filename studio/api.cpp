@@ -1,6 +1,7 @@
 #include "studio/api.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "report/output.hpp"
 #include "report/results.hpp"
 #include "studio/move.hpp"
+#include "support/json_depth.hpp"
 #include "support/render.hpp"
 
 namespace sinew::studio {
@@ -22,7 +24,10 @@ using engine::CommonOptions;
 using engine::Session;
 using nlohmann::json;
 
+// The body as an object; nullopt when it is not one, or nests deeper than kMaxJsonDepth (a
+// deeper value would overflow the stack when dumped or copied).
 std::optional<json> parse(const std::string& body) {
+  if (support::json_too_deep(body)) return std::nullopt;
   json j = json::parse(body, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return std::nullopt;
   return j;
@@ -104,6 +109,9 @@ void compile_request(const json& request, const std::string& key, Compiled& out)
     out.model = engine::compile_and_verify(out.file, *options, out.session);
 }
 
+// A position of a node: 3 finite numbers of at most kMaxPositionMm each (1 km is no hand).
+constexpr double kMaxPositionMm = 1e6;
+
 std::optional<ir::Vec3> vec_of(const json& j, const char* key) {
   auto it = j.find(key);
   if (it == j.end() || !it->is_array() || it->size() != 3) return std::nullopt;
@@ -111,6 +119,7 @@ std::optional<ir::Vec3> vec_of(const json& j, const char* key) {
   for (size_t i = 0; i < 3; ++i) {
     if (!(*it)[i].is_number()) return std::nullopt;
     v[i] = (*it)[i].get<double>();
+    if (!std::isfinite(v[i]) || std::abs(v[i]) > kMaxPositionMm) return std::nullopt;
   }
   return v;
 }
@@ -123,6 +132,11 @@ json edit_json(const TextEdit& e, const support::SourceFile& f) {
 }
 
 }  // namespace
+
+Reply not_an_object() {
+  return error_reply(400, "the body is not a JSON object (or nests more than " +
+                              std::to_string(support::kMaxJsonDepth) + " levels deep)");
+}
 
 Reply error_reply(int status, const std::string& message) {
   return Reply{status, json{{"error", message}}.dump()};
@@ -148,21 +162,20 @@ Reply Api::file(const std::string& path) const {
 
 Reply Api::check(const std::string& body) const {
   auto request = parse(body);
-  if (!request) return error_reply(400, "the body is not a JSON object");
+  if (!request) return not_an_object();
   auto key = files_.allowed(text_of(*request, "path"), Access::write);
   if (!key) return error_reply(403, "refused: the path is not a file given to the studio");
   engine::DocumentStore store;
   store.open(*key, text_of(*request, "text"), 0);
   engine::CheckedDocument doc = engine::check_document(store, *key);
   const support::SourceManager& sm = doc.session->sources();
-  files_.note_imports(sm);
   return Reply{200, "{\"diagnostics\":" + support::render_json(doc.diagnostics, sm) + ",\"ir\":" +
                         ir_json(doc.model, sm) + ",\"params\":" + params_json(doc.model) + "}"};
 }
 
 Reply Api::solve(const std::string& body) const {
   auto request = parse(body);
-  if (!request) return error_reply(400, "the body is not a JSON object");
+  if (!request) return not_an_object();
   auto key = files_.allowed(text_of(*request, "path"), Access::write);
   if (!key) return error_reply(403, "refused: the path is not a file given to the studio");
   Compiled c;
@@ -170,7 +183,6 @@ Reply Api::solve(const std::string& body) const {
   Session& session = c.session;
   const std::optional<ir::Model>& model = c.model;
   const std::string result = model ? solve_result(*model, *request, c.common, session) : "null";
-  files_.note_imports(session.sources());
   const auto diagnostics = session.diags().sorted();
   return Reply{200, "{\"result\":" + result +
                         ",\"diagnostics\":" + support::render_json(diagnostics, session.sources()) +
@@ -180,14 +192,13 @@ Reply Api::solve(const std::string& body) const {
 
 Reply Api::move(const std::string& body) const {
   auto request = parse(body);
-  if (!request) return error_reply(400, "the body is not a JSON object");
+  if (!request) return not_an_object();
   auto key = files_.allowed(text_of(*request, "path"), Access::write);
   if (!key) return error_reply(403, "refused: the path is not a file given to the studio");
   auto to = vec_of(*request, "position_mm");
-  if (!to) return error_reply(400, "position_mm is not 3 numbers");
+  if (!to) return error_reply(400, "position_mm is not 3 numbers of at most 1e6 mm each");
   Compiled c;
   compile_request(*request, *key, c);
-  files_.note_imports(c.session.sources());
   if (!c.model)
     return Reply{200,
                  json{{"edits", json::array()}, {"refusal", "the model does not compile"}}.dump()};
@@ -202,7 +213,7 @@ Reply Api::move(const std::string& body) const {
 
 Reply Api::save(const std::string& body) const {
   auto request = parse(body);
-  if (!request) return error_reply(400, "the body is not a JSON object");
+  if (!request) return not_an_object();
   const std::string path = text_of(*request, "path");
   auto key = files_.allowed(path, Access::write);
   if (!key) return error_reply(403, "refused: `" + path + "` is not a file given to the studio");

@@ -46,5 +46,7 @@ class Api {
 
 /// {"error": message} with `status`.
 Reply error_reply(int status, const std::string& message);
+/// 400: the request body is not a JSON object, or nests too deep (support/json_depth.hpp).
+Reply not_an_object();
 
 }  // namespace sinew::studio

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "engine/documents.hpp"
+#include "engine/session.hpp"
 
 namespace sinew::studio {
 namespace fs = std::filesystem;
@@ -19,8 +20,8 @@ Access FileSet::access(const std::string& path) const {
   if (path.empty()) return Access::none;
   const std::string key = engine::DocumentStore::key(path);
   if (std::find(given_.begin(), given_.end(), key) != given_.end()) return Access::write;
-  std::lock_guard lock(mutex_);
-  return imports_.count(key) ? Access::read : Access::none;
+  if (fs::path(key).extension() != ".sinew") return Access::none;
+  return imported(key) ? Access::read : Access::none;
 }
 
 std::optional<std::string> FileSet::allowed(const std::string& path, Access needed) const {
@@ -29,15 +30,21 @@ std::optional<std::string> FileSet::allowed(const std::string& path, Access need
   return engine::DocumentStore::key(path);
 }
 
-void FileSet::note_imports(const support::SourceManager& sources) {
-  std::vector<std::string> found;
-  for (size_t i = 0; i < sources.size(); ++i) {
-    const std::string& path = sources.file(support::FileId{static_cast<int32_t>(i)}).path();
-    std::error_code ec;
-    if (fs::is_regular_file(path, ec)) found.push_back(engine::DocumentStore::key(path));
+// Computed at each read of a file not given (rare: the page reads given files), so that it
+// follows the files on disk, never a request's text.
+bool FileSet::imported(const std::string& key) const {
+  const engine::DocumentStore nothing_open;
+  for (const auto& given : given_) {
+    if (fs::path(given).extension() != ".sinew") continue;  // a reference table (.csv)
+    const engine::CheckedDocument doc = engine::check_document(nothing_open, given);
+    const support::SourceManager& sm = doc.session->sources();
+    for (size_t i = 0; i < sm.size(); ++i) {
+      const std::string& path = sm.file(support::FileId{static_cast<int32_t>(i)}).path();
+      std::error_code ec;
+      if (fs::is_regular_file(path, ec) && engine::DocumentStore::key(path) == key) return true;
+    }
   }
-  std::lock_guard lock(mutex_);
-  imports_.insert(found.begin(), found.end());
+  return false;
 }
 
 }  // namespace sinew::studio

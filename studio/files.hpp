@@ -1,15 +1,13 @@
 // The files the studio may touch: those given on its command line (read and written) and the
-// files they import (read only, as they were last seen imported). Every other path is refused.
-// Paths are compared by their canonical form (engine::DocumentStore::key), so `a/../m.sinew`
-// and a symlink to m.sinew are the same file, and `../../etc/passwd` is nothing given.
+// `.sinew` files that they, as they are on disk, import (read only). Every other path is
+// refused: a request's own text cannot make a file readable (`import "/etc/passwd"` in the
+// text of a check), nor can an import that is not a `.sinew` file. Paths are compared by their
+// canonical form (engine::DocumentStore::key), so `a/../m.sinew` and a symlink to m.sinew are
+// the same file, and `../../etc/passwd` is nothing given.
 #pragma once
-#include <mutex>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
-
-#include "support/source.hpp"
 
 namespace sinew::studio {
 
@@ -25,13 +23,13 @@ class FileSet {
   Access access(const std::string& path) const;
   /// The given files, canonical, in command-line order.
   const std::vector<std::string>& given() const { return given_; }
-  /// Every regular file that a compile read: the imports of a given file become readable.
-  void note_imports(const support::SourceManager& sources);
 
  private:
+  /// Whether `key` (canonical, a `.sinew` file) is read by a check of a given `.sinew` file
+  /// as it is on disk now (its imports, theirs, stdlib modules).
+  bool imported(const std::string& key) const;
+
   std::vector<std::string> given_;
-  mutable std::mutex mutex_;  // imports_ grows while requests are served
-  std::set<std::string> imports_;
 };
 
 }  // namespace sinew::studio

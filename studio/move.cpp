@@ -137,9 +137,12 @@ MovePlan refuse(const std::string& node, const std::string& why) {
 }  // namespace
 
 std::string format_literal(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  std::string s = buf;
+  // Sized to the text: 1e300 has 301 digits before the point (a fixed buffer cut it short).
+  const int n = std::snprintf(nullptr, 0, "%.*f", decimals, value);
+  if (n <= 0) return "0";
+  std::string s(static_cast<size_t>(n) + 1, '\0');
+  std::snprintf(s.data(), s.size(), "%.*f", decimals, value);
+  s.resize(static_cast<size_t>(n));
   if (s.find('.') != std::string::npos) {
     while (s.back() == '0') s.pop_back();
     if (s.back() == '.') s.pop_back();

@@ -14,6 +14,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 
 SINEW, ROOT, WORK = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
 FAILURES = []
@@ -43,7 +44,7 @@ def request(port, method, path, headers=None, body=None):
     headers = dict(headers or {})
     headers.setdefault("Host", f"127.0.0.1:{port}")
     if body is not None:
-        body = json.dumps(body).encode()
+        body = body if isinstance(body, bytes) else json.dumps(body).encode()
         headers["Content-Type"] = "application/json"
         headers["Content-Length"] = str(len(body))
     for k, v in headers.items():
@@ -77,6 +78,65 @@ def reference_tables():
                request(port, "GET", f"/api/file?path={stray}", tok)[0] == 403)
         expect("the reference table without the token: 403",
                request(port, "GET", f"/api/file?path={table}")[0] == 403)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=20)
+
+
+def hostile():
+    """Bodies and paths a token holder may send: JSON nested 100 000 deep (a stack overflow
+    once), an import of a non-model file or of one the text alone names, concurrent saves, a
+    symlink planted at a save's temporary name, a position past any literal's range."""
+    d = WORK / "hostile"
+    d.mkdir()
+    model = d / "m.sinew"
+    model.write_text('import "lib.sinew"\nimport "data.txt"\nA = JOINT 0 0 0 1\n')
+    (d / "lib.sinew").write_text("% a library\n")
+    (d / "data.txt").write_text("not a model\n")
+    (d / "secret.sinew").write_text("% named by a request's text only\n")
+    victim = d / "victim.txt"
+    victim.write_text("precious\n")
+    proc, port, token = start(model)
+    tok = {"X-Sinew-Token": token}
+    try:
+        n = 100000
+        for endpoint, field in [("/api/solve", "variants"), ("/api/solve", "sets"),
+                                ("/api/check", "junk"), ("/api/move", "position_mm")]:
+            body = (b'{"path":"' + str(model).encode() + b'","text":"","' + field.encode() +
+                    b'":{"x":' + b"[" * n + b"]" * n + b"}}")
+            status, _, text = request(port, "POST", endpoint, tok, body)
+            expect(f"{endpoint} with {field} nested {n} deep: 400", status == 400
+                   and "levels deep" in text, f"{status} {text[:80]}")
+        expect("... and the studio is still up", request(port, "GET", "/api/files", tok)[0] == 200)
+        status, _, _ = request(port, "GET", f"/api/file?path={d / 'lib.sinew'}", tok)
+        expect("read of a .sinew import of the given file on disk: 200", status == 200)
+        status, _, _ = request(port, "GET", f"/api/file?path={d / 'data.txt'}", tok)
+        expect("read of an import that is not a .sinew file: 403", status == 403)
+        for path in ["/etc/passwd", str(d / "secret.sinew")]:
+            request(port, "POST", "/api/check", tok,
+                    {"path": str(model), "text": f'import "{path}"\n'})
+            status, _, _ = request(port, "GET", f"/api/file?path={path}", tok)
+            expect(f"read of {path} after a check whose text imports it: 403", status == 403)
+        for x in (1e300, float("inf")):
+            status, _, _ = request(port, "POST", "/api/move", tok,
+                                   json.dumps({"path": str(model), "text": model.read_text(),
+                                               "node": "A", "position_mm": [x, 0, 0]}).encode())
+            expect(f"move to x = {x} mm: 400", status == 400)
+        os.symlink(victim, f"{model}.tmp-{proc.pid}")  # the name saves used to write through
+        texts = [f"% writer {i}\n" + f"% pad {i}\n" * 20000 for i in range(4)]
+        statuses, whole = [], []
+        def save(i):
+            statuses.append(request(port, "POST", "/api/save", tok,
+                                    {"path": str(model), "text": texts[i]})[0])
+        for _ in range(5):
+            threads = [threading.Thread(target=save, args=(i,)) for i in range(4)]
+            [t.start() for t in threads]
+            [t.join() for t in threads]
+            whole.append(model.read_text() in texts)
+        expect("20 concurrent saves of one file: all 200", statuses == [200] * 20, str(statuses))
+        expect("... and the file holds one whole text after each round", all(whole))
+        expect("a symlink planted at the old temporary name is not written through",
+               victim.read_text() == "precious\n")
     finally:
         proc.send_signal(signal.SIGINT)
         proc.wait(timeout=20)
@@ -153,6 +213,7 @@ def main():
                              capture_output=True, text=True, timeout=30)
     expect("a missing file: exit 2, E0001", missing.returncode == 2 and "E0001" in missing.stderr)
     reference_tables()
+    hostile()
     print(f"{len(FAILURES)} failures")
     return 1 if FAILURES else 0
 
