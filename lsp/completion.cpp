@@ -1,6 +1,7 @@
 // textDocument/completion: names of the document and its imports, statement kinds, keywords,
 // flags, units, functions, laws, keyword arguments and stdlib modules, chosen by what precedes
 // the cursor on its line.
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -107,6 +108,11 @@ void submodel_arguments(const engine::DocumentIndex& index, const std::string& b
 }
 
 }  // namespace
+
+bool builtin_function(std::string_view name) {
+  return std::find(std::begin(kFunctions), std::end(kFunctions), name) != std::end(kFunctions) ||
+         std::find(std::begin(kLaws), std::end(kLaws), name) != std::end(kLaws);
+}
 
 Json Server::completion(const Json& params) {
   Analysis& a = analysis(params);

@@ -56,7 +56,7 @@ int symbol_kind(NameKind k) {
 
 Server::Analysis& Server::analysis(const Json& params) {
   const std::string uri = params.at("textDocument").at("uri");
-  auto it = analyses_.find(uri);
+  auto it = analyses_.find(key_of(uri));
   if (it == analyses_.end()) throw RpcError{kInvalidParams, "`" + uri + "` is not open"};
   return it->second;
 }
@@ -127,8 +127,7 @@ Json Server::definition(const Json& params) {
   std::string_view text = sm.file(a.checked.file).text();
   const uint32_t at = offset(a, params);
   if (auto file = import_at(text, at, sm.file(a.checked.file).path())) {
-    auto open = uri_by_key_.find(*file);
-    return Json::array({{{"uri", open != uri_by_key_.end() ? open->second : uri_of_path(*file)},
+    return Json::array({{{"uri", uri_of_key(engine::DocumentStore::key(*file))},
                          {"range",
                           {{"start", {{"line", 0}, {"character", 0}}},
                            {"end", {{"line", 0}, {"character", 0}}}}}}});
@@ -210,87 +209,6 @@ Json Server::workspace_symbol(const Json& params) {
     }
   }
   return out;
-}
-
-namespace {
-
-size_t error_count(const std::vector<support::Diagnostic>& diags) {
-  size_t n = 0;
-  for (const auto& d : diags) n += d.severity == support::Severity::error ? 1 : 0;
-  return n;
-}
-
-// `text` with every edit of `edits` (LSP TextEdits of one file) applied.
-std::string apply_edits(std::string text, const Json& edits) {
-  std::vector<std::pair<uint32_t, uint32_t>> spans;
-  for (const auto& e : edits) {
-    const auto at = [&](const Json& p) {
-      return offset_of(text, {p.at("line").get<uint32_t>(), p.at("character").get<uint32_t>()});
-    };
-    spans.emplace_back(at(e.at("range").at("start")), at(e.at("range").at("end")));
-  }
-  std::vector<size_t> order(spans.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return spans[a] > spans[b]; });
-  for (size_t i : order)  // from the end, so that earlier offsets stay valid
-    text.replace(spans[i].first, spans[i].second - spans[i].first,
-                 edits[i].at("newText").get<std::string>());
-  return text;
-}
-
-}  // namespace
-
-// A rename that would break the model (the new name clashes with one in scope, is a keyword,
-// or changes what another name refers to) is refused: the edited buffers are checked as the
-// document is, and any error they have that the document did not is the reason.
-void Server::check_rename(const Json& changes, const std::string& uri,
-                          const std::string& new_name) {
-  engine::DocumentStore edited = store_;
-  for (const auto& [u, edits] : changes.items()) {
-    const std::string path = path_for_uri(u);
-    const engine::Document* open = store_.find(engine::DocumentStore::key(path));
-    std::string text;
-    if (open) {
-      text = open->text;
-    } else {
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw RpcError{kInvalidParams, "cannot read `" + path + "` to rename in it"};
-      text.assign(std::istreambuf_iterator<char>(in), {});
-    }
-    edited.open(path, apply_edits(std::move(text), edits), open ? open->version : 0);
-  }
-  const size_t before = error_count(analyses_.at(uri).checked.diagnostics);
-  engine::CheckedDocument after = engine::check_document(edited, path_for_uri(uri), {}, overrides_);
-  if (error_count(after.diagnostics) <= before) return;
-  for (const auto& d : after.diagnostics) {
-    if (d.severity != support::Severity::error) continue;
-    std::string where;
-    if (const auto* l = d.primary(); l && l->span.valid()) {
-      const auto& file = after.session->sources().file(l->span.file);
-      where = fmt::format(" (line {})", file.line_col(l->span.begin).line);
-    }
-    throw RpcError{kInvalidParams, fmt::format("renaming to `{}` would break the model: {}{}",
-                                               new_name, d.message, where)};
-  }
-}
-
-Json Server::rename(const Json& params) {
-  const std::string new_name = params.at("newName");
-  bool ok = !new_name.empty() && !std::isdigit(static_cast<unsigned char>(new_name[0]));
-  for (char c : new_name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
-  if (!ok) throw RpcError{kInvalidParams, "`" + new_name + "` is not a name"};
-  Analysis& a = analysis(params);
-  if (!a.checked.file.valid()) throw RpcError{kInvalidParams, "the document could not be read"};
-  std::string_view text = a.checked.session->sources().file(a.checked.file).text();
-  auto id = engine::identifier_at(text, offset(a, params));
-  if (!id || index(a).find(text.substr(id->first, id->second - id->first)).empty())
-    throw RpcError{kInvalidParams, "there is no defined name here to rename"};
-  Json refs = references(params);  // includeDeclaration defaults to true
-  Json changes = Json::object();
-  for (const auto& r : refs)
-    changes[r["uri"].get<std::string>()].push_back({{"range", r["range"]}, {"newText", new_name}});
-  check_rename(changes, params.at("textDocument").at("uri").get<std::string>(), new_name);
-  return {{"changes", changes}};
 }
 
 // The machine-applicable fixes (did-you-mean, `let` -> `param`) of the diagnostics whose fix

@@ -76,6 +76,7 @@ bool Server::handle(Json msg) {
   }
   if (*method == "exit") return false;
   dispatch(msg);
+  check_unchecked();  // a change whose checking change was malformed: its text is checked now
   return true;
 }
 
@@ -206,8 +207,8 @@ void Server::did_change_configuration(const Json& params) {
                            solver_.tolerance, solver_.threshold))
     return;
   std::vector<std::string> open;
-  for (const auto& [uri, a] : analyses_) open.push_back(uri);
-  for (const auto& uri : open) check_one(uri);
+  for (const auto& [key, a] : analyses_) open.push_back(key);
+  for (const auto& key : open) check_one(key);
 }
 
 Json Server::initialize(const Json& params) {

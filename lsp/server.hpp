@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,15 @@ class Server {
     std::unique_ptr<engine::DocumentIndex> index;  ///< built on first use
     std::vector<std::string> published;            ///< URIs this check sent diagnostics to
   };
+  /// The key of a document: its canonical path (engine::DocumentStore::key), so that two
+  /// spellings of one file's URI (`/./`, `localhost`, %-escapes, a symlinked folder) are one
+  /// document, one analysis.
+  static std::string key_of(const std::string& uri);
+  /// The client's URI of a file: the latest it opened the file under, else one made of it.
+  std::string uri_of_key(const std::string& key) const;
+  /// Checks the documents changed without a check whose checking change never came (a
+  /// malformed later didChange): their last applied text is checked.
+  void check_unchecked();
 
   void dispatch(const Json& msg);
   Json request(const std::string& method, const Json& params);
@@ -69,10 +79,11 @@ class Server {
   void did_close(const Json& params);
   void did_change_configuration(const Json& params);
   void set_options(const Json& options);
-  /// Checks `uri` and re-checks the open documents that import it.
-  void check(const std::string& uri);
-  void check_one(const std::string& uri);
-  void publish(Analysis& a, const std::string& uri);
+  /// Checks document `key` and re-checks the open documents that import it.
+  void check(const std::string& key);
+  void check_one(const std::string& key);
+  /// Sends `a`'s diagnostics: the document's own to every URI it is open under.
+  void publish(Analysis& a, const std::string& key);
   /// One diagnostic as LSP's: notes and helps with a place are relatedInformation.
   Json diagnostic(const support::Diagnostic& d, const support::SourceManager& sm) const;
 
@@ -83,8 +94,9 @@ class Server {
   Json document_symbol(const Json& params);
   Json completion(const Json& params);
   Json rename(const Json& params);
-  /// Throws InvalidParams when the rename's `changes` would give `uri` new errors.
-  void check_rename(const Json& changes, const std::string& uri, const std::string& new_name);
+  /// Throws InvalidParams when the rename's `changes` would change `uri`'s meaning (rename.cpp).
+  void check_rename(const Json& changes, const std::string& uri, const std::string& old_name,
+                    const std::string& new_name);
   Json formatting(const Json& params);
   Json range_formatting(const Json& params);  // format_range.cpp
   Json code_action(const Json& params);
@@ -103,8 +115,10 @@ class Server {
 
   std::ostream& out_;
   engine::DocumentStore store_;
-  std::map<std::string, Analysis> analyses_;       ///< by URI
-  std::map<std::string, std::string> uri_by_key_;  ///< canonical path -> the client's URI
+  std::map<std::string, Analysis> analyses_;  ///< by key (key_of)
+  /// key -> the client's URIs open for it, the latest opened last.
+  std::map<std::string, std::vector<std::string>> uris_;
+  std::set<std::string> unchecked_;  ///< keys changed without a check since (serve.cpp)
   bool initialized_ = false, shutdown_ = false;
   bool solve_ = false;             ///< also solve each checked document's cases (option "solve")
   engine::Overrides overrides_;    ///< options "set" and "variant"
@@ -116,6 +130,9 @@ int serve(std::istream& in, std::ostream& out);
 
 /// The document key (a path) of `uri`: its path for a file URI, else the URI itself.
 std::string path_for_uri(const std::string& uri);
+
+/// Whether `name` is a built-in function (`sqrt`, `atan2`, ...) or law (`hill`, ...).
+bool builtin_function(std::string_view name);
 
 /// msg[key] when msg is an object that has it, else an empty object; never a copy.
 const Json& member(const Json& msg, const char* key);

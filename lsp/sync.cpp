@@ -1,4 +1,5 @@
 // Document sync (didOpen / didChange / didClose) and publishDiagnostics.
+#include <algorithm>
 #include <map>
 
 #include "lsp/positions.hpp"
@@ -44,10 +45,17 @@ Json range_of(const support::SourceFile& file, uint32_t begin, uint32_t end) {
           {"end", {{"line", e.line}, {"character", e.character}}}};
 }
 
+std::string Server::key_of(const std::string& uri) {
+  return engine::DocumentStore::key(path_for_uri(uri));
+}
+
+std::string Server::uri_of_key(const std::string& key) const {
+  auto it = uris_.find(key);
+  return it != uris_.end() && !it->second.empty() ? it->second.back() : uri_of_path(key);
+}
+
 std::string Server::uri_of(support::FileId file, const support::SourceManager& sm) const {
-  const std::string& path = sm.file(file).path();
-  auto it = uri_by_key_.find(path);
-  return it != uri_by_key_.end() ? it->second : uri_of_path(path);
+  return uri_of_key(engine::DocumentStore::key(sm.file(file).path()));
 }
 
 Json Server::location(support::Span span, const support::SourceManager& sm) const {
@@ -58,21 +66,37 @@ Json Server::location(support::Span span, const support::SourceManager& sm) cons
 void Server::did_open(const Json& params) {
   const Json& doc = params.at("textDocument");
   const std::string uri = doc.at("uri");
-  const std::string key = engine::DocumentStore::key(path_for_uri(uri));
+  const std::string key = key_of(uri);
   store_.open(key, doc.at("text").get<std::string>(), doc.value("version", int64_t{0}));
-  uri_by_key_[key] = uri;
-  check(uri);
+  auto& uris = uris_[key];
+  std::erase(uris, uri);
+  uris.push_back(uri);
+  unchecked_.erase(key);
+  check(key);
 }
 
 void Server::did_change(const Json& params, bool check_it) {
   const Json& doc = params.at("textDocument");
-  const std::string uri = doc.at("uri");
-  const engine::Document* open = store_.find(path_for_uri(uri));
+  const std::string key = key_of(doc.at("uri"));
+  const engine::Document* open = store_.find(key);
   if (!open) return;  // a change to a document never opened: nothing to apply it to
   std::string text = open->text;
   for (const auto& change : params.at("contentChanges")) apply_change(text, change);
   store_.change(open->path, std::move(text), doc.value("version", open->version + 1));
-  if (check_it) check(uri);
+  if (!check_it) {
+    unchecked_.insert(key);
+    return;
+  }
+  unchecked_.erase(key);
+  check(key);
+}
+
+void Server::check_unchecked() {
+  while (!unchecked_.empty()) {
+    const std::string key = *unchecked_.begin();
+    unchecked_.erase(unchecked_.begin());
+    if (store_.find(key)) check(key);
+  }
 }
 
 void Server::change_unchecked(const Json& msg) {
@@ -85,39 +109,50 @@ void Server::change_unchecked(const Json& msg) {
 
 void Server::did_close(const Json& params) {
   const std::string uri = params.at("textDocument").at("uri");
-  store_.close(path_for_uri(uri));
-  auto it = analyses_.find(uri);
-  if (it == analyses_.end()) return;
-  for (const auto& target : it->second.published)  // clear what this document showed
+  const std::string key = key_of(uri);
+  auto& uris = uris_[key];
+  std::erase(uris, uri);
+  auto it = analyses_.find(key);
+  std::vector<std::string> cleared{uri};  // what the client shows under this URI goes
+  if (uris.empty()) {
+    uris_.erase(key);
+    store_.close(key);
+    unchecked_.erase(key);
+    if (it != analyses_.end()) cleared = it->second.published;  // and all this document showed
+    if (it != analyses_.end()) analyses_.erase(it);
+    if (std::find(cleared.begin(), cleared.end(), uri) == cleared.end()) cleared.push_back(uri);
+  } else if (it != analyses_.end()) {
+    std::erase(it->second.published, uri);
+  }
+  for (const auto& target : cleared)
     send({{"jsonrpc", "2.0"},
           {"method", "textDocument/publishDiagnostics"},
           {"params", {{"uri", target}, {"diagnostics", Json::array()}}}});
-  analyses_.erase(it);
 }
 
-void Server::check(const std::string& uri) {
-  check_one(uri);
+void Server::check(const std::string& key) {
+  check_one(key);
   // Other open documents that import this one (as their last check read them) see its new text.
-  const std::string key = engine::DocumentStore::key(path_for_uri(uri));
   std::vector<std::string> importers;
   for (auto& [other, a] : analyses_) {
-    if (other == uri) continue;
+    if (other == key) continue;
     const auto& files = index(a).files();
     const auto& sm = a.checked.session->sources();
     for (size_t i = 1; i < files.size(); ++i)
-      if (sm.file(files[i].file).path() == key) importers.push_back(other);
+      if (engine::DocumentStore::key(sm.file(files[i].file).path()) == key)
+        importers.push_back(other);
   }
   for (const auto& other : importers) check_one(other);
 }
 
-void Server::check_one(const std::string& uri) {
+void Server::check_one(const std::string& key) {
   Analysis fresh;
-  fresh.checked = engine::check_document(store_, path_for_uri(uri), {}, overrides_);
+  fresh.checked = engine::check_document(store_, key, {}, overrides_);
   if (solve_) engine::solve_document(fresh.checked, solver_);
-  auto it = analyses_.find(uri);
+  auto it = analyses_.find(key);
   if (it != analyses_.end()) fresh.published = std::move(it->second.published);
-  Analysis& a = analyses_[uri] = std::move(fresh);
-  publish(a, uri);
+  Analysis& a = analyses_[key] = std::move(fresh);
+  publish(a, key);
 }
 
 Json Server::diagnostic(const support::Diagnostic& d, const support::SourceManager& sm) const {
@@ -148,8 +183,9 @@ Json Server::diagnostic(const support::Diagnostic& d, const support::SourceManag
   return out;
 }
 
-void Server::publish(Analysis& a, const std::string& uri) {
+void Server::publish(Analysis& a, const std::string& key) {
   const support::SourceManager& sm = a.checked.session->sources();
+  const std::string uri = uri_of_key(key);  // the document's diagnostics gather here
   std::map<std::string, Json> by_uri{{uri, Json::array()}};
   for (const auto& target : a.published) by_uri.emplace(target, Json::array());  // to clear
   for (const auto& d : a.checked.diagnostics) {
@@ -167,12 +203,14 @@ void Server::publish(Analysis& a, const std::string& uri) {
     }
     by_uri[placed ? uri_of(primary->span.file, sm) : uri].push_back(diagnostic(d, sm));
   }
+  if (auto open = uris_.find(key); open != uris_.end())  // each URI the client opened it under
+    for (const auto& other : open->second) by_uri[other] = by_uri[uri];
+  const engine::Document* doc = store_.find(key);
   a.published.clear();
   for (auto& [target, list] : by_uri) {
     if (!list.empty()) a.published.push_back(target);
     Json params = {{"uri", target}, {"diagnostics", std::move(list)}};
-    if (target == uri)
-      if (const auto* doc = store_.find(path_for_uri(uri))) params["version"] = doc->version;
+    if (doc && key_of(target) == key) params["version"] = doc->version;
     send({{"jsonrpc", "2.0"}, {"method", "textDocument/publishDiagnostics"}, {"params", params}});
   }
 }

@@ -8,7 +8,10 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
   add_test(NAME lsp_robustness
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lsp_robustness_test.py
                    $<TARGET_FILE:sinew>)
-  set_tests_properties(lsp_session lsp_robustness PROPERTIES TIMEOUT 120)
+  add_test(NAME lsp_meaning
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lsp_meaning_test.py
+                   $<TARGET_FILE:sinew> ${CMAKE_CURRENT_BINARY_DIR}/meaning)
+  set_tests_properties(lsp_session lsp_robustness lsp_meaning PROPERTIES TIMEOUT 120)
 endif()
 
 # The protocol pieces without a process: framing, UTF-16 positions, URIs; serve() over a whole

@@ -276,13 +276,13 @@ def main():
                                             "newName": "1x"})
     check(bad["error"]["code"] == -32602, f"rename to a non-name: {bad}")
     # A rename that would break the model is refused with the reason: a clash with the
-    # grounded node A (a duplicate definition); a fresh name (Bee, above) is not. (Keywords
-    # are names in this language: `JOINT = JOINT ...` compiles, so renaming to one is allowed.)
+    # grounded node A (a duplicate definition, E0202); a fresh name (Bee, above) is not.
+    # (grammar::name_problem's words — keywords, units, kinds, `pi` — are refused before.)
     for clash in ("A",):
         refused = c.request("textDocument/rename", {
             "textDocument": doc, "position": pos(good, "B = "), "newName": clash})
         check(refused.get("error", {}).get("code") == -32602 and
-              "would break the model" in refused["error"]["message"],
+              "would give the model a new error E0202" in refused["error"]["message"],
               f"rename B -> {clash} refused: {refused}")
 
     # formatting: the whole buffer as `sinew fmt` lays it out, once; nothing when laid out.
