@@ -82,3 +82,13 @@ TEST_CASE("move: a node of an instance or a mirror is refused", "[studio]") {
   CHECK(moved(text, "u.K", {1, 2, 3}).find("mirror of `r`") != std::string::npos);
   CHECK(moved(text, "P", {1, 0, 0}).find("\nP = JOINT 1 0 0 1 /GROUNDED\n") != std::string::npos);
 }
+
+TEST_CASE("a literal is written whole however long it is") {
+  using sinew::studio::format_literal;
+  CHECK(format_literal(12.5, 3) == "12.5");
+  CHECK(format_literal(-0.0001, 3) == "0");
+  const std::string huge = format_literal(1e300, 3);  // was cut at 63 bytes
+  CHECK(huge.size() == 301);
+  CHECK(huge.front() == '1');
+  CHECK(std::stod(huge) == 1e300);
+}
