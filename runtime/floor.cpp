@@ -83,20 +83,25 @@ void compute_floor(const Model& model, const Workspace& ws, RoundingFloor& floor
   }
 }
 
+NodeFloor floor_at(const Model& model, const Workspace& ws, const RoundingFloor& floor, size_t i) {
+  const int32_t off = model.dof_offset[i];
+  const uint8_t k = model.dof_count[i];
+  if (off < 0 || k == 0) return {};
+  Vector3d r = Vector3d::Zero();
+  for (uint8_t j = 0; j < k; ++j) r[j] = ws.gen_force[off + j];
+  const double norm = r.norm();
+  if (norm == 0) return {};
+  const Vector3d u = r / norm;
+  return {norm, std::sqrt(u.dot(floor.along[i] * u) + floor.across[i])};
+}
+
 FloorCheck check_floor(const Model& model, const Workspace& ws, const RoundingFloor& floor) {
   FloorCheck out;
   for (size_t i = 0; i < model.nodes(); ++i) {
-    const int32_t off = model.dof_offset[i];
-    const uint8_t k = model.dof_count[i];
-    if (off < 0 || k == 0) continue;
-    Vector3d r = Vector3d::Zero();
-    for (uint8_t j = 0; j < k; ++j) r[j] = ws.gen_force[off + j];
-    const double norm = r.norm();
-    if (norm == 0) continue;
-    const Vector3d u = r / norm;
-    const double at = std::sqrt(u.dot(floor.along[i] * u) + floor.across[i]);
-    const double ratio = at > 0 ? norm / at : INFINITY;
-    if (out.node < 0 || ratio > out.ratio) out = {ratio, static_cast<int32_t>(i), at};
+    const NodeFloor f = floor_at(model, ws, floor, i);
+    if (f.residual == 0) continue;
+    const double ratio = f.at > 0 ? f.residual / f.at : INFINITY;
+    if (out.node < 0 || ratio > out.ratio) out = {ratio, static_cast<int32_t>(i), f.at};
   }
   return out;
 }

@@ -41,6 +41,14 @@ struct FloorCheck {
 };
 FloorCheck check_floor(const Model& model, const Workspace& ws, const RoundingFloor& floor);
 
+/// At node i: the norm of its generalized force (N, 0 at a node without coordinates) and
+/// the floor along it (N).
+struct NodeFloor {
+  double residual = 0;
+  double at = 0;
+};
+NodeFloor floor_at(const Model& model, const Workspace& ws, const RoundingFloor& floor, size_t i);
+
 /// mm: the rounding of element e's path length at the positions of ws (each segment's ends
 /// and length carry a relative rounding kFloorUlps).
 double length_rounding(const Model& model, const Workspace& ws, size_t e);
