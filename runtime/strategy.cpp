@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "runtime/equilibrium.hpp"
+#include "runtime/floor.hpp"
 #include "runtime/newton_setup.hpp"
 #include "runtime/setup_cache.hpp"
 #include "runtime/solvers.hpp"
@@ -241,6 +242,39 @@ std::vector<size_t> stiff_elements(const Model& model, double soft) {
   return out;
 }
 
+/// The capped laws balance to the tolerance over the cap (1e-9 N / (1e4 x soft), ~1e-11 mm),
+/// coarser than the rounding of a length (~1e-14 mm), across which a 1e22 Pa element's true
+/// law moves by thousands of newtons: the check would find that length's tension wrong. So,
+/// once the tensions have settled, each stiff element's cap is raised (100x a round, its L0'
+/// re-derived so that it carries the same tension) until the tolerance strains it by a tenth
+/// of its length's rounding (EA' dl / L0 >= 10 tol), or to its true EA; solved again each
+/// round from the last state.
+void stiffen(const Model& model, const SolverOptions& options, const std::vector<size_t>& stiff,
+             Model& capped, NewtonSolver& solver, SolveReport& last, int& iterations) {
+  for (int round = 0; round < 12; ++round) {
+    const Workspace& ws = solver.workspace();
+    bool raised = false;
+    for (size_t e : stiff) {
+      const PackedLaw& law = model.laws[e];
+      const double dl = length_rounding(model, ws, e);
+      const double want =
+          dl > 0 ? std::min(law.ea, 10 * options.tolerance * law.rest_length / dl) : law.ea;
+      const double ea = capped.laws[e].ea, t = ws.tension[e];
+      if (ea >= want || !(t + ea > 0.1 * ea)) continue;
+      const double next = std::min(want, 100 * ea);
+      capped.laws[e].ea = next;
+      capped.laws[e].rest_length = next * law.rest_length * (1 + t / law.ea) / (t + next);
+      raised = true;
+    }
+    if (!raised) return;
+    const Eigen::VectorXd q = ws.q;
+    solver.restart(q);
+    last = solver.run();
+    iterations += last.iterations;
+    if (!last.converged()) return;
+  }
+}
+
 /// The stiff limit: each stiff element gets a stiffness capped at kCap times the soft scale
 /// and a rest length L0' chosen so that, at the length its true law gives for the tension it
 /// carries (l* = L0 (1 + T / EA)), the capped law carries the same T: L0' = EA' l* / (T + EA').
@@ -276,6 +310,7 @@ Outcome stiff_limit(const Model& model, const SolverOptions& options,
     }
     if (change < 0.1 * options.tolerance) break;
   }
+  if (last.converged()) stiffen(model, options, stiff, capped, solver, last, iterations);
   last.iterations = iterations;
   return finish(solver, std::move(last), model, options.tolerance);
 }
