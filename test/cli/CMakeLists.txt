@@ -48,6 +48,15 @@ if(TARGET sinew AND Python3_Interpreter_FOUND)
                    $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tolerance)
 endif()
 
+# Straight series chains with one near-rigid element (1e18-1e27 Pa), loaded along them: 100
+# seeded ones and the reviewer's in stiff_chain/: not converged (exit 3), or every tension the
+# load and the reaction balancing it (never a residual the size of the load called converged).
+if(TARGET sinew AND Python3_Interpreter_FOUND)
+  add_test(NAME cli_stiff_chain
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stiff_chain_test.py
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stiff_chain)
+endif()
+
 # --expansion-limit and --memory-limit on check, run and batch (E0320 names them).
 if(TARGET sinew AND Python3_Interpreter_FOUND)
   add_test(NAME cli_limits
