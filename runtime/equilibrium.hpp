@@ -6,10 +6,11 @@
 //      coordinate within the tolerance, or within the rounding of the forces that meet there
 //      (summation and direction rounding only: no stiffness term) — or, where that fails,
 //      within the floor with the laws' rounding (|dT/dl| times the rounding of the
-//      length) when that floor is below kLawFloorRelative of the largest force that meets at
-//      the node where it is reached;
+//      length) when, at every node whose residual needs it, that floor is below
+//      kLawFloorRelative of the largest force that meets there;
 //   2. the laws: every reported tension is its law's tension at the reported length, within
-//      what the positions resolve (|dT/dl| times the rounding of the length);
+//      what the positions resolve (the law's change within the rounding of the length, either
+//      side: |dT/dl| times it, or more at a kink such as a tension-only law's rest length);
 //   3. contact: no contact node sits inside its surface by more than the position rounding.
 #pragma once
 #include <string>
