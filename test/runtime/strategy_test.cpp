@@ -100,6 +100,35 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "a straight chain tendon - near-rigid bone - tendon loaded along it: every element carries "
+    "the load",
+    "[runtime][stiff][check]") {
+  // test/cli/stiff_chain/bone_series.sinew: was converged by relax+newton with 0, 0, 0.274 N
+  // and the whole load left at N2, within the 3.3e22 Pa bone's law floor (~30 N), S7005.
+  const double area = 1e-6 * kPi * 0.25;  // N per Pa, radius 0.5 mm
+  const double d[3] = {0.6394, 0.7689, 0};
+  const double unit = std::hypot(d[0], d[1]);
+  auto at = [&](double s) { return ir::Vec3{s * d[0] / unit, s * d[1] / unit, 0}; };
+  const double l0 = 11.80394678237399, l1 = 37.78121476287986, l2 = 7.2230947118227595;
+  const double load = 0.2744;
+  Builder b;
+  const auto n0 = b.ground("N0", at(0)), n1 = b.node("N1", at(l0));
+  const auto n2 = b.node("N2", at(l0 + l1)), n3 = b.node("N3", at(l0 + l1 + l2));
+  b.tendon("S0", {n0, n1}, 149213.2221719544 * area);
+  b.bone("S1", n1, n2, 3.2964638570372567e+22 * area);
+  b.tendon("S2", {n2, n3}, 9389152.127436724 * area);
+  b.load(n3, at(load));
+  const auto r = solve(b.m, runtime::SolverKind::newton);
+  INFO(r.report.detail << " strategy " << r.report.strategy);
+  REQUIRE(r.report.converged());  // the rigid limit of a series chain is trivial: solved
+  CHECK(r.report.strategy == "stiff-limit");
+  for (const auto& e : r.elements) CHECK(e.tension == Approx(load).epsilon(1e-6));
+  REQUIRE(r.nodes[0].reaction);
+  CHECK(norm(*r.nodes[0].reaction) == Approx(load).epsilon(1e-6));
+  CHECK(r.report.checked_residual < 1e-7 * load);
+}
+
+TEST_CASE(
     "two free nodes joined by a stiff bone, hung from two tendons: the closed form from "
     "1e9 to 1e30 Pa",
     "[runtime][stiff]") {
