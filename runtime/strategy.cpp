@@ -248,11 +248,12 @@ std::vector<size_t> stiff_elements(const Model& model, double soft) {
 /// once the tensions have settled, each stiff element's cap is raised (100x a round, its L0'
 /// re-derived so that it carries the same tension) until the tolerance strains it by a tenth
 /// of its length's rounding (EA' dl / L0 >= 10 tol), or to its true EA; solved again each
-/// round from the last state.
+/// round from the last state (a round that fails goes back to the last caps and their state).
 void stiffen(const Model& model, const SolverOptions& options, const std::vector<size_t>& stiff,
              Model& capped, NewtonSolver& solver, SolveReport& last, int& iterations) {
   for (int round = 0; round < 12; ++round) {
     const Workspace& ws = solver.workspace();
+    const std::vector<PackedLaw> before = capped.laws;
     bool raised = false;
     for (size_t e : stiff) {
       const PackedLaw& law = model.laws[e];
@@ -269,9 +270,18 @@ void stiffen(const Model& model, const SolverOptions& options, const std::vector
     if (!raised) return;
     const Eigen::VectorXd q = ws.q;
     solver.restart(q);
+    SolveReport next = solver.run();
+    iterations += next.iterations;
+    if (next.converged()) {
+      last = std::move(next);
+      continue;
+    }
+    // Not solved at the raised caps: back to the last ones and their (balanced) state.
+    capped.laws = before;
+    solver.restart(q);
     last = solver.run();
     iterations += last.iterations;
-    if (!last.converged()) return;
+    return;
   }
 }
 
