@@ -51,10 +51,10 @@ bool with_unit(const syntax::Expr& e) {
 void warn_bare_numbers(support::DiagnosticEngine& d, const Positional& pos) {
   struct Slot {
     size_t index;
-    const char *unit, *what, *usual;
+    const char *unit, *what;
   };
   static constexpr Slot kSlots[] = {
-      {2, "mm", "rest length", "mm"}, {3, "Pa", "modulus", "GPa"}, {4, "mm", "radius", "mm"}};
+      {2, "mm", "rest length"}, {3, "Pa", "modulus"}, {4, "mm", "radius"}};
   const syntax::Expr* united = nullptr;
   for (const Slot& s : kSlots)
     if (pos[s.index]->value && with_unit(*pos[s.index]->value)) united = pos[s.index]->value.get();
@@ -62,12 +62,16 @@ void warn_bare_numbers(support::DiagnosticEngine& d, const Positional& pos) {
   for (const Slot& s : kSlots) {
     if (!pos[s.index]->value || !bare(*pos[s.index]->value)) continue;
     const syntax::Expr& e = *pos[s.index]->value;
+    std::string rescaled;
+    with_base_unit(e.text, s.unit, &rescaled);
     d.emit(Code::bare_number, e.span,
            fmt::format("the {} `{}` has no unit and is read as {} {}", s.what, e.text, e.text,
                        s.unit),
            "no unit")
         .label(united->span, "while this value carries one")
-        .help(fmt::format("write its unit, e.g. `{} {}`", e.text, s.usual));
+        .fix_if(e.span, e.text, with_base_unit(e.text, s.unit),
+                fmt::format("write the unit it is read in: `{}`{}", with_base_unit(e.text, s.unit),
+                            rescaled.empty() ? "" : " (that is `" + rescaled + "`)"));
   }
 }
 

@@ -1,6 +1,10 @@
 #include "frontend/units.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
+#include <charconv>
+#include <cmath>
 #include <numbers>
 #include <utility>
 
@@ -66,6 +70,32 @@ std::string internal_unit(const Dim& d) {
   part("N", d.force);
   part("mm", d.length);
   part("rad", d.angle);
+  return out;
+}
+
+std::string with_base_unit(std::string_view number, std::string_view base_unit,
+                           std::string* rescaled) {
+  std::string out = std::string(number) + " " + std::string(base_unit);
+  if (!rescaled) return out;
+  rescaled->clear();
+  auto base = find_unit(base_unit);
+  double x = 0;
+  const char* first = number.data() + (!number.empty() && number[0] == '+');
+  auto [end, ec] = std::from_chars(first, number.data() + number.size(), x);
+  if (!base || ec != std::errc() || end != number.data() + number.size()) return out;
+  // A modulus in the largest unit in which the value is at least 1 (1e9 Pa -> 1 GPa).
+  static constexpr std::string_view kLarger[] = {"GPa", "MPa", "kPa"};
+  for (std::string_view name : kLarger) {
+    auto u = find_unit(name);
+    if (!u || u->dim != base->dim || u->to_internal <= base->to_internal) continue;
+    const double scale = u->to_internal / base->to_internal;
+    if (std::abs(x) < scale) continue;
+    std::string text = fmt::format("{}", x / scale);
+    double back = 0;
+    std::from_chars(text.data(), text.data() + text.size(), back);
+    if (back * scale == x) *rescaled = text + " " + std::string(name);  // exactly the same value
+    break;
+  }
   return out;
 }
 

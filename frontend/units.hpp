@@ -44,4 +44,10 @@ std::string dim_name(const Dim& d);
 /// The internal unit a dimension prints in: "mm", "N", "N/mm^2", "" for none.
 std::string internal_unit(const Dim& d);
 
+/// How to write a bare number `number` (its source text) read in `base_unit` with that unit, so
+/// that its value stays the same: "1e9 Pa". `rescaled` gets an equal value in a larger unit of
+/// the same dimension when one reads better ("1 GPa"), or stays empty.
+std::string with_base_unit(std::string_view number, std::string_view base_unit,
+                           std::string* rescaled = nullptr);
+
 }  // namespace sinew::frontend

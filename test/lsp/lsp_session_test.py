@@ -347,6 +347,19 @@ def main():
         "context": {"diagnostics": []}})["result"]
     check(elsewhere == [], f"a code action away from the typo: {elsewhere}")
 
+    # W0301's quick fix writes the unit a bare number is read in: `1e9 Pa`, not `1e9 GPa`
+    # (1e18 Pa, which it used to suggest).
+    bare = "A = JOINT 0 0 0 1 /GROUNDED\nB = JOINT 20 0 0 1\nT = TENDON A B 20 mm 1e9 0.5 mm\n"
+    c.notify("textDocument/didChange", {"textDocument": {"uri": main_uri, "version": 12},
+                                        "contentChanges": [{"text": bare}]})
+    c.diagnostics(main_uri)
+    at = rng(bare, "1e9")
+    actions = c.request("textDocument/codeAction", {"textDocument": doc, "range": at,
+                                                    "context": {"diagnostics": []}})["result"]
+    want = {"changes": {main_uri: [{"range": at, "newText": "1e9 Pa"}]}}
+    check(len(actions) == 1 and actions[0]["edit"] == want and "1 GPa" in actions[0]["title"],
+          f"W0301 code action: {actions}")
+
     # rename follows scopes: the first loop's `i` is renamed, the second loop's is not; a
     # submodel's `K` is renamed with `radial.K`, the file's `K` is left alone.
     loops_uri = (work / "loops.sinew").resolve().as_uri()
