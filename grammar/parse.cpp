@@ -104,7 +104,7 @@ class Driver {
   void skip_line();
   void add(syntax::Stmt s);
   syntax::Stmt& add_slot();
-  void open_block(syntax::Stmt s);
+  void open_block(syntax::Stmt s, bool chained = false);
   void close_block(NodeRef n);
   Span at(size_t begin, size_t end) const {
     return Span{file_, static_cast<uint32_t>(begin), static_cast<uint32_t>(end)};
@@ -120,7 +120,10 @@ class Driver {
   FailureTracker tracker_;  // reused by every unit
   size_t pos_ = 0;
   size_t checked_line_end_ = 0;  // lines before this offset passed the nesting pre-check
-  size_t dropped_blocks_ = 0;    // open blocks beyond kMaxBlockDepth
+  size_t levels_ = 0;            // open blocks not opened by `else if` (the nesting depth)
+  /// Open blocks dropped beyond the limits, innermost last; true for one opened by `else if`
+  /// (its `}` also closes the block it continues).
+  std::vector<bool> dropped_;
   /// Where the last unmatched `}` was reported: more on the same line are not reported again
   /// (a line of 10^5 `}` was 10^5 errors, each rendering a 100 KB line).
   size_t unmatched_close_ = std::string_view::npos;
@@ -205,6 +208,7 @@ bool Driver::run() {
     parse_unit();
   }
   for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it) {
+    if (it->chained) continue;  // the `if` it continues is reported
     diags_.emit(Code::syntax_error, it->stmt.span, "this block is never closed", "opened here")
         .help("add a `}` to close it");
     ok_ = false;
@@ -299,27 +303,47 @@ void Driver::add(syntax::Stmt s) {
   (b.in_else ? b.stmt.else_body : b.stmt.body).push_back(std::move(s));
 }
 
-void Driver::open_block(syntax::Stmt s) {
-  if (static_cast<int>(blocks_.size()) >= syntax::kMaxBlockDepth) {
+// An `else if` continues its `if` at the same nesting level: a flat chain of any length up to
+// kMaxTreeDepth links is one level.
+void Driver::open_block(syntax::Stmt s, bool chained) {
+  const bool too_deep = !chained && static_cast<int>(levels_) >= syntax::kMaxBlockDepth;
+  if (too_deep || static_cast<int>(blocks_.size()) >= syntax::kMaxTreeDepth) {
     // Reported once; deeper blocks are only counted (their `}` match), never nested, so the
     // tree stays as shallow as the limit and no later pass can run out of stack.
-    if (dropped_blocks_++ == 0) {
-      diags_.emit(Code::syntax_error, s.span, "blocks are nested too deeply", "this block")
-          .note("at most " + std::to_string(syntax::kMaxBlockDepth) + " nested blocks are allowed");
+    if (dropped_.empty()) {
+      auto b = diags_.emit(
+          Code::syntax_error, s.span,
+          too_deep ? "blocks are nested too deeply" : "this `else if` chain is too long",
+          "this block");
+      if (too_deep)
+        b.note("at most " + std::to_string(syntax::kMaxBlockDepth) + " nested blocks are allowed");
+      else
+        b.note("at most " + std::to_string(syntax::kMaxTreeDepth) +
+               " `if` and `else if` blocks may be open at once");
     }
+    dropped_.push_back(chained);
     ok_ = false;
     return;
   }
-  blocks_.push_back(Block{std::move(s), false});
+  levels_ += !chained;
+  blocks_.push_back(Block{std::move(s), false, chained});
 }
 
 void Driver::close_block(NodeRef n) {
   TreeConverter conv(file_);
   Span close = conv.span(n);
   bool has_else = n.has_children();
-  if (dropped_blocks_ > 0) {  // closes (or continues with `else`) a block that was dropped
-    if (!has_else) --dropped_blocks_;
-    return;
+  bool chained = true;
+  if (!dropped_.empty()) {  // closes (or continues with `else`) a block that was dropped
+    if (has_else) {
+      if (n.child(0).has_children()) dropped_.push_back(true);  // its `else if`
+      return;
+    }
+    while (chained && !dropped_.empty()) {
+      chained = dropped_.back();
+      dropped_.pop_back();
+    }
+    if (!chained) return;  // else: it also closes the kept `if` the dropped `else if` continued
   }
   if (blocks_.empty()) {
     ok_ = false;
@@ -341,15 +365,13 @@ void Driver::close_block(NodeRef n) {
     top.in_else = true;
     top.stmt.has_else = true;
     NodeRef else_node = n.child(0);
-    if (else_node.has_children()) {  // `else if`: a nested `if` in the else branch
-      open_block(conv.stmt(else_node.child(0)));
-      blocks_.back().chained = true;
-    }
+    if (else_node.has_children())  // `else if`: a nested `if` in the else branch
+      open_block(conv.stmt(else_node.child(0)), true);
     return;
   }
-  bool chained = true;
   while (chained && !blocks_.empty()) {
     chained = blocks_.back().chained;
+    levels_ -= !chained;
     blocks_.back().stmt.close_span = Span{file_, close.begin, close.begin + 1};
     syntax::Stmt s = std::move(blocks_.back().stmt);
     blocks_.pop_back();

@@ -103,6 +103,11 @@ struct File {
 
 /// Nesting limits: deeper input is a syntax error, never a stack overflow.
 inline constexpr int kMaxBlockDepth = 64;
+/// The tree depth of open blocks, `else if` links included: a chain `if .. {} else if .. {}`
+/// is one level of nesting (one `}` closes it), but each link is an `if` inside the previous
+/// one's `else`, which the later passes walk recursively: 64 levels of instances, each this deep,
+/// stay within the stack budget of docs/robustness.md.
+inline constexpr int kMaxTreeDepth = 256;
 inline constexpr int kMaxExprDepth = 64;
 /// Operators, `[i]` and `.member` in one statement: a chain of them makes a tree as deep as it
 /// is long (`1 + 1 + ...`), which every later pass walks recursively.
