@@ -14,7 +14,9 @@ using syntax::ExprKind;
 std::string describe(const Value& v) {
   switch (v.kind) {
     case Value::Kind::scalar:
-      return v.dim.dimensionless() ? "a plain number" : "a " + dim_name(v.dim);
+      return v.dim.dimensionless()  ? "a plain number"
+             : v.dim == dims::angle ? "an angle"
+                                    : "a " + dim_name(v.dim);
     case Value::Kind::vector:
       return v.dim.dimensionless() ? "a vector" : "a vector of " + dim_name(v.dim);
     case Value::Kind::boolean:

@@ -50,6 +50,10 @@ class Scopes {
   size_t lowest_visible() const;
 };
 
+/// What a built-in word is ("constant" for `pi`, "literal", "function", "law", "unit"), or
+/// nullptr: such a word may not name a value (eval_funcs.cpp).
+const char* builtin_kind(std::string_view name);
+
 class Evaluator {
  public:
   Evaluator(support::DiagnosticEngine& diags, Scopes& scopes) : diags_(diags), scopes_(scopes) {}

@@ -1,4 +1,5 @@
 // Built-in functions and the typed accessors (scalar in a slot, vector, integer, boolean).
+#include <cctype>
 #include <cmath>
 #include <string_view>
 
@@ -14,7 +15,23 @@ namespace {
 const char* const kFunctions[] = {"sqrt", "abs",   "sin",  "cos", "tan",   "asin", "acos",
                                   "atan", "atan2", "min",  "max", "exp",   "log",  "floor",
                                   "ceil", "round", "norm", "dot", "cross", "hypot"};
+const char* const kLaws[] = {"linear", "tension_linear", "toe_linear", "exponential",
+                             "table",  "force_source",   "hill",       "length_actuator"};
 }  // namespace
+
+const char* builtin_kind(std::string_view name) {
+  std::string lower(name);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == "pi") return "constant";  // eval_name reads `pi` in any case
+  if (lower == "nan" || lower == "inf" || lower == "infinity") return "number word";
+  if (name == "true" || name == "false") return "literal";
+  for (const char* f : kFunctions)
+    if (name == f) return "function";
+  for (const char* l : kLaws)
+    if (name == l) return "law";
+  if (find_unit(name)) return "unit";
+  return nullptr;
+}
 
 std::optional<Value> Evaluator::eval_call(const Expr& e) {
   const std::string& f = e.text;
@@ -72,6 +89,21 @@ std::optional<Value> Evaluator::eval_call(const Expr& e) {
     }
     return finite(e, Value::scalar(std::sqrt(args[0].x), {d.length / 2, d.force / 2, d.angle / 2}));
   }
+  // Rounding depends on the unit a value is written in (`floor(2.5 cm)` would round 25 mm):
+  // only a plain number is rounded; `floor(x / 1 cm) * 1 cm` says which unit.
+  if ((f == "floor" || f == "ceil" || f == "round") && args.size() == 1 && !plain(0)) {
+    const Dim d = args[0].dim;
+    const std::string unit = d == dims::angle ? "deg" : d.dimensionless() ? "" : internal_unit(d);
+    auto b = diags_.emit(Code::unit_mismatch, e.operands[0]->span,
+                         "`" + f + "` needs a plain number, not " + describe(args[0]),
+                         describe(args[0]));
+    if (num(0)) {
+      b.note("its result would depend on the unit the value is written in")
+          .help("divide by the unit to round in, and multiply back: `" + f + "(x / 1 " + unit +
+                ") * 1 " + unit + "`");
+    }
+    return std::nullopt;
+  }
   if (f == "abs" || f == "floor" || f == "ceil" || f == "round") {
     if (!arity(1) || !need(0, num(0), "a number")) return std::nullopt;
     double x = args[0].x;
@@ -116,10 +148,7 @@ std::optional<Value> Evaluator::eval_call(const Expr& e) {
                                    d));
   }
   std::vector<std::string> names(std::begin(kFunctions), std::end(kFunctions));
-  for (const char* l : {"linear", "tension_linear", "toe_linear", "exponential", "table",
-                        "force_source", "length_actuator", "hill"}) {
-    names.emplace_back(l);
-  }
+  names.insert(names.end(), std::begin(kLaws), std::end(kLaws));
   auto b =
       diags_.emit(Code::unknown_function, e.span, "unknown function `" + f + "`", "not a function");
   if (auto close = support::closest_name(f, names)) b.help("did you mean `" + *close + "`?");

@@ -22,12 +22,12 @@ ir::Vec3 scale(const ir::Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] *
 /// for `!=`): a typo such as "braced " that would silently pick the other branch. E0361.
 bool Evaluator::known_choice(const Expr& e, const Value& a, const Value& b) {
   for (size_t side = 0; side < 2; ++side) {
-    const Expr& name = *e.operands[side];
     const Expr& text = *e.operands[1 - side];
-    if (name.kind != syntax::ExprKind::name || text.kind != syntax::ExprKind::string) continue;
-    const Binding* bound = scopes_.find(name.text);
-    if (!bound || !bound->is_variant || !variants_ || bound->index >= variants_->size()) continue;
-    const ir::Variant& v = (*variants_)[bound->index];
+    const int32_t index = (side == 0 ? a : b).variant;  // the value knows its variant
+    if (text.kind != syntax::ExprKind::string || index < 0 || !variants_ ||
+        static_cast<size_t>(index) >= variants_->size())
+      continue;
+    const ir::Variant& v = (*variants_)[static_cast<size_t>(index)];
     const std::string& s = (side == 0 ? b : a).s;
     if (std::find(v.choices.begin(), v.choices.end(), s) != v.choices.end()) continue;
     std::string list;

@@ -35,6 +35,8 @@ void Lowerer::submodel_def(const Stmt& s) {
           .label(s.items[k].span, "first listed here");
     }
   }
+  for (const auto& item : s.items)
+    if (item.value) check_value_name(item.name, item.span, false);  // a parameter
   submodel_index_[s.name] = model_.submodels.size();
   model_.submodels.push_back(ir::Submodel{s.name, provenance(s.span), false});
 }

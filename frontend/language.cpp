@@ -90,6 +90,14 @@ void Lowerer::surface(const Stmt& s, const NameRef& name, bool sphere) {
 
 // variant NAME = a | b | c — binds NAME to the chosen choice as a string.
 void Lowerer::variant(const Stmt& s) {
+  check_value_name(s.name, s.name_span);
+  if (!check_top_level(s, "variant")) {
+    Binding failed;
+    failed.defined_at = s.name_span;
+    failed.failed = true;  // its uses stay silent
+    scopes_.bind(s.name, failed);
+    return;
+  }
   ir::Variant v;
   v.name = s.name;
   v.choices = s.choices;
@@ -124,6 +132,7 @@ void Lowerer::variant(const Stmt& s) {
   }
   Binding b;
   b.value = Value::string(v.chosen);
+  b.value.variant = static_cast<int32_t>(model_.variants.size());
   b.defined_at = s.name_span;
   b.is_variant = true;
   b.index = model_.variants.size();

@@ -138,6 +138,11 @@ class Lowerer {
   std::optional<NameRef> node_ref(const syntax::Expr& e, std::string_view what);
   bool define(std::unordered_map<std::string, Defined>& ns, const NameRef& name, int32_t id,
               std::string_view what);
+  /// E0308 when a value (let, param, variant, loop variable, submodel parameter) would be
+  /// named `name`: a built-in word, or (`entities`) a joint, link or surface of this scope.
+  bool check_value_name(const std::string& name, support::Span at, bool entities = true);
+  /// E0370 unless `s` (a param or a variant: `what`) is at the top level of a file.
+  bool check_top_level(const syntax::Stmt& s, const char* what);
   ir::ProvId provenance(support::Span span);
   void defer(Pending::Slot slot, NameRef ref, int32_t owner, int32_t index);
   void resolve(const Pending& p);

@@ -47,8 +47,72 @@ std::optional<NameRef> Lowerer::node_ref(const Expr& e, std::string_view what) {
   return name_of(e);
 }
 
+namespace {
+bool plain_identifier(std::string_view s) {
+  return !s.empty() && s.find_first_of("[.") == std::string_view::npos;
+}
+}  // namespace
+
+// `let pi = 3` made `(7 * pi)` 21 and `let mm = 5 cm` made `(4 * mm)` 200 mm while `(4 mm)`
+// stayed 4 mm; `let C = 3 mm` beside a joint `C` made `TENDON P C C ..` a rest length of 3 mm.
+bool Lowerer::check_value_name(const std::string& name, support::Span at, bool entities) {
+  if (const char* kind = builtin_kind(name)) {
+    diags_.emit(Code::redefinition, at, "`" + name + "` cannot be redefined", "defined again here")
+        .note("`" + name + "` is a built-in " + kind)
+        .help("choose another name");
+    return false;
+  }
+  if (!entities) return true;
+  const std::string key = prefix_ + name;
+  const std::pair<const NameSpace*, const char*> spaces[] = {
+      {&nodes_, "joint"}, {&elements_, "link"}, {&surfaces_, "surface"}};
+  for (const auto& [ns, kind] : spaces) {
+    auto it = ns->find(key);
+    if (it == ns->end()) continue;
+    diags_
+        .emit(Code::redefinition, at,
+              "`" + name + "` is already the name of a " + kind + " in this scope",
+              "value defined here")
+        .label(it->second.span, std::string(kind) + " `" + name + "` defined here")
+        .help("choose another name: the value would be read where the " + std::string(kind) +
+              " is meant");
+    return false;
+  }
+  return true;
+}
+
+// A param is overridden and a variant chosen by its name: one statement must make one of each,
+// so both belong at the top level of a file (not in a loop, a branch, a case or a submodel).
+bool Lowerer::check_top_level(const syntax::Stmt& s, const char* what) {
+  if (prefix_.empty() && scopes_.depth() == 1 && current_case_ < 0) return true;
+  diags_
+      .emit(Code::misplaced_statement, s.span,
+            std::string("a ") + what + " is declared at the top level of a file",
+            "not allowed here")
+      .note(std::string("`--") + (std::string(what) == "param" ? "set" : "variant") +
+            " NAME=...` must name one " + what +
+            ": in a loop, a branch or a submodel it would make one per pass")
+      .help("declare it at the top level and use it here");
+  return false;
+}
+
 bool Lowerer::define(std::unordered_map<std::string, Defined>& ns, const NameRef& name, int32_t id,
                      std::string_view what) {
+  // A joint, link or surface named like a value visible here (`let C = 3 mm`, then `C = JOINT`).
+  if (name.key.size() > prefix_.size() && name.key.compare(0, prefix_.size(), prefix_) == 0) {
+    const std::string local = name.key.substr(prefix_.size());
+    if (plain_identifier(local)) {
+      if (const Binding* b = scopes_.find(local)) {
+        diags_
+            .emit(Code::redefinition, name.span,
+                  "`" + local + "` is already the name of a value in this scope",
+                  std::string(what) + " defined here")
+            .label(b->defined_at, "value `" + local + "` defined here")
+            .help("choose another name: the value would be read where the " + std::string(what) +
+                  " is meant");
+      }
+    }
+  }
   auto [it, inserted] = ns.emplace(name.key, Defined{id, name.span});
   if (inserted) return true;
   diags_

@@ -173,7 +173,9 @@ void Lowerer::stmt(const Stmt& s) {
 }
 
 void Lowerer::let_or_param(const Stmt& s) {
-  auto v = eval_.eval(*s.value);
+  check_value_name(s.name, s.name_span);
+  const bool misplaced = s.kind == StmtKind::param && !check_top_level(s, "param");
+  auto v = misplaced ? std::nullopt : eval_.eval(*s.value);
   Binding b;
   b.defined_at = s.name_span;
   if (!v) {  // bound as failed, so later uses do not report it again
@@ -233,6 +235,7 @@ void Lowerer::for_loop(const Stmt& s) {
     loop_spans_.pop_back();
     return;
   }
+  check_value_name(s.name, s.name_span);
   loop_names_.push_back(s.name);
   loop_spans_.push_back(s.span);
   for (long long i = *from; i <= *to && !limit_hit_; ++i) {

@@ -16,7 +16,10 @@ struct Value {
   Dim dim;         ///< scalar and vector
   bool b = false;  ///< boolean
   std::string s;   ///< string
-  ir::Law law;     ///< law: kind and parameters; `ea` is 0 (it comes from the element)
+  /// string: the variant it is the choice of (into Model::variants), -1 if none; kept through
+  /// `let u = t`, so `u == "c"` is checked against the choices as `t == "c"` is (E0361).
+  int32_t variant = -1;
+  ir::Law law;  ///< law: kind and parameters; `ea` is 0 (it comes from the element)
 
   static Value scalar(double x, Dim d = {}) {
     Value r;
