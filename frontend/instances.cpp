@@ -89,6 +89,15 @@ void Lowerer::instance(const Stmt& s, const NameRef& name) {
   for (size_t i = 0; i < ports.size(); ++i) {
     const syntax::Arg* kw = keyword(s, ports[i]->name);
     const syntax::Expr* e = i < pos.size() ? pos[i]->value.get() : kw ? kw->value.get() : nullptr;
+    if (i < pos.size() && kw) {  // the positional one used to win silently
+      diags_
+          .emit(Code::duplicate_name, kw->key_span,
+                "port `" + ports[i]->name + "` of `" + s.head + "` is bound twice",
+                "bound again by name")
+          .note("already bound by position here", pos[i]->span)
+          .help("bind each port once: by position or `" + ports[i]->name + "=`");
+      ok = false;
+    }
     if (!e) {
       diags_
           .emit(Code::missing_port, s.span,

@@ -13,6 +13,12 @@ using syntax::Stmt;
 // S = SPHERE (x, y, z) R | SPHERE R anchor=J
 // C = CYLINDER (x, y, z) (ax, ay, az) R | CYLINDER R anchor=(A, B) | CYLINDER R bone=B1
 void Lowerer::surface(const Stmt& s, const NameRef& name, bool sphere) {
+  // A surface with an error is still defined (id -1): its uses are not reported as unknown.
+  if (!make_surface(s, name, sphere) && !surfaces_.count(name.key))
+    define(surfaces_, name, -1, "surface");
+}
+
+bool Lowerer::make_surface(const Stmt& s, const NameRef& name, bool sphere) {
   const char* form = sphere
                          ? "S = SPHERE (x, y, z) R | S = SPHERE R anchor=J"
                          : "C = CYLINDER (x, y, z) (ax, ay, az) R | C = CYLINDER R anchor=(A, B)";
@@ -24,30 +30,30 @@ void Lowerer::surface(const Stmt& s, const NameRef& name, bool sphere) {
                        sphere ? std::initializer_list<std::string_view>{"anchor"}
                               : std::initializer_list<std::string_view>{"anchor", "bone"},
                        form);
-  if (!ok) return;
+  if (!ok) return false;
   auto pos = positional(s);
   ir::Surface surf;
   surf.name = name.key;
   surf.kind = sphere ? ir::SurfaceKind::sphere : ir::SurfaceKind::cylinder;
   auto r = eval_.scalar(*pos.back()->value, dims::length, "mm", "a surface radius");
-  if (!r) return;
+  if (!r) return false;
   if (*r <= 0) {
     diags_.emit(Code::non_positive, pos.back()->value->span, "a surface radius must be positive",
                 "not positive");
-    return;
+    return false;
   }
   surf.radius = *r;
   if (want == fixed_args) {
     auto c = eval_.vector(*pos[0]->value, dims::length, "mm", "a centre");
-    if (!c) return;
+    if (!c) return false;
     surf.center = *c;
     if (!sphere) {
       auto ax = eval_.vector(*pos[1]->value, dims::none, "", "a cylinder axis");
-      if (!ax) return;
+      if (!ax) return false;
       auto unit = unit_direction(*ax);
       if (!unit) {
         diags_.emit(Code::non_positive, pos[1]->value->span, "an axis must not be zero", "zero");
-        return;
+        return false;
       }
       surf.axis = *unit;
     }
@@ -55,14 +61,14 @@ void Lowerer::surface(const Stmt& s, const NameRef& name, bool sphere) {
   int32_t id = static_cast<int32_t>(model_.surfaces.size());
   std::vector<NameRef> anchors;
   if (anchor) {
-    if (!via_refs(*anchor, anchors)) return;
+    if (!via_refs(*anchor, anchors)) return false;
     size_t need = sphere ? 1 : 2;
     if (anchors.size() != need) {
       diags_.emit(
           Code::wrong_argument_count, anchor->value->span,
           sphere ? "a sphere is anchored to one node" : "a cylinder is anchored to two nodes",
           "wrong number of nodes");
-      return;
+      return false;
     }
     if (need == 2 && anchors[0].key == anchors[1].key) {
       diags_
@@ -71,21 +77,22 @@ void Lowerer::surface(const Stmt& s, const NameRef& name, bool sphere) {
                     "`",
                 "the same node twice")
           .help("anchor it to the two ends of its axis: `anchor=(A, B)`");
-      return;
+      return false;
     }
   }
   std::optional<NameRef> bone_ref;
   if (bone) {
     // A cylinder along a bone: anchored to the bone's end nodes, resolved with the bone.
     bone_ref = node_ref(*bone->value, "`bone`");
-    if (!bone_ref) return;
+    if (!bone_ref) return false;
   }
-  if (!define(surfaces_, name, id, "surface")) return;
+  if (!define(surfaces_, name, id, "surface")) return false;
   if (bone_ref) bone_cylinders_.push_back({id, std::move(*bone_ref)});
   for (size_t i = 0; i < anchors.size(); ++i)
     defer(Pending::surface_anchor, anchors[i], id, static_cast<int32_t>(i));
   surf.prov = provenance(s.span);
   model_.surfaces.push_back(std::move(surf));
+  return true;
 }
 
 // variant NAME = a | b | c — binds NAME to the chosen choice as a string.

@@ -43,6 +43,7 @@ bool Lowerer::contact_refs(const syntax::Arg& a, std::vector<NameRef>& out) {
 }
 
 void Lowerer::wrap_refs(const syntax::Arg& a, ir::Element& el, int32_t element) {
+  std::optional<NameRef> last;  // the previous wrap's surface, on segment el.wraps.back()
   for (const Expr* e : items(*a.value)) {
     ir::Wrap w;
     const Expr* surface = e;
@@ -81,6 +82,18 @@ void Lowerer::wrap_refs(const syntax::Arg& a, ir::Element& el, int32_t element) 
     }
     auto ref = node_ref(*surface, "a wrap surface");
     if (!ref) continue;
+    if (last && last->key == ref->key && el.wraps.back().segment == w.segment) {
+      // `wrap=(X, X)`: the second wrap of one surface right after the first adds nothing
+      diags_
+          .emit(Code::duplicate_name, ref->span,
+                "`" + el.name + "` wraps `" + ref->key + "` twice in a row on segment " +
+                    std::to_string(w.segment),
+                "again here")
+          .note("first wrapped here", last->span)
+          .help("a strand passes a surface once between two other wraps: remove one");
+      continue;
+    }
+    last = ref;
     defer(Pending::wrap_surface, *ref, element, static_cast<int32_t>(el.wraps.size()));
     el.wraps.push_back(w);
   }

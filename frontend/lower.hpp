@@ -97,12 +97,17 @@ class Lowerer {
   void finish();
 
  private:
+  // arguments.cpp
+  bool check_repeated_keys(const syntax::Stmt& s);
+  bool reject_flags(const syntax::Stmt& s);
+  bool check_unit_words(const syntax::Stmt& s, size_t max_positional);
   // statements.cpp
   void stmts(const std::vector<syntax::Stmt>& body);
   void stmt(const syntax::Stmt& s);
   void let_or_param(const syntax::Stmt& s);
   void for_loop(const syntax::Stmt& s);
   void if_block(const syntax::Stmt& s);
+  void mark_defined_broken(const std::vector<syntax::Stmt>& body);
   void decl(const syntax::Stmt& s);
   void override_param(const syntax::Stmt& s, Value& value, const std::string& unit);
   // language.cpp: the statements beyond the legacy netlist
@@ -113,8 +118,13 @@ class Lowerer {
   void submodel_def(const syntax::Stmt& s);
   void instance(const syntax::Stmt& s, const NameRef& name);
   void mirror(const syntax::Stmt& s, const NameRef& name);
+  bool mirror_request(const syntax::Stmt& s, const NameRef& name);
   void surface(const syntax::Stmt& s, const NameRef& name, bool sphere);
+  bool make_surface(const syntax::Stmt& s, const NameRef& name, bool sphere);
   void apply_mirror(const MirrorRequest& r);
+  bool mirror_bone_cylinders(const MirrorRequest& r,
+                             const std::unordered_map<int32_t, int32_t>& surface_map);
+  bool check_swaps(const std::vector<NameRef>& swaps, const std::string& source);
   int swap_partner(const MirrorRequest& r, const std::string& key) const;
   void record_swaps(const MirrorRequest& r, const std::vector<bool>& used, ir::Mirror& record);
   void import(const syntax::Stmt& s);
@@ -131,6 +141,7 @@ class Lowerer {
   // nodes_elements.cpp
   void joint(const syntax::Stmt& s, const NameRef& name);
   void link(const syntax::Stmt& s, const NameRef& name, ir::ElementKind kind);
+  bool insertion_form(const syntax::Stmt& s, const Positional& pos, const syntax::Arg* bone);
   bool apply_node_flags(const syntax::Stmt& s, ir::Node& n);
   bool apply_flexion(const syntax::Arg& a, bool insertion, ir::Node& n);
   // names.cpp

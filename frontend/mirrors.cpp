@@ -38,37 +38,42 @@ bool starts_with(const std::string& s, const std::string& prefix) {
 }  // namespace
 
 void Lowerer::mirror(const Stmt& s, const NameRef& name) {
+  // An image that is not made is broken: uses of its members are not reported as unknown.
+  if (!mirror_request(s, name)) broken_names_.insert(name.key);
+}
+
+bool Lowerer::mirror_request(const Stmt& s, const NameRef& name) {
   if (!check_args(s, 1, 1, {"normal", "point", "swap"},
                   "IMAGE = MIRROR INSTANCE normal=(x, y, z) [point=(x, y, z)] [swap=(P, Q)]"))
-    return;
+    return false;
   auto src = node_ref(*positional(s)[0]->value, "the mirrored instance");
   const syntax::Arg* normal = keyword(s, "normal");
-  if (!src) return;
+  if (!src || broken(src->key)) return false;  // a failed instance: reported where it failed
   if (!normal) {
     diags_.emit(Code::missing_argument, s.span, "a mirror needs its plane: `normal=(x, y, z)`",
                 "no plane");
-    return;
+    return false;
   }
   auto n = eval_.vector(*normal->value, dims::none, "", "a plane normal");
   ir::Vec3 point{};
   if (const syntax::Arg* p = keyword(s, "point")) {
     auto v = eval_.vector(*p->value, dims::length, "mm", "a point of the plane");
-    if (!v) return;
+    if (!v) return false;
     point = *v;
   }
-  if (!n) return;
+  if (!n) return false;
   auto unit = unit_direction(*n);
   if (!unit) {
     diags_.emit(Code::cannot_mirror, normal->value->span, "a mirror plane needs a non-zero normal",
                 "zero vector");
-    return;
+    return false;
   }
   // An image of an image copies every provenance frame of its source and adds one: a chain
   // of 2,000 mirrors made 2 GB of frames. Bounded like instances.
   auto depth = mirror_depth_.find(src->key);
   if (depth != mirror_depth_.end() && depth->second == kFailedMirror) {
     mirror_depth_[name.key] = kFailedMirror;  // reported at the mirror that was too deep
-    return;
+    return false;
   }
   const size_t level = depth == mirror_depth_.end() ? 1 : depth->second + 1;
   if (level > kMaxMirrorDepth) {
@@ -81,20 +86,21 @@ void Lowerer::mirror(const Stmt& s, const NameRef& name) {
         .help(
             "mirror the instance itself: an image of an image is its source again, or a "
             "rotation");
-    return;
+    return false;
   }
   mirror_depth_[name.key] = level;
   MirrorRequest r;
   if (const syntax::Arg* swap = keyword(s, "swap")) {
-    if (!node_refs(*swap, "a swapped node", r.swaps)) return;
+    if (!node_refs(*swap, "a swapped node", r.swaps)) return false;
     if (r.swaps.size() % 2 != 0) {
       diags_
           .emit(Code::cannot_mirror, swap->value->span,
                 "`swap` pairs nodes with their images: it needs an even number of names",
                 std::to_string(r.swaps.size()) + " names")
           .help("write each node next to its image: `swap=(P, P_image, Q, Q_image)`");
-      return;
+      return false;
     }
+    if (!check_swaps(r.swaps, src->key)) return false;
   }
   r.image = name;
   r.source = *src;
@@ -102,6 +108,42 @@ void Lowerer::mirror(const Stmt& s, const NameRef& name) {
   r.point = point;
   r.span = s.span;
   mirrors_.push_back(std::move(r));
+  return true;
+}
+
+// A swapped pair is two outside nodes, each in one pair: `swap=(C, C)`, a node in two pairs
+// (the first pair used to win silently) and a member of the instance (which the mirror maps to
+// its own image anyway: the swap did nothing) are E0340.
+bool Lowerer::check_swaps(const std::vector<NameRef>& swaps, const std::string& source) {
+  const std::string from = source + ".";
+  for (size_t i = 0; i < swaps.size(); ++i) {
+    const NameRef& n = swaps[i];
+    if (starts_with(n.key, from)) {
+      diags_
+          .emit(
+              Code::cannot_mirror, n.span,
+              "`" + n.key + "` is a member of `" + source + "`: the mirror already makes its image",
+              "a member of the instance")
+          .help("`swap` pairs nodes outside the instance; remove `" + n.key + "` and its partner");
+      return false;
+    }
+    if (i % 2 == 1 && swaps[i - 1].key == n.key) {
+      diags_
+          .emit(Code::cannot_mirror, n.span, "`" + n.key + "` is paired with itself",
+                "the same node")
+          .label(swaps[i - 1].span, "first here")
+          .help("a node on the plane is its own image and needs no `swap`");
+      return false;
+    }
+    for (size_t k = 0; k < i; ++k) {
+      if (swaps[k].key != n.key || (i % 2 == 1 && k == i - 1)) continue;
+      diags_
+          .emit(Code::cannot_mirror, n.span, "`" + n.key + "` is swapped twice", "in a second pair")
+          .note("first paired here: a node has one image", swaps[k].span);
+      return false;
+    }
+  }
+  return true;
 }
 
 /// The index in r.swaps of the partner of `key`, or -1 when `key` is not swapped.
@@ -129,6 +171,34 @@ void Lowerer::record_swaps(const MirrorRequest& r, const std::vector<bool>& used
         diags_.emit(Code::unknown_joint, r.swaps[k].span, "unknown joint `" + r.swaps[k].key + "`",
                     "not defined");
   }
+}
+
+// A cylinder along a bone (`bone=B`) is anchored to the bone's ends once bones are resolved,
+// after the mirrors: its image lies along the image of the bone (the image's anchors used to be
+// left unset: internal error E0009). A bone outside the instance has no image.
+bool Lowerer::mirror_bone_cylinders(const MirrorRequest& r,
+                                    const std::unordered_map<int32_t, int32_t>& surface_map) {
+  const std::string from = r.source.key + ".", to = r.image.key + ".";
+  const size_t n = bone_cylinders_.size();
+  for (size_t k = 0; k < n; ++k) {
+    auto it = surface_map.find(bone_cylinders_[k].first);
+    if (it == surface_map.end()) continue;
+    NameRef bone = bone_cylinders_[k].second;
+    if (!starts_with(bone.key, from)) {
+      diags_
+          .emit(Code::cannot_mirror, r.span,
+                "cannot mirror `" + r.source.key + "`: its cylinder `" +
+                    model_.surfaces[static_cast<size_t>(bone_cylinders_[k].first)].name +
+                    "` lies along `" + bone.key + "`, a bone outside the instance",
+                "mirrored here")
+          .label(bone.span, "the bone is named here")
+          .help("anchor the cylinder to nodes instead: `anchor=(A, B)` (on the plane or swapped)");
+      return false;
+    }
+    bone.key = to + bone.key.substr(from.size());
+    bone_cylinders_.push_back({it->second, std::move(bone)});
+  }
+  return true;
 }
 
 void Lowerer::apply_mirror(const MirrorRequest& r) {
@@ -164,6 +234,7 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
     img.name = map_key(img.name);
     img.position = reflect_point(img.position, r.point, r.normal);
     img.axis = reflect_dir(img.axis, r.normal);
+    img.flexion = reflect_dir(img.flexion, r.normal);  // like the hinge axis (zero stays zero)
     img.prov = image_prov(model_.nodes[i].prov);
     img.contacts.clear();
     int32_t id = static_cast<int32_t>(model_.nodes.size());
@@ -196,6 +267,7 @@ void Lowerer::apply_mirror(const MirrorRequest& r) {
     surface_map[static_cast<int32_t>(i)] = id;
     model_.surfaces.push_back(std::move(img));
   }
+  if (!mirror_bone_cylinders(r, surface_map)) return;
   if (node_map.empty() && element_map.empty() && surface_map.empty()) {
     diags_
         .emit(Code::cannot_mirror, r.source.span,

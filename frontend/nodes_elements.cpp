@@ -137,14 +137,41 @@ bool Lowerer::apply_flexion(const syntax::Arg& a, bool insertion, ir::Node& n) {
   return true;
 }
 
+// An insertion (`bone=B t=0.3`) is placed by the bone: coordinates written with it, and a `t=`
+// without `bone=`, used to be ignored silently (E0203 at the coordinates, E0309 at `t`).
+bool Lowerer::insertion_form(const Stmt& s, const Positional& pos, const syntax::Arg* bone) {
+  if (!bone) {
+    const syntax::Arg* t = keyword(s, "t");
+    if (!t) return true;
+    diags_
+        .emit(Code::unknown_argument, t->key_span, "`t` places an insertion along its `bone=`",
+              "no `bone=` on this joint")
+        .help("add `bone=B` (and drop the coordinates), or remove `t`");
+    return false;
+  }
+  if (pos.empty()) return true;
+  support::Span where = pos[0]->span;
+  where.end = pos.back()->span.end;
+  diags_
+      .emit(Code::wrong_argument_count, where,
+            "an insertion takes no coordinates: `bone=` and `t=` place it",
+            pos.size() == 1 ? "1 positional argument"
+                            : std::to_string(pos.size()) + " positional arguments")
+      .label(bone->key_span, "an insertion on this bone")
+      .note("the form is `NAME = JOINT bone=B t=T [radius=R]`");
+  return false;
+}
+
 // NAME = JOINT X Y Z R [/FLAGS] | NAME = JOINT (x, y, z) R — lengths in mm when bare.
 void Lowerer::joint(const Stmt& s, const NameRef& name) {
-  bool ok = check_args(s, 0, 4, {"axis", "flexion", "bone", "t", "contact", "radius", "at"},
+  bool ok = check_unit_words(s, 4) &&
+            check_args(s, 0, 4, {"axis", "flexion", "bone", "t", "contact", "radius", "at"},
                        "NAME = JOINT X Y Z R [/FLAGS]");
   auto pos = positional(s);
   ir::Node n;
   n.name = name.key;
   const syntax::Arg* bone = keyword(s, "bone");
+  ok = insertion_form(s, pos, bone) && ok;
   if (pos.size() == 4) {
     for (size_t i = 0; i < 3; ++i) {
       auto x = eval_.scalar(*pos[i]->value, dims::length, "mm", "a coordinate");
@@ -238,13 +265,17 @@ void Lowerer::joint(const Stmt& s, const NameRef& name) {
 
 // NAME = KIND Ja Jb L K R [via=(..)] [law=..]: L rest length (mm), K modulus (Pa), R radius (mm).
 void Lowerer::link(const Stmt& s, const NameRef& name, ir::ElementKind kind) {
-  bool ok = check_args(s, 5, 5, {"via", "law", "wrap", "over"}, "NAME = {KIND} Ja Jb L K R");
+  bool ok = check_unit_words(s, 5) &&
+            check_args(s, 5, 5, {"via", "law", "wrap", "over"}, "NAME = {KIND} Ja Jb L K R");
   for (const auto& a : s.args) {
     if (!a.is_flag) continue;
     diags_.emit(Code::unknown_flag, a.span, "unknown flag `/" + a.key + "`", "links take no flags");
     ok = false;
   }
-  if (!ok) return;
+  if (!ok) {  // still defined (id -1): its uses are not reported as unknown
+    define(elements_, name, -1, "link");
+    return;
+  }
   auto pos = positional(s);
   warn_bare_numbers(diags_, pos);
   auto a = node_ref(*pos[0]->value, "a joint");

@@ -155,6 +155,7 @@ void Lowerer::stmt(const Stmt& s) {
       if_block(s);
       break;
     case StmtKind::decl:
+      check_repeated_keys(s);
       decl(s);
       break;
     case StmtKind::variant:
@@ -164,7 +165,8 @@ void Lowerer::stmt(const Stmt& s) {
       case_block(s);
       break;
     case StmtKind::command:
-      command(s);
+      check_repeated_keys(s);
+      if (reject_flags(s)) command(s);
       break;
     case StmtKind::submodel:
       submodel_def(s);
@@ -219,7 +221,10 @@ void Lowerer::let_or_param(const Stmt& s) {
 void Lowerer::for_loop(const Stmt& s) {
   auto from = eval_.integer(*s.value, "a loop bound");
   auto to = eval_.integer(*s.to, "a loop bound");
-  if (!from || !to) return;
+  if (!from || !to) {  // the body's names are not made: their uses stay silent
+    mark_defined_broken(s.body);
+    return;
+  }
   long long count = *to >= *from ? *to - *from + 1 : 0;
   // Reject an oversized loop before running it: iterations x statements per iteration.
   double estimate =
@@ -257,6 +262,23 @@ void Lowerer::for_loop(const Stmt& s) {
   }
   loop_names_.pop_back();
   loop_spans_.pop_back();
+}
+
+// The names `body` would define (`J` of `J[i] = ...`, a `let`), as broken (see broken()).
+void Lowerer::mark_defined_broken(const std::vector<Stmt>& body) {
+  for (const Stmt& s : body) {
+    if (s.target) {
+      const syntax::Expr* at = s.target.get();
+      while ((at->kind == syntax::ExprKind::index || at->kind == syntax::ExprKind::member) &&
+             !at->operands.empty())
+        at = at->operands[0].get();
+      if (at->kind == syntax::ExprKind::name) broken_names_.insert(prefix_ + at->text);
+    }
+    if (!s.name.empty() && s.kind != StmtKind::for_loop && s.kind != StmtKind::submodel)
+      broken_names_.insert(s.name);
+    mark_defined_broken(s.body);
+    mark_defined_broken(s.else_body);
+  }
 }
 
 void Lowerer::if_block(const Stmt& s) {

@@ -76,6 +76,7 @@ class Printer {
     std::string extra;
     bool axial = n.kind == NodeKind::hinge || n.kind == NodeKind::slider;
     if (axial || !is_zero(n.axis)) extra += " axis " + vec(n.axis);
+    if (!is_zero(n.flexion)) extra += " flexion " + vec(n.flexion);  // declared `flexion=`
     if (n.bone) extra += " bone " + ref(*n.bone);
     if (n.kind == NodeKind::insertion || n.t != 0) extra += fmt::format(" t {}", n.t);
     if (!n.contacts.empty()) {
