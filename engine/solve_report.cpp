@@ -116,6 +116,26 @@ void add_lint_reasons(const ir::Model& model, support::DiagnosticBuilder& d,
   }
 }
 
+// S7012: an equilibrium that a small displacement leaves downhill (runtime/stability.hpp).
+void report_unstable(const ir::Model& model, const runtime::CaseResult& result,
+                     support::DiagnosticEngine& diags) {
+  const runtime::SolveReport& r = result.report;
+  const auto& v = r.free_direction;
+  auto d = diags.emit(
+      support::Code::unstable_equilibrium, node_span(model, r.worst_node),
+      fmt::format("the equilibrium found in case `{}` is unstable: a small displacement of {} "
+                  "along ({:.3g}, {:.3g}, {:.3g}) lowers the energy",
+                  result.name, node_label(model, r.worst_node), v[0], v[1], v[2]),
+      "unstable here");
+  d.note(fmt::format("{} balanced the forces (residual {:.3g} N) at a saddle of the energy: {}",
+                     runtime::to_string(r.solver), r.residual, r.detail));
+  d.help(
+      "the results are not reported as converged; start the solve off the saddle (move the node "
+      "slightly along that direction), or hold the node sideways (a strut in compression needs "
+      "more than its tendons' T / l to stay straight)");
+  add_frames(d, model, r.worst_node);
+}
+
 }  // namespace
 
 void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
@@ -142,6 +162,7 @@ void report_unsolved(const ir::Model& model, const runtime::CaseResult& result,
     add_frames(d, model, r.worst_node);
     return;
   }
+  if (r.status == runtime::Status::unstable) return report_unstable(model, result, diags);
   bool nan = r.status == runtime::Status::non_finite;
   auto d = diags.emit(nan ? support::Code::non_finite : support::Code::not_converged, span,
                       nan ? fmt::format("case `{}` produced a non-finite value", result.name)

@@ -545,7 +545,7 @@ PYBIND11_MODULE(_sinew, m) {
 
   py::class_<sinew::SolveReport>(m, "SolveReport", "How a solve went.")
       .def_readonly("status", &sinew::SolveReport::status,
-                    "converged, max_iterations, diverged, mechanism, non_finite or unverified.")
+                    "converged, max_iterations, diverged, mechanism, non_finite, unverified or unstable.")
       .def_readonly("solver", &sinew::SolveReport::solver, "\"newton\" or \"relax\".")
       .def_readonly("strategy", &sinew::SolveReport::strategy,
                     "newton: the strategy that produced the result.")

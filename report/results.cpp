@@ -260,6 +260,8 @@ std::string_view status_name(runtime::Status s) {
       return "non_finite";
     case runtime::Status::unverified:
       return "unverified";
+    case runtime::Status::unstable:
+      return "unstable";
   }
   return "unknown";
 }

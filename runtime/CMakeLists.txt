@@ -4,7 +4,7 @@ sinew_library(NAME runtime
   SOURCES laws.cpp packed.cpp state.cpp surface_check.cpp relax.cpp newton.cpp unloaded.cpp
           solve.cpp kept.cpp newton_setup.cpp setup_cache.cpp generate.cpp factor.cpp floor.cpp
           equilibrium.cpp strategy.cpp arms.cpp arms_joints.cpp excursion.cpp posture_sweep.cpp
-          sensitivity.cpp sensitivity_outputs.cpp
+          sensitivity.cpp sensitivity_outputs.cpp stability.cpp
   DEPS sinew::support sinew::ir sinew::geometry Eigen3::Eigen fmt::fmt)
 
 # CHOLMOD (SuiteSparse 5, Debian's libsuitesparse-dev: no CMake package, so found by hand):

@@ -64,6 +64,9 @@ struct NewtonSolver::Impl {
   /// Iterations use the exact curvature terms (cylinder wraps with moving tangent points,
   /// contact softening), which may be indefinite; the mechanism check uses the PSD model.
   bool exact = true;
+  /// The stability check's full Hessian (stability.hpp): with the geometric part of struts in
+  /// compression (negative) and negative tangents, which the solver's matrices drop.
+  bool full = false;
   Incidence incidence;                ///< for the unloaded-node test at equilibrium
   RoundingFloor rounding;             ///< the rounding floor of the residual (floor.hpp)
   FloorCheck at_floor;                ///< set when the solve stopped at the floor above tolerance
@@ -208,13 +211,13 @@ struct NewtonSolver::Impl {
       grad[p - begin] -= ws.seg[p].dir_a;
       grad[p + 1 - begin] -= ws.seg[p].dir_b;
     }
-    const double k_mat = std::max(ws.tangent[e], 0.0);
-    if (k_mat > 0)
+    const double k_mat = full ? ws.tangent[e] : std::max(ws.tangent[e], 0.0);
+    if (k_mat != 0)
       for (size_t a = 0; a < count; ++a)
         for (size_t b = 0; b < count; ++b)
           add_pair_block(e, a, b, k_mat * grad[a] * grad[b].transpose());
     const double t = ws.tension[e];
-    if (t <= 0) return;  // slack, or a strut in compression: geometric part dropped
+    if (t == 0 || (t < 0 && !full)) return;  // slack, or a strut in compression: dropped
     for (uint32_t p = begin; p + 1 < end; ++p) {
       const SegmentGeometry& g = ws.seg[p];
       const size_t a = p - begin, b = p + 1 - begin;  // path positions
@@ -336,8 +339,7 @@ struct NewtonSolver::Impl {
       trial.q = ws.q + alpha * step;
       project_contacts(model, trial.q, trial.x, &ws.contact_active);
       evaluate(model, trial);
-      if (k < 30 && !model.wraps.empty() && wrap_ends_inside(model, trial.x) > inside)
-        continue;
+      if (k < 30 && !model.wraps.empty() && wrap_ends_inside(model, trial.x) > inside) continue;
       const double e = trial.energy;
       if (e <= e0 - 1e-4 * alpha * slope || std::abs(e - e0) <= noise) return alpha;
     }
@@ -694,6 +696,15 @@ void NewtonSolver::check_mechanism_at(const Eigen::VectorXd& q, SolveReport& rep
   report.free_direction = scratch.free_direction;
   report.detail = scratch.detail;
 }
+const Eigen::SparseMatrix<double>& NewtonSolver::full_hessian_at(const Eigen::VectorXd& q) {
+  Impl& s = *impl_;
+  s.restart(q);
+  s.full = true;
+  s.assemble();
+  s.full = false;
+  return s.hessian;
+}
+const std::vector<int>& NewtonSolver::permutation() const { return impl_->perm; }
 Eigen::MatrixXd NewtonSolver::hessian(bool exact) {
   Impl& s = *impl_;
   const bool was = s.exact;

@@ -7,6 +7,7 @@
 #include "runtime/packed.hpp"
 #include "runtime/setup_cache.hpp"
 #include "runtime/solvers.hpp"
+#include "runtime/stability.hpp"
 #include "runtime/strategy.hpp"
 #include "runtime/surface_check.hpp"
 
@@ -139,6 +140,7 @@ CaseResult collect_result(const ir::Model& ir_model, const Model& model, const W
                           SolveReport report, double min_tension) {
   CaseResult out;
   out.report = std::move(report);
+  check_stability(model, ws, min_tension, out.report);  // stability.hpp
   check_collapsed(ir_model, model, ws, min_tension, out.report);
   explain_wrap_end(ir_model, model, ws, out.report);
   fill_nodes(ir_model, model, ws, out);
@@ -190,6 +192,8 @@ std::string_view to_string(Status s) {
       return "non_finite";
     case Status::unverified:
       return "unverified";
+    case Status::unstable:
+      return "unstable";
   }
   return "?";
 }

@@ -27,12 +27,23 @@ struct SolverOptions {
 };
 
 /// unverified: the solver stopped as converged, but the independent check of the final state
-/// (docs/physics.md, "What converged means") found it out of equilibrium.
-enum class Status { converged, max_iterations, diverged, mechanism, non_finite, unverified };
+/// (docs/physics.md, "What converged means") found it out of equilibrium. unstable: it is an
+/// equilibrium, but a small displacement (`worst_node` along `free_direction`) lowers the
+/// potential energy (docs/physics.md, "Stability").
+enum class Status {
+  converged,
+  max_iterations,
+  diverged,
+  mechanism,
+  non_finite,
+  unverified,
+  unstable
+};
 
 /// One strategy newton tried, in order (docs/physics.md, "When newton fails").
 struct Attempt {
-  std::string strategy;  ///< "newton", "stiff-limit", "continuation", "slack-continuation", "relax+newton"
+  std::string
+      strategy;  ///< "newton", "stiff-limit", "continuation", "slack-continuation", "relax+newton"
   Status status = Status::converged;
   int iterations = 0;        ///< newton iterations, summed over stages
   int relax_iterations = 0;  ///< relax+newton: relax's iterations
@@ -46,7 +57,8 @@ struct SolveReport {
   int iterations = 0;
   double residual = 0;        ///< N: largest residual force on any free coordinate at the end
   ir::NodeId worst_node;      ///< node with the largest residual (or the mechanism's node)
-  ir::Vec3 free_direction{};  ///< mechanism: the direction the node can move freely in
+  ir::Vec3 free_direction{};  ///< mechanism: the direction the node can move freely in;
+                              ///< unstable: the one that lowers the energy
   std::string detail;         ///< one line for a note ("stopped after 200000 iterations", ...)
   /// newton, converged above its tolerance because the residual is within the rounding floor
   /// of the forces at every node (docs/physics.md): that floor at `worst_node`, N; else 0.
@@ -118,8 +130,8 @@ struct Sensitivity {
   std::string output;     ///< "tension:AC" (N), "position:H.x" (mm), "reaction:G.y" (N)
   std::string parameter;  ///< a param's name, "force:EC" (N), "modulus:AC" (N/mm^2), "load:H.y" (N)
   std::string unit;       ///< the derivative's unit: output unit / parameter unit ("N/N", "mm/rad")
-  double output_value = 0;     ///< the output at the equilibrium, its unit
-  double parameter_value = 0;  ///< the parameter's value, its (internal) unit
+  double output_value = 0;           ///< the output at the equilibrium, its unit
+  double parameter_value = 0;        ///< the parameter's value, its (internal) unit
   std::optional<double> derivative;  ///< nullopt: it does not exist or was not computed (reason)
   std::optional<double> elasticity;  ///< derivative * p / y; nullopt when p or y is 0
   std::string reason;                ///< why `derivative` is missing
@@ -141,7 +153,7 @@ struct CaseResult {
   std::vector<NodeResult> nodes;
   std::vector<SurfaceResult> surfaces;
   std::vector<WrapResult> wraps;
-  std::vector<SurfaceFinding> surface_findings;  ///< at the final positions, any status
+  std::vector<SurfaceFinding> surface_findings;    ///< at the final positions, any status
   std::optional<SensitivityReport> sensitivities;  ///< only when asked for (sensitivity.hpp)
 };
 

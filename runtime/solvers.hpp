@@ -1,7 +1,9 @@
 // The two solvers over a packed Model. Both stop on the same measure: the largest generalized
 // force (N) on any node's free coordinates. Internal to runtime/ and its tests.
 #pragma once
+#include <Eigen/SparseCore>
 #include <memory>
+#include <vector>
 
 #include "runtime/packed.hpp"
 #include "runtime/solve.hpp"
@@ -61,6 +63,12 @@ class NewtonSolver {
   /// undamped (N/mm); `exact`: with the curvature terms of wraps and contacts (what an
   /// iteration tries first), else the PSD model. Allocates.
   Eigen::MatrixXd hessian(bool exact);
+  /// The full Hessian of the potential energy at coordinates q (N/mm; stability.hpp): the
+  /// exact one with the geometric part T / l (I - u u^T) of struts in compression (negative)
+  /// and negative tangents kept; the upper triangle, rows and columns permuted by
+  /// permutation() (dof i is row permutation()[i]). workspace() is then the state at q.
+  const Eigen::SparseMatrix<double>& full_hessian_at(const Eigen::VectorXd& q);
+  const std::vector<int>& permutation() const;
 
  private:
   struct Impl;

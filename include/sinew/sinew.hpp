@@ -146,7 +146,7 @@ struct Attempt {
 };
 
 struct SolveReport {
-  /// converged, max_iterations, diverged, mechanism, non_finite, unverified
+  /// converged, max_iterations, diverged, mechanism, non_finite, unverified, unstable
   std::string status;
   std::string solver;    ///< "newton" or "relax"
   std::string strategy;  ///< newton: the strategy that produced the result

@@ -2,7 +2,7 @@
 sinew_test(NAME runtime_tests
   SOURCES closed_form_test.cpp laws_test.cpp wrap_test.cpp mechanics_test.cpp newton_test.cpp
           factor_test.cpp strategy_test.cpp property_test.cpp
-          property_wrap_test.cpp slack_test.cpp setup_test.cpp
+          property_wrap_test.cpp slack_test.cpp setup_test.cpp stability_test.cpp
   DEPS sinew::runtime)
 # Its own binary: it replaces the global operator new to count allocations.
 sinew_test(NAME runtime_alloc_tests
