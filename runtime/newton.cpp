@@ -251,7 +251,8 @@ struct NewtonSolver::Impl {
       // The force N pressing the node on a convex surface softens the directions along it
       // by N / d (the curvature of the constraint): without it the steps converge linearly.
       Matrix3d k = penalty * n * n.transpose();
-      if (exact) k -= ws.contact_force[c] * contact_curvature(model, ws, c);
+      // (Not in the stability check's full Hessian: stability.hpp says why.)
+      if (exact && !full) k -= ws.contact_force[c] * contact_curvature(model, ws, c);
       add_node_block(node, node, k);
     }
   }

@@ -65,8 +65,9 @@ class NewtonSolver {
   Eigen::MatrixXd hessian(bool exact);
   /// The full Hessian of the potential energy at coordinates q (N/mm; stability.hpp): the
   /// exact one with the geometric part T / l (I - u u^T) of struts in compression (negative)
-  /// and negative tangents kept; the upper triangle, rows and columns permuted by
-  /// permutation() (dof i is row permutation()[i]). workspace() is then the state at q.
+  /// and negative tangents kept, contacts' curvature softening left out; the upper triangle, rows
+  /// and columns permuted by permutation() (dof i is row permutation()[i]). workspace() is then the
+  /// state at q.
   const Eigen::SparseMatrix<double>& full_hessian_at(const Eigen::VectorXd& q);
   const std::vector<int>& permutation() const;
 

@@ -14,10 +14,11 @@ inline constexpr double kUnstableRelative = 1e-6;
 
 /// When `report` says converged: the full Hessian of the potential energy at `ws`
 /// (NewtonSolver::full_hessian_at: the geometric stiffness T / l (I - u u^T) of every element,
-/// negative in compression; contacts and wraps as newton models them), with the nodes that
-/// carry no force (|T| <= `zero_tension` N, unloaded.hpp) held, is factorised by LDL^T. A
-/// negative pivot whose direction z (L^T z = e_k, so z^T H z = D_k) clearly lowers the energy,
-/// z^T H z < -kUnstableRelative z^T |H| z, makes the report `unstable`: `worst_node` and
+/// negative in compression; wraps as newton models them, active contacts as their normal penalty
+/// without the curvature softening -N / d: a node sliding off a convex surface is not reported),
+/// with the nodes that carry no force (|T| <= `zero_tension` N, unloaded.hpp) held, is factorised
+/// by LDL^T. A negative pivot whose direction z (L^T z = e_k, so z^T H z = D_k) clearly lowers the
+/// energy, z^T H z < -kUnstableRelative z^T |H| z, makes the report `unstable`: `worst_node` and
 /// `free_direction` are the node that moves most along z and its direction, `detail` the
 /// stiffness along it (N/mm). Builds one set-up and factorises once; else changes nothing.
 void check_stability(const Model& model, const Workspace& ws, double zero_tension,
