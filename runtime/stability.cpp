@@ -110,6 +110,11 @@ void check_stability(const Model& model, const Workspace& ws, double zero_tensio
     ldlt.matrixU().solveInPlace(z);  // L^T z = e_k: z^T H z = D_k
     const auto [value, scale] = along(h, z);
     if (value >= -kUnstableRelative * scale) continue;
+    // A neutral direction (a symmetry: a rope hung over a sphere from a point straight above
+    // its centre can swing round the vertical) has a row of near-zeros, so the relative test
+    // above reads its rounding (-1.7e-12 N/mm beside 13 N/mm) as a saddle: a negative
+    // stiffness also has to exceed this floor of the model's stiffness scale.
+    if (value / z.squaredNorm() > -kUnstableFloor * max_diag) continue;
     return report_unstable(model, perm, z, value / z.squaredNorm(), report);
   }
 }

@@ -11,6 +11,10 @@ namespace sinew::runtime {
 /// -z^T H z, to count as unstable: rounding (1e-16 of it) never does, and neither do the
 /// near-slack strands and kinks of the models that are stable.
 inline constexpr double kUnstableRelative = 1e-6;
+/// And its stiffness (N/mm) must be below -kUnstableFloor times the largest diagonal entry of
+/// the Hessian: a neutral direction (a symmetry) reads as rounding, not as a saddle. Below this
+/// floor an instability is not resolved (with 1e25 Pa bones, about 1e5 N/mm).
+inline constexpr double kUnstableFloor = 1e-10;
 
 /// When `report` says converged: the full Hessian of the potential energy at `ws`
 /// (NewtonSolver::full_hessian_at: the geometric stiffness T / l (I - u u^T) of every element,
